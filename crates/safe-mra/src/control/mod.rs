@@ -1,0 +1,1 @@
+//! The MRA CBF-QP safety filter (paper eq. 12).

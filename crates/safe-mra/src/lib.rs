@@ -1,0 +1,20 @@
+//! # safe-mra
+//!
+//! Safe control of a structured mobile robotic arm (MRA) with control barrier functions on
+//! obstacle-free ellipsoids, after "Safe Control for Structured Mobile Robotic Arm with Control
+//! Barrier Functions". The modules follow the pipeline:
+//!
+//! scene -> [`regions`] (free-space ellipsoids) -> [`route`] (ellipsoid graph) ->
+//! [`transition`] (eq. 8) -> [`control`] (MRA CBF-QP, eq. 12) -> [`sim`] (Algorithm 1) ->
+//! [`verify`] (independent collision check).
+//!
+//! The control core ([`geometry`], [`kinematics`], [`control`]) does no I/O and does not allocate
+//! per control step.
+#![warn(missing_docs)]
+
+pub mod control;
+pub mod error;
+pub mod geometry;
+pub mod kinematics;
+
+pub use error::{Error, Result};
