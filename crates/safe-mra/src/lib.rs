@@ -16,5 +16,10 @@ pub mod control;
 pub mod error;
 pub mod geometry;
 pub mod kinematics;
+pub mod regions;
+pub mod scenario;
+pub mod scene;
+pub mod testing;
+pub use mra_qp;
 
 pub use error::{Error, Result};

@@ -276,7 +276,9 @@ mod tests {
             assert!((d.abs() - bd).abs() < 2e-2 * bd.max(0.1), "{d} vs {bd}");
             assert!(d.abs() <= bd + 1e-9, "exact distance {d} exceeds a sampled one {bd}");
             assert_eq!(d > 0.0, e.contains(&x));
-            assert!(e.clearance_lower_bound(&x) <= d + 1e-12);
+            if d > 0.0 {
+                assert!(e.clearance_lower_bound(&x) <= d + 1e-12);
+            }
         }
     }
 

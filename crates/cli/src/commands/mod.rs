@@ -1,0 +1,5 @@
+pub mod bench;
+pub mod filter;
+pub mod regions;
+pub mod run;
+pub mod scenarios;

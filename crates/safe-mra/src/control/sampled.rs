@@ -1,0 +1,127 @@
+//! Safety between samples. The CBF condition (eq. 4) is a continuous-time statement; a digital
+//! controller holds `u` for a whole period `dt`, and an edge point may leave the ellipsoid between
+//! two samples even though every QP was satisfied. [`StepGuard`] certifies each held step and
+//! halves `u` until the certificate holds.
+//!
+//! # The bound
+//! With `u` held, the configuration moves linearly, `q(t) = q + t S u`, so the base moves on a
+//! straight line and link `j`'s direction is a product of rotations at constant rates. Link `j`
+//! depends on `theta_1 .. theta_j` (true for all three models), hence
+//! `|d^2 x_i / dt^2| <= A_i = sum_{j < i} l_j (sum_{k <= j} |theta_dot_k|)^2`. The path of `x_i`
+//! over the step then stays within `eps_i = A_i dt^2 / 8` of the chord from `x_i(0)` to
+//! `x_i(dt)` (linear interpolation error). The function
+//! `c(x) = (1 - |B^{1/2}(x - c)|) / sqrt(lambda_max(B))` is concave and a lower bound on the
+//! distance from `x` to the ellipsoid's boundary, so every chord point has clearance at least
+//! `min(c(x_i(0)), c(x_i(dt)))`. The step is certified when, for every edge point,
+//!
+//! ```text
+//! H(x_i(dt)) >= 0   and   min(c(x_i(0)), c(x_i(dt))) >= eps_i .
+//! ```
+//!
+//! Halving `u` keeps it CBF-feasible (the constraint set is convex and contains `u = 0` when every
+//! `H >= 0`) and within any input box that contains 0; it shrinks the chord and divides `eps_i` by
+//! four. After `max_halvings` the guard stops the arm (`u = 0`), which is always safe.
+
+use crate::geometry::{Ellipsoid, Vector};
+use crate::kinematics::{Config, Kinematics};
+
+/// How a step was certified.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// The filter's `u` was safe for the whole period.
+    Full,
+    /// `u` was halved this many times.
+    Scaled(u32),
+    /// No scaling certified the step: `u` was set to zero.
+    Stopped,
+}
+
+/// Preallocated buffers of the sampled-data certificate.
+#[derive(Clone, Debug)]
+pub struct StepGuard<const D: usize> {
+    next: Config<D>,
+    next_points: Vec<Vector<D>>,
+    links: Vec<f64>,
+    /// Halvings tried before stopping (default 30).
+    pub max_halvings: u32,
+}
+
+impl<const D: usize> StepGuard<D> {
+    /// Buffers for `robot`.
+    pub fn new(robot: &impl Kinematics<D>) -> Self {
+        let n = robot.edge_points();
+        StepGuard {
+            next: Config::new(Vector::<D>::zeros(), vec![0.0; n - 1]),
+            next_points: vec![Vector::<D>::zeros(); n],
+            links: robot.link_lengths(),
+            max_halvings: 30,
+        }
+    }
+
+    /// The configuration after the last certified step.
+    pub fn next(&self) -> &Config<D> {
+        &self.next
+    }
+
+    /// Edge points after the last certified step.
+    pub fn next_points(&self) -> &[Vector<D>] {
+        &self.next_points
+    }
+
+    /// `eps_i` for every edge point, by the bound in the module docs, into `out`.
+    fn tube_ok(&self, base_axes: &[usize], points: &[Vector<D>], u: &[f64], ell: &Ellipsoid<D>, dt: f64) -> bool {
+        let n1 = base_axes.len();
+        let mut rate_sum = 0.0;
+        let mut accel = 0.0;
+        for i in 0..points.len() {
+            if i > 0 {
+                // link i-1 depends on theta_1 .. theta_{i}
+                rate_sum += u[n1 + i - 1].abs();
+                accel += self.links[i - 1] * rate_sum * rate_sum;
+            }
+            let x1 = &self.next_points[i];
+            if ell.barrier(x1) < 0.0 {
+                return false;
+            }
+            let eps = accel * dt * dt / 8.0;
+            if eps > 0.0 {
+                let c0 = ell.clearance_lower_bound(&points[i]);
+                let c1 = ell.clearance_lower_bound(x1);
+                if c0.min(c1) < eps {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// Certifies holding `u` for `dt` from `q` (whose edge points are `points`) inside `ell`,
+    /// halving `u` in place until the certificate holds. Afterwards [`next`](Self::next) holds
+    /// the configuration at the end of the step.
+    pub fn certify(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        points: &[Vector<D>],
+        u: &mut [f64],
+        ell: &Ellipsoid<D>,
+        dt: f64,
+    ) -> StepOutcome {
+        let axes = robot.base_axes();
+        for halvings in 0..=self.max_halvings {
+            self.next.copy_from(q);
+            self.next.integrate(axes, u, dt);
+            robot.positions(&self.next, &mut self.next_points);
+            if self.tube_ok(axes, points, u, ell, dt) {
+                return if halvings == 0 { StepOutcome::Full } else { StepOutcome::Scaled(halvings) };
+            }
+            for v in u.iter_mut() {
+                *v *= 0.5;
+            }
+        }
+        u.fill(0.0);
+        self.next.copy_from(q);
+        self.next_points.copy_from_slice(points);
+        StepOutcome::Stopped
+    }
+}

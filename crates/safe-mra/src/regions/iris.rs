@@ -1,0 +1,301 @@
+//! IRIS-style region inflation (Deits and Tedrake 2015) with exact geometry.
+//!
+//! From a seed (a point, or a segment / set of points whose hull must stay free), alternate
+//!
+//! 1. **separating hyperplanes**: for every obstacle, the exact closest point to the current
+//!    ellipsoid `E = {L w + d}` in E's metric, `min |w|^2 s.t. d + L w in obstacle` (a tiny QP
+//!    solved by the project's QP solver); obstacles are taken nearest first, those already cut off
+//!    by an earlier plane are skipped, and each plane is tangent to the scaled ellipsoid at the
+//!    closest point. Its offset is `min over the obstacle's vertices of a.v - margin`, so the
+//!    obstacle inflated by the margin (the link radius) lies exactly outside. Workspace faces
+//!    (moved in by the margin) are added too. If a tangent plane would cut the seed, a maximum-
+//!    margin plane between the seed points and the obstacle's vertices (a small QP) replaces it.
+//! 2. **MVIE** of the resulting polytope ([`mvie`](super::mvie)).
+//!
+//! until the ellipsoid's volume grows by less than `growth_tol` (relative). The region returned
+//! pairs the last polytope with its own MVIE.
+//!
+//! The seed's center (the point, or the segment's midpoint) is kept inside the ellipsoid: if an
+//! iteration's MVIE would lose it, the previous iteration is returned; if the very first one
+//! would, the polytope is intersected with a centrally symmetric box around the seed, shrunk until
+//! the MVIE (which is then centered near the seed) contains it.
+
+use super::mvie::{MvieSettings, mvie};
+use crate::error::{Error, Result};
+use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
+use crate::scene::Scene;
+use mra_qp::{Problem, QpWorkspace, Status};
+use std::time::Instant;
+
+/// Settings of region inflation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IrisSettings {
+    /// Stop when the volume grows by less than this fraction in one iteration.
+    pub growth_tol: f64,
+    /// At most this many hyperplane/MVIE iterations.
+    pub max_iterations: usize,
+    /// Clearance kept from obstacles and workspace faces (the link radius).
+    pub margin: f64,
+    /// The MVIE solver's settings.
+    pub mvie: MvieSettings,
+}
+
+impl Default for IrisSettings {
+    fn default() -> Self {
+        IrisSettings { growth_tol: 2e-3, max_iterations: 12, margin: 0.0, mvie: MvieSettings::default() }
+    }
+}
+
+/// One obstacle-free region: a polytope and its maximum-volume inscribed ellipsoid.
+#[derive(Clone, Debug)]
+pub struct Region<const D: usize> {
+    /// The seed points (one point, or the ends of a segment).
+    pub seed: Vec<Vector<D>>,
+    /// The obstacle-free polytope `{x : a x <= b}`.
+    pub polytope: Polytope<D>,
+    /// Its MVIE: the safe set `C_k` of the CBF.
+    pub ellipsoid: Ellipsoid<D>,
+    /// `L` and `d` of the ellipsoid `{L w + d}`.
+    pub shape: (Matrix<D>, Vector<D>),
+    /// Bound on the MVIE's `log det` suboptimality.
+    pub mvie_gap: f64,
+    /// Hyperplane/MVIE iterations done.
+    pub iterations: usize,
+    /// Wall time of the inflation in milliseconds.
+    pub time_ms: f64,
+}
+
+/// Reusable buffers for inflating many regions in one scene.
+#[derive(Debug)]
+pub struct Inflator<const D: usize> {
+    qp: QpWorkspace,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    order: Vec<(f64, usize, Vector<D>)>,
+}
+
+impl<const D: usize> Default for Inflator<D> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const D: usize> Inflator<D> {
+    /// Empty buffers.
+    pub fn new() -> Self {
+        Inflator { qp: QpWorkspace::new(D + 1, 64), a: Vec::new(), b: Vec::new(), order: Vec::new() }
+    }
+
+    /// Inflates a region from `seed` (1 point, or 2+ points whose convex hull must stay in the
+    /// polytope).
+    pub fn inflate(&mut self, scene: &Scene<D>, seed: &[Vector<D>], settings: &IrisSettings) -> Result<Region<D>> {
+        let t0 = Instant::now();
+        if seed.is_empty() {
+            return Err(Error::invalid("seed", "needs at least one point"));
+        }
+        let center = seed.iter().fold(Vector::<D>::zeros(), |s, p| s + p) / seed.len() as f64;
+        for p in seed {
+            scene
+                .point_clearance(p, settings.margin)
+                .map_err(|e| Error::planning("regions", format!("seed {:?} is not free: {e}", p.as_slice())))?;
+        }
+        // a small ball at the seed center to start from
+        let r0 = 1e-3 * scene.extent();
+        let mut l = Matrix::<D>::identity() * r0;
+        let mut d = center;
+        let mut best: Option<Region<D>> = None;
+        let mut prev_logdet = f64::NEG_INFINITY;
+        for it in 0..settings.max_iterations {
+            let poly = self.separate(scene, seed, &l, &d, settings.margin)?;
+            let interior = if poly.contains(&d, -1e-12) { d } else { center };
+            let mut sol = mvie(&poly, &interior, Some((&l, &d)), &settings.mvie)?;
+            let mut poly = poly;
+            let mut ell = sol.ellipsoid()?;
+            if !ell.contains(&center) {
+                if let Some(b) = best {
+                    return Ok(finish(b, t0));
+                }
+                let guarded = self.seed_guard(&poly, seed, &center, settings)?;
+                poly = guarded.0;
+                sol = guarded.1;
+                ell = sol.ellipsoid()?;
+            }
+            let logdet = sol.log_det;
+            l = sol.l;
+            d = sol.d;
+            let region = Region {
+                seed: seed.to_vec(),
+                polytope: poly,
+                ellipsoid: ell,
+                shape: (l, d),
+                mvie_gap: sol.gap,
+                iterations: it + 1,
+                time_ms: 0.0,
+            };
+            let grown = (logdet - prev_logdet).exp() - 1.0; // relative volume growth
+            best = Some(region);
+            if grown < settings.growth_tol {
+                break;
+            }
+            prev_logdet = logdet;
+        }
+        Ok(finish(best.expect("at least one iteration"), t0))
+    }
+
+    /// The separating polytope for the ellipsoid `{L w + d}`.
+    fn separate(
+        &mut self,
+        scene: &Scene<D>,
+        seed: &[Vector<D>],
+        l: &Matrix<D>,
+        d: &Vector<D>,
+        margin: f64,
+    ) -> Result<Polytope<D>> {
+        let mut poly = Polytope::new();
+        for k in 0..D {
+            let mut e = Vector::<D>::zeros();
+            e[k] = 1.0;
+            poly.push(e, scene.upper[k] - margin);
+            poly.push(-e, -(scene.lower[k] + margin));
+        }
+        let linv_t = lower_inverse(l).transpose();
+        self.order.clear();
+        for (i, ob) in scene.obstacles.iter().enumerate() {
+            // min 1/2 |w|^2  s.t.  -(L^T a_f) w >= a_f d - b_f  for every facet f
+            self.a.clear();
+            self.b.clear();
+            for (af, bf) in ob.polytope.normals.iter().zip(&ob.polytope.offsets) {
+                let la = l.transpose() * af;
+                self.a.extend(la.iter().map(|v| -v));
+                self.b.push(af.dot(d) - bf);
+            }
+            let zero = [0.0; 3];
+            let mut w = [0.0; 3];
+            self.qp.reset_warm_start();
+            let st = self
+                .qp
+                .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
+                .map_err(|e| Error::planning("regions", format!("closest-point QP: {e}")))?;
+            if st != Status::Optimal {
+                return Err(Error::planning("regions", format!("closest-point QP for obstacle {i} failed: {st:?}")));
+            }
+            let w = Vector::<D>::from_column_slice(&w[..D]);
+            self.order.push((w.norm(), i, w));
+        }
+        self.order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let scale = scene.extent();
+        for oi in 0..self.order.len() {
+            let (dist, i, w) = self.order[oi];
+            let ob = &scene.obstacles[i];
+            let excluded = poly.normals.iter().zip(&poly.offsets).any(|(a, b)| {
+                ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin >= *b
+            });
+            if excluded {
+                continue;
+            }
+            let mut a = if dist > 1e-12 { linv_t * w } else { Vector::<D>::zeros() };
+            let mut ok = a.norm() > 0.0;
+            if ok {
+                a /= a.norm();
+                let b = ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin;
+                ok = seed.iter().all(|s| a.dot(s) <= b - 1e-12 * scale);
+                if ok {
+                    poly.push(a, b);
+                }
+            }
+            if !ok {
+                a = self.max_margin_plane(seed, &ob.vertices).ok_or_else(|| {
+                    Error::planning("regions", format!("the seed touches obstacle {i} (inflated by the link radius)"))
+                })?;
+                let b = ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin;
+                if seed.iter().any(|s| a.dot(s) > b) {
+                    return Err(Error::planning(
+                        "regions",
+                        format!("the seed is within the link radius of obstacle {i}"),
+                    ));
+                }
+                poly.push(a, b);
+            }
+        }
+        Ok(poly)
+    }
+
+    /// Unit normal `a` of the maximum-margin plane with `seed` on the side `a.x < b` and the
+    /// obstacle `verts` beyond: `min 1/2 |v|^2 + eps/2 beta^2` s.t. `v.o - beta >= 1`,
+    /// `beta - v.s >= 1` (an SVM), in coordinates centered at the seed.
+    fn max_margin_plane(&mut self, seed: &[Vector<D>], verts: &[Vector<D>]) -> Option<Vector<D>> {
+        let c = seed.iter().fold(Vector::<D>::zeros(), |s, p| s + p) / seed.len() as f64;
+        self.a.clear();
+        self.b.clear();
+        for o in verts {
+            let o = o - c;
+            self.a.extend(o.iter().copied());
+            self.a.push(-1.0);
+            self.b.push(1.0);
+        }
+        for s in seed {
+            let s = s - c;
+            self.a.extend(s.iter().map(|v| -v));
+            self.a.push(1.0);
+            self.b.push(1.0);
+        }
+        let zero = [0.0; 4];
+        let mut w = [1.0; 4];
+        w[D] = 1e-6;
+        let mut x = [0.0; 4];
+        self.qp.reset_warm_start();
+        let st = self
+            .qp
+            .solve(&Problem::new(&zero[..D + 1], &self.a, &self.b).with_weights(&w[..D + 1]), &mut x[..D + 1])
+            .ok()?;
+        if st != Status::Optimal {
+            return None;
+        }
+        let v = Vector::<D>::from_column_slice(&x[..D]);
+        let n = v.norm();
+        if n > 0.0 { Some(v / n) } else { None }
+    }
+
+    /// Shrinks a centrally symmetric box around the seed center (containing the seed) until the
+    /// MVIE of `poly` intersected with it contains the center.
+    fn seed_guard(
+        &mut self,
+        poly: &Polytope<D>,
+        seed: &[Vector<D>],
+        center: &Vector<D>,
+        settings: &IrisSettings,
+    ) -> Result<(Polytope<D>, super::mvie::Mvie<D>)> {
+        let reach = seed.iter().map(|s| (s - center).abs()).fold(Vector::<D>::zeros(), |m, v| m.sup(&v));
+        let mut half = poly
+            .normals
+            .iter()
+            .zip(&poly.offsets)
+            .map(|(a, b)| b - a.dot(center))
+            .fold(f64::INFINITY, f64::min)
+            .max(1e-9)
+            * 4.0;
+        for _ in 0..40 {
+            let mut p = poly.clone();
+            for k in 0..D {
+                let mut e = Vector::<D>::zeros();
+                e[k] = 1.0;
+                p.push(e, center[k] + reach[k] + half);
+                p.push(-e, -(center[k] - reach[k] - half));
+            }
+            let sol = mvie(&p, center, None, &settings.mvie)?;
+            if sol.ellipsoid()?.contains(center) {
+                return Ok((p, sol));
+            }
+            half *= 0.5;
+        }
+        Err(Error::planning(
+            "regions",
+            format!("could not keep the seed {:?} inside its region's ellipsoid", center.as_slice()),
+        ))
+    }
+}
+
+fn finish<const D: usize>(mut r: Region<D>, t0: Instant) -> Region<D> {
+    r.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    r
+}
