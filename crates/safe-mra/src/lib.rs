@@ -18,8 +18,12 @@ pub mod geometry;
 pub mod kinematics;
 pub mod regions;
 pub mod scenario;
+pub mod route;
 pub mod scene;
+pub mod sim;
 pub mod testing;
+pub mod transition;
+pub mod verify;
 pub use mra_qp;
 
 pub use error::{Error, Result};

@@ -1,6 +1,399 @@
-//! Scenario files (TOML): what the user describes. Parsing text into validated library types;
-//! reading files is the caller's business.
+//! Scenario files (TOML): what the user describes — workspace, obstacles, robot, start, goal,
+//! controller and region options. [`parse`] turns text into a validated [`Scenario`]; reading
+//! files is the caller's business. Unknown keys are errors; every optional key has a default.
+//!
+//! ```toml
+//! name = "maze2d"
+//! [workspace]                 # its dimension (2 or 3) is the scene's dimension
+//! min = [0.0, 0.0]
+//! max = [10.0, 10.0]
+//! [[obstacles]]               # an axis-aligned box ...
+//! min = [2.0, 0.0]
+//! max = [2.5, 6.0]
+//! [[obstacles]]               # ... or a convex polytope by its vertices
+//! vertices = [[6.0, 6.0], [7.0, 6.0], [6.5, 7.0]]
+//! [robot]
+//! model = "rod"               # "rod" | "mra" | "chain"
+//! links = [1.0]
+//! [start]
+//! base = [1.0, 1.0]
+//! angles = [1.5708]
+//! [goal]
+//! base = [9.0, 9.0]
+//! angles = [1.5708]
+//! ```
 
+mod builtin;
 mod robot;
 
+pub use builtin::{BUILTINS, builtin, mra3d_with};
 pub use robot::{JointSpec, RobotSpec};
+
+use crate::error::{Error, Result, check_finite};
+use crate::geometry::Vector;
+use crate::kinematics::{Config, Kinematics, Robot};
+use crate::regions::IrisSettings;
+use crate::route::RouteSettings;
+use crate::scene::Scene;
+use crate::sim::SimSettings;
+use crate::verify::{VerifyObstacle, segment_clearance};
+use serde::{Deserialize, Serialize};
+
+/// The file as written.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Name (used for the output directory).
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// The workspace box.
+    pub workspace: WorkspaceSpec,
+    /// Obstacles (default none).
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// The robot.
+    pub robot: RobotSpec,
+    /// Start configuration.
+    pub start: ConfigSpec,
+    /// Goal configuration.
+    pub goal: ConfigSpec,
+    /// Controller options.
+    #[serde(default)]
+    pub controller: ControllerSpec,
+    /// Region options.
+    #[serde(default)]
+    pub regions: RegionsSpec,
+}
+
+fn default_name() -> String {
+    "scenario".into()
+}
+
+/// `[workspace]`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorkspaceSpec {
+    /// Lower corner.
+    pub min: Vec<f64>,
+    /// Upper corner.
+    pub max: Vec<f64>,
+}
+
+/// One `[[obstacles]]` entry: a box (`min`, `max`) or a convex polytope (`vertices`).
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// Box lower corner.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<Vec<f64>>,
+    /// Box upper corner.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<Vec<f64>>,
+    /// Polytope vertices.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<Vec<f64>>>,
+}
+
+/// `[start]` / `[goal]`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConfigSpec {
+    /// Edge point 1 (the base); for `mra` its z stays fixed.
+    pub base: Vec<f64>,
+    /// `theta_1 .. theta_{N_ep-1}` in radians.
+    pub angles: Vec<f64>,
+}
+
+/// `[controller]`; every key optional.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerSpec {
+    /// Nominal `K = gain * (waypoint - q)` (default 1).
+    pub gain: f64,
+    /// `alpha(h) = alpha * h` (default 1, as in the paper).
+    pub alpha: f64,
+    /// Sample time in seconds (default 0.01).
+    pub dt: f64,
+    /// delta_1: stop when every edge point is within this of the goal (m, default 0.01).
+    pub goal_tolerance: f64,
+    /// delta_2: switch regions within this of the waypoint (m, default 0.01).
+    pub waypoint_tolerance: f64,
+    /// I: steps at most in one region (default 5000).
+    pub max_steps_per_region: usize,
+    /// Bound on each base velocity component (m/s; default none).
+    pub max_base_speed: Option<f64>,
+    /// Bound on each joint rate (rad/s; default none).
+    pub max_joint_rate: Option<f64>,
+}
+
+impl Default for ControllerSpec {
+    fn default() -> Self {
+        ControllerSpec {
+            gain: 1.0,
+            alpha: 1.0,
+            dt: 0.01,
+            goal_tolerance: 0.01,
+            waypoint_tolerance: 0.01,
+            max_steps_per_region: 5000,
+            max_base_speed: None,
+            max_joint_rate: None,
+        }
+    }
+}
+
+/// `[regions]`; every key optional.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RegionsSpec {
+    /// Explicit seed points (default: automatic seeding along a grid path).
+    pub seeds: Option<Vec<Vec<f64>>>,
+    /// Barrier margin of transition states (default 0.02).
+    pub margin: Option<f64>,
+    /// Regions at most with automatic seeding (default 80).
+    pub max_regions: Option<usize>,
+    /// Distance between automatic seeds (m; default half the arm's length).
+    pub seed_spacing: Option<f64>,
+}
+
+/// A validated scenario in `D` dimensions.
+#[derive(Clone, Debug)]
+pub struct Problem<const D: usize> {
+    /// Name.
+    pub name: String,
+    /// The scene.
+    pub scene: Scene<D>,
+    /// Obstacles as the independent verifier sees them.
+    pub verify_obstacles: Vec<VerifyObstacle<D>>,
+    /// The robot.
+    pub robot: Robot,
+    /// Link radius.
+    pub radius: f64,
+    /// Start configuration.
+    pub start: Config<D>,
+    /// Goal configuration.
+    pub goal: Config<D>,
+    /// Explicit seeds, if any.
+    pub seeds: Option<Vec<Vec<Vector<D>>>>,
+    /// Route settings.
+    pub route: RouteSettings,
+    /// Simulation settings.
+    pub sim: SimSettings,
+    /// The file as parsed (for reports).
+    pub file: ScenarioFile,
+}
+
+/// A validated scenario of either dimension.
+#[derive(Clone, Debug)]
+pub enum Scenario {
+    /// 2D.
+    D2(Box<Problem<2>>),
+    /// 3D.
+    D3(Box<Problem<3>>),
+}
+
+impl Scenario {
+    /// Its name.
+    pub fn name(&self) -> &str {
+        match self {
+            Scenario::D2(p) => &p.name,
+            Scenario::D3(p) => &p.name,
+        }
+    }
+}
+
+/// Parses and validates scenario text. Errors name the key (TOML errors also the line).
+pub fn parse(text: &str) -> Result<Scenario> {
+    let file: ScenarioFile = toml::from_str(text).map_err(|e| {
+        let msg = e.message().to_string();
+        let loc = e.span().map(|s| {
+            let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
+            format!("line {line}")
+        });
+        Error::invalid(loc.unwrap_or_else(|| "file".into()), format!("malformed scenario: {msg}"))
+    })?;
+    from_file(file)
+}
+
+/// Validates a parsed file.
+pub fn from_file(file: ScenarioFile) -> Result<Scenario> {
+    let dim = file.workspace.min.len();
+    if file.workspace.max.len() != dim {
+        return Err(Error::invalid(
+            "workspace.max",
+            format!("has {} entries but workspace.min has {dim}", file.workspace.max.len()),
+        ));
+    }
+    match dim {
+        2 => Ok(Scenario::D2(Box::new(build::<2>(file)?))),
+        3 => Ok(Scenario::D3(Box::new(build::<3>(file)?))),
+        d => Err(Error::invalid("workspace.min", format!("a {d}D workspace; only 2D and 3D are supported"))),
+    }
+}
+
+fn vector<const D: usize>(v: &[f64], field: &str) -> Result<Vector<D>> {
+    if v.len() != D {
+        return Err(Error::invalid(field, format!("has {} entries, expected {D} (the workspace dimension)", v.len())));
+    }
+    check_finite(field, v)?;
+    Ok(Vector::<D>::from_column_slice(v))
+}
+
+fn positive(v: f64, field: &str) -> Result<f64> {
+    if !(v > 0.0 && v.is_finite()) {
+        return Err(Error::invalid(field, format!("must be a positive finite number, got {v}")));
+    }
+    Ok(v)
+}
+
+fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
+    let lo = vector::<D>(&file.workspace.min, "workspace.min")?;
+    let hi = vector::<D>(&file.workspace.max, "workspace.max")?;
+    let mut scene = Scene::new(lo, hi)?;
+    let mut verify_obstacles = Vec::new();
+    for (i, o) in file.obstacles.iter().enumerate() {
+        let field = format!("obstacles[{i}]");
+        match (&o.min, &o.max, &o.vertices) {
+            (Some(mn), Some(mx), None) => {
+                let a = vector::<D>(mn, &format!("{field}.min"))?;
+                let b = vector::<D>(mx, &format!("{field}.max"))?;
+                scene.add_box(a, b, &field)?;
+                verify_obstacles.push(VerifyObstacle::from_box(a, b));
+            }
+            (None, None, Some(vs)) => {
+                let pts = vs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| vector::<D>(v, &format!("{field}.vertices[{k}]")))
+                    .collect::<Result<Vec<_>>>()?;
+                scene.add_polytope(pts.clone(), &field)?;
+                verify_obstacles.push(VerifyObstacle::new(pts));
+            }
+            _ => {
+                return Err(Error::invalid(
+                    field,
+                    "an obstacle is either a box (`min` and `max`) or a polytope (`vertices`)",
+                ));
+            }
+        }
+    }
+    let robot = file.robot.build(D)?;
+    let radius = file.robot.radius;
+    let n = Kinematics::<D>::edge_points(&robot);
+    let config = |c: &ConfigSpec, what: &str| -> Result<Config<D>> {
+        let base = vector::<D>(&c.base, &format!("{what}.base"))?;
+        if c.angles.len() != n - 1 {
+            return Err(Error::invalid(
+                format!("{what}.angles"),
+                format!("has {} entries, expected {} (one per link)", c.angles.len(), n - 1),
+            ));
+        }
+        check_finite(&format!("{what}.angles"), &c.angles)?;
+        Ok(Config::new(base, c.angles.clone()))
+    };
+    let start = config(&file.start, "start")?;
+    let goal = config(&file.goal, "goal")?;
+    // a base axis the robot cannot drive must agree between start and goal
+    for k in 0..D {
+        if !Kinematics::<D>::base_axes(&robot).contains(&k) && (start.base[k] - goal.base[k]).abs() > 1e-12 {
+            return Err(Error::invalid(
+                "goal.base",
+                format!("the base cannot move along axis {k}, but start and goal differ there"),
+            ));
+        }
+    }
+    for (q, what) in [(&start, "start"), (&goal, "goal")] {
+        check_free(&scene, &verify_obstacles, &robot, radius, q, what)?;
+    }
+    let c = &file.controller;
+    positive(c.gain, "controller.gain")?;
+    positive(c.alpha, "controller.alpha")?;
+    positive(c.dt, "controller.dt")?;
+    positive(c.goal_tolerance, "controller.goal_tolerance")?;
+    positive(c.waypoint_tolerance, "controller.waypoint_tolerance")?;
+    if c.max_steps_per_region == 0 {
+        return Err(Error::invalid("controller.max_steps_per_region", "must be at least 1"));
+    }
+    if let Some(v) = c.max_base_speed {
+        positive(v, "controller.max_base_speed")?;
+    }
+    if let Some(v) = c.max_joint_rate {
+        positive(v, "controller.max_joint_rate")?;
+    }
+    let r = &file.regions;
+    let mut route = RouteSettings { iris: IrisSettings { margin: radius, ..Default::default() }, ..Default::default() };
+    if let Some(m) = r.margin {
+        if !(m > 0.0 && m < 1.0) {
+            return Err(Error::invalid("regions.margin", "must be in (0, 1)"));
+        }
+        route.transition.margin = m;
+    }
+    if let Some(m) = r.max_regions {
+        if m < 2 {
+            return Err(Error::invalid("regions.max_regions", "must be at least 2"));
+        }
+        route.max_regions = m;
+    }
+    if let Some(s) = r.seed_spacing {
+        route.seed_spacing = Some(positive(s, "regions.seed_spacing")?);
+    }
+    let seeds = match &r.seeds {
+        None => None,
+        Some(list) => {
+            let mut out = Vec::new();
+            for (i, s) in list.iter().enumerate() {
+                let p = vector::<D>(s, &format!("regions.seeds[{i}]"))?;
+                scene
+                    .point_clearance(&p, radius)
+                    .map_err(|e| Error::invalid(format!("regions.seeds[{i}]"), e))?;
+                out.push(vec![p]);
+            }
+            Some(out)
+        }
+    };
+    let sim = SimSettings {
+        gain: c.gain,
+        alpha: c.alpha,
+        dt: c.dt,
+        goal_tolerance: c.goal_tolerance,
+        waypoint_tolerance: c.waypoint_tolerance,
+        max_steps_per_region: c.max_steps_per_region,
+        max_base_speed: c.max_base_speed,
+        max_joint_rate: c.max_joint_rate,
+    };
+    Ok(Problem { name: file.name.clone(), scene, verify_obstacles, robot, radius, start, goal, seeds, route, sim, file })
+}
+
+/// The configuration must lie in the workspace and clear of every obstacle.
+fn check_free<const D: usize>(
+    scene: &Scene<D>,
+    obstacles: &[VerifyObstacle<D>],
+    robot: &Robot,
+    radius: f64,
+    q: &Config<D>,
+    what: &str,
+) -> Result<()> {
+    let mut pts = vec![Vector::<D>::zeros(); Kinematics::<D>::edge_points(robot)];
+    robot.positions(q, &mut pts);
+    for (i, p) in pts.iter().enumerate() {
+        for k in 0..D {
+            if p[k] - radius < scene.lower[k] || p[k] + radius > scene.upper[k] {
+                return Err(Error::invalid(
+                    what,
+                    format!("edge point {} at {:?} is outside the workspace", i + 1, p.as_slice()),
+                ));
+            }
+        }
+    }
+    for l in 0..pts.len() - 1 {
+        for (o, ob) in obstacles.iter().enumerate() {
+            let c = segment_clearance(&pts[l], &pts[l + 1], radius, ob);
+            if c <= 0.0 {
+                return Err(Error::invalid(
+                    what,
+                    format!("the {what} configuration is in collision: link {} hits obstacle {o} (clearance {c:.4})", l + 1),
+                ));
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,391 @@
+//! The paper's figures, drawn with plotters (pure Rust; the font ships in `assets/`).
+//! 2D scenes are drawn as they are; 3D scenes in a fixed oblique projection.
+//!
+//! - `scene_regions`: obstacles, regions (ellipse outlines) and transition states (Fig. 2, 6)
+//! - `motion`: the arm along the way and the paths of the edge points (Fig. 3, 7)
+//! - `barrier_distance`: each edge point's distance to the current safe set boundary (Fig. 5)
+
+use crate::io::{CliError, CliResult};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use safe_mra::geometry::{Matrix, Vector, linalg::sym_eigen};
+use safe_mra::kinematics::{Config, Kinematics};
+use safe_mra::regions::Region;
+use safe_mra::scenario::Problem;
+use safe_mra::sim::Trajectory;
+use std::path::Path;
+use std::sync::Once;
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        let bytes: &'static [u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, bytes);
+    });
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+fn color(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// The view: identity in 2D, an oblique projection in 3D.
+struct View<const D: usize> {
+    p: [[f64; 3]; 2],
+}
+
+impl<const D: usize> View<D> {
+    fn new() -> Self {
+        if D == 2 {
+            View { p: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] }
+        } else {
+            let (az, el) = (-50f64.to_radians(), 28f64.to_radians());
+            View {
+                p: [
+                    [-az.sin(), az.cos(), 0.0],
+                    [-el.sin() * az.cos(), -el.sin() * az.sin(), el.cos()],
+                ],
+            }
+        }
+    }
+
+    fn proj(&self, x: &Vector<D>) -> (f64, f64) {
+        let mut o = [0.0; 2];
+        for (r, row) in self.p.iter().enumerate() {
+            for k in 0..D {
+                o[r] += row[k] * x[k];
+            }
+        }
+        (o[0], o[1])
+    }
+
+    /// Outline of the projected ellipsoid `{x : (x-c)^T B (x-c) <= 1}`: the ellipse with shape
+    /// `P B^{-1} P^T`.
+    fn ellipse(&self, center: &Vector<D>, b: &Matrix<D>) -> Vec<(f64, f64)> {
+        let binv = b.try_inverse().unwrap_or_else(Matrix::<D>::identity);
+        let mut m = Matrix::<2>::zeros();
+        for r in 0..2 {
+            for s in 0..2 {
+                let mut v = 0.0;
+                for i in 0..D {
+                    for j in 0..D {
+                        v += self.p[r][i] * binv[(i, j)] * self.p[s][j];
+                    }
+                }
+                m[(r, s)] = v;
+            }
+        }
+        let (l, v) = sym_eigen(&m);
+        let c = self.proj(center);
+        (0..=96)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / 96.0;
+                let (a, bb) = (l[0].max(0.0).sqrt() * t.cos(), l[1].max(0.0).sqrt() * t.sin());
+                (c.0 + v[(0, 0)] * a + v[(0, 1)] * bb, c.1 + v[(1, 0)] * a + v[(1, 1)] * bb)
+            })
+            .collect()
+    }
+}
+
+/// Convex hull (monotone chain) of 2D points, counter-clockwise.
+fn hull2(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
+    let mut h: Vec<(f64, f64)> = Vec::new();
+    for pass in 0..2 {
+        let start = h.len();
+        let it: Box<dyn Iterator<Item = &(f64, f64)>> = if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
+        for &p in it {
+            while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], p) <= 0.0 {
+                h.pop();
+            }
+            h.push(p);
+        }
+        h.pop();
+    }
+    h
+}
+
+struct Scene2<'a, const D: usize> {
+    problem: &'a Problem<D>,
+    view: View<D>,
+    bounds: ((f64, f64), (f64, f64)),
+}
+
+impl<'a, const D: usize> Scene2<'a, D> {
+    fn new(problem: &'a Problem<D>) -> Self {
+        let view = View::<D>::new();
+        let (lo, hi) = (problem.scene.lower, problem.scene.upper);
+        let mut xs = Vec::new();
+        for mask in 0..(1usize << D) {
+            let c = Vector::<D>::from_fn(|k, _| if mask >> k & 1 == 1 { hi[k] } else { lo[k] });
+            xs.push(view.proj(&c));
+        }
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for (x, y) in xs {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        let pad = 0.03 * (x1 - x0).max(y1 - y0);
+        Scene2 { problem, view, bounds: ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)) }
+    }
+
+    fn size(&self) -> (u32, u32) {
+        let ((x0, x1), (y0, y1)) = self.bounds;
+        let w = 900.0;
+        let h = (w * (y1 - y0) / (x1 - x0)).clamp(400.0, 1100.0);
+        (w as u32 + 80, h as u32 + 60)
+    }
+
+    fn axis_labels(&self) -> (&'static str, &'static str) {
+        if D == 2 { ("x [m]", "y [m]") } else { ("projected [m]", "projected height [m]") }
+    }
+
+    /// Obstacles (grey) and the workspace outline.
+    fn draw_scene<DB: DrawingBackend>(&self, chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>) -> Result<(), String> {
+        let (lo, hi) = (self.problem.scene.lower, self.problem.scene.upper);
+        // workspace wireframe (all box edges)
+        for mask in 0..(1usize << D) {
+            for k in 0..D {
+                if mask >> k & 1 == 0 {
+                    let a = Vector::<D>::from_fn(|i, _| if mask >> i & 1 == 1 { hi[i] } else { lo[i] });
+                    let mut b = a;
+                    b[k] = hi[k];
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(vec![self.view.proj(&a), self.view.proj(&b)], BLACK.mix(0.5))))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
+        }
+        let mut first = true;
+        for ob in &self.problem.scene.obstacles {
+            let poly = hull2(ob.vertices.iter().map(|v| self.view.proj(v)).collect());
+            let s = chart
+                .draw_series(std::iter::once(Polygon::new(poly.clone(), RGBColor(150, 150, 150).mix(if D == 2 { 0.9 } else { 0.55 }).filled())))
+                .map_err(|e| e.to_string())?;
+            if first {
+                s.label("obstacle").legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], RGBColor(150, 150, 150).filled()));
+                first = false;
+            }
+            let mut outline = poly;
+            if let Some(f) = outline.first().copied() {
+                outline.push(f);
+            }
+            chart.draw_series(std::iter::once(PathElement::new(outline, RGBColor(90, 90, 90)))).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    fn draw_arm<DB: DrawingBackend>(
+        &self,
+        chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+        pts: &[Vector<D>],
+        alpha: f64,
+        size: u32,
+    ) -> Result<(), String> {
+        let line: Vec<_> = pts.iter().map(|p| self.view.proj(p)).collect();
+        chart
+            .draw_series(std::iter::once(PathElement::new(line.clone(), RGBColor(40, 40, 200).mix(alpha).stroke_width(2))))
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(line.iter().enumerate().map(|(i, p)| Circle::new(*p, size, color(i).mix(alpha).filled())))
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    }
+}
+
+fn chart_err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+fn positions<const D: usize>(problem: &Problem<D>, q: &Config<D>) -> Vec<Vector<D>> {
+    let mut p = vec![Vector::<D>::zeros(); Kinematics::<D>::edge_points(&problem.robot)];
+    problem.robot.positions(q, &mut p);
+    p
+}
+
+fn scene_regions<DB: DrawingBackend, const D: usize>(
+    root: DrawingArea<DB, Shift>,
+    s: &Scene2<'_, D>,
+    regions: &[Region<D>],
+    route: &[usize],
+    waypoints: &[Config<D>],
+) -> Result<(), String> {
+    root.fill(&WHITE).map_err(chart_err)?;
+    let ((x0, x1), (y0, y1)) = s.bounds;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("{}: obstacle-free ellipsoids and transition states", s.problem.name), ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(chart_err)?;
+    let (xl, yl) = s.axis_labels();
+    chart.configure_mesh().x_desc(xl).y_desc(yl).disable_mesh().draw().map_err(chart_err)?;
+    s.draw_scene(&mut chart)?;
+    for (i, r) in regions.iter().enumerate() {
+        let on_route = route.contains(&i);
+        let col = if on_route { RGBColor(220, 60, 160) } else { RGBColor(120, 160, 220) };
+        let series = chart
+            .draw_series(std::iter::once(PathElement::new(s.view.ellipse(r.ellipsoid.center(), r.ellipsoid.matrix()), col.stroke_width(if on_route { 2 } else { 1 }))))
+            .map_err(chart_err)?;
+        if i == route.first().copied().unwrap_or(0) {
+            series.label("region on the route").legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col.stroke_width(2)));
+        } else if !on_route && !route.is_empty() && i == (0..regions.len()).find(|j| !route.contains(j)).unwrap_or(usize::MAX) {
+            series.label("other region").legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col));
+        }
+    }
+    s.draw_arm(&mut chart, &positions(s.problem, &s.problem.start), 1.0, 5)?;
+    for w in waypoints {
+        s.draw_arm(&mut chart, &positions(s.problem, w), 0.8, 4)?;
+    }
+    for i in 0..Kinematics::<D>::edge_points(&s.problem.robot) {
+        let c = color(i);
+        chart
+            .draw_series(std::iter::once(Circle::new((f64::NAN, f64::NAN), 0, c.filled())))
+            .map_err(chart_err)?
+            .label(format!("edge point {}", i + 1))
+            .legend(move |(x, y)| Circle::new((x + 7, y), 4, c.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(chart_err)?;
+    root.present().map_err(chart_err)
+}
+
+fn motion<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Shift>, s: &Scene2<'_, D>, traj: &Trajectory<D>) -> Result<(), String> {
+    root.fill(&WHITE).map_err(chart_err)?;
+    let ((x0, x1), (y0, y1)) = s.bounds;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("{}: safe motion and edge-point paths", s.problem.name), ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(chart_err)?;
+    let (xl, yl) = s.axis_labels();
+    chart.configure_mesh().x_desc(xl).y_desc(yl).disable_mesh().draw().map_err(chart_err)?;
+    s.draw_scene(&mut chart)?;
+    let n = traj.n_ep;
+    let steps = traj.len();
+    let snaps = 24.min(steps.max(1));
+    for k in 0..snaps {
+        let st = if snaps > 1 { k * (steps - 1) / (snaps - 1) } else { 0 };
+        s.draw_arm(&mut chart, traj.points_at(st), 0.35, 3)?;
+    }
+    for i in 0..n {
+        let path: Vec<_> = (0..steps).map(|st| s.view.proj(&traj.points_at(st)[i])).collect();
+        let c = color(i);
+        chart
+            .draw_series(std::iter::once(PathElement::new(path, c.stroke_width(2))))
+            .map_err(chart_err)?
+            .label(format!("edge point {}", i + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
+    }
+    if steps > 0 {
+        s.draw_arm(&mut chart, traj.points_at(steps - 1), 1.0, 5)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(chart_err)?;
+    root.present().map_err(chart_err)
+}
+
+fn barrier_distance<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Shift>, name: &str, traj: &Trajectory<D>) -> Result<(), String> {
+    root.fill(&WHITE).map_err(chart_err)?;
+    let n = traj.n_ep;
+    let tmax = traj.t.last().copied().unwrap_or(1.0).max(1e-6);
+    let dmax = traj.distance.iter().copied().fold(0.0, f64::max).max(1e-3);
+    let dmin = traj.distance.iter().copied().fold(0.0, f64::min);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("{name}: distance of each edge point to the current safe-set boundary"), ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..tmax, (dmin - 0.05 * dmax)..(1.05 * dmax))
+        .map_err(chart_err)?;
+    chart.configure_mesh().x_desc("time [s]").y_desc("distance to boundary [m]").draw().map_err(chart_err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (tmax, 0.0)], BLACK.stroke_width(1))))
+        .map_err(chart_err)?
+        .label("boundary (0)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
+    // thin out long runs to about 4000 points per curve
+    let stride = (traj.len() / 4000).max(1);
+    for i in 0..n {
+        let c = color(i);
+        let pts: Vec<(f64, f64)> = (0..traj.len()).step_by(stride).map(|s| (traj.t[s], traj.distance[s * n + i])).collect();
+        chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .map_err(chart_err)?
+            .label(format!("edge point {}", i + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(chart_err)?;
+    root.present().map_err(chart_err)
+}
+
+/// Writes every figure as SVG and PNG into `dir`.
+pub fn write_all<const D: usize>(
+    dir: &Path,
+    problem: &Problem<D>,
+    regions: &[Region<D>],
+    route: &[usize],
+    waypoints: &[Config<D>],
+    traj: &Trajectory<D>,
+) -> CliResult<Vec<String>> {
+    register_font();
+    let s = Scene2::new(problem);
+    let (w, h) = s.size();
+    let mut written = Vec::new();
+    let wrap = |r: Result<(), String>, f: &str| r.map_err(|e| CliError(format!("{f}: cannot draw: {e}")));
+    for ext in ["svg", "png"] {
+        let f1 = dir.join(format!("scene_regions.{ext}"));
+        let f2 = dir.join(format!("motion.{ext}"));
+        let f3 = dir.join(format!("barrier_distance.{ext}"));
+        if ext == "svg" {
+            wrap(scene_regions(SVGBackend::new(&f1, (w, h)).into_drawing_area(), &s, regions, route, waypoints), &f1.display().to_string())?;
+            wrap(motion(SVGBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj), &f2.display().to_string())?;
+            wrap(barrier_distance(SVGBackend::new(&f3, (1000, 500)).into_drawing_area(), &problem.name, traj), &f3.display().to_string())?;
+        } else {
+            wrap(scene_regions(BitMapBackend::new(&f1, (w, h)).into_drawing_area(), &s, regions, route, waypoints), &f1.display().to_string())?;
+            wrap(motion(BitMapBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj), &f2.display().to_string())?;
+            wrap(barrier_distance(BitMapBackend::new(&f3, (1000, 500)).into_drawing_area(), &problem.name, traj), &f3.display().to_string())?;
+        }
+        for f in [f1, f2, f3] {
+            written.push(f.display().to_string());
+        }
+    }
+    Ok(written)
+}

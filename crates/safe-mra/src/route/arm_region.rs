@@ -1,0 +1,123 @@
+//! A region whose ellipsoid holds a whole arm configuration (the start and the goal of
+//! Algorithm 1 must lie inside their first and last safe sets).
+//!
+//! The region is inflated from the arm's edge points as one seed, so its polytope contains the
+//! arm's convex hull. When the polytope's MVIE does not contain every edge point, a containing
+//! ellipsoid is built inside the polytope: with a shape `S` (the MVIE's, or a ball), in the
+//! coordinates `y = S^{-1} x` the ellipsoid is a ball; its center maximizes the concave function
+//! "inscribed radius of the polytope at c minus enclosing radius of the points at c" (compass
+//! search), and its radius is the inscribed one. The polytope is then intersected with the
+//! parallelepiped circumscribing that ellipsoid along its axes, whose MVIE is the ellipsoid
+//! itself (affine image of a cube and its inscribed ball), so the pair is again an exact
+//! polytope-and-MVIE region.
+
+use crate::error::{Error, Result};
+use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
+use crate::kinematics::{Config, Kinematics};
+use crate::regions::{Inflator, IrisSettings, Region};
+use crate::scene::Scene;
+
+/// Inflates a region around configuration `q` whose ellipsoid holds every edge point with
+/// `H >= margin`.
+pub fn arm_region<const D: usize>(
+    inflator: &mut Inflator<D>,
+    scene: &Scene<D>,
+    robot: &impl Kinematics<D>,
+    q: &Config<D>,
+    iris: &IrisSettings,
+    margin: f64,
+    what: &str,
+) -> Result<Region<D>> {
+    let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
+    robot.positions(q, &mut pts);
+    let region = inflator.inflate(scene, &pts, iris)?;
+    if pts.iter().all(|p| region.ellipsoid.barrier(p) >= margin) {
+        return Ok(region);
+    }
+    let (l, _) = region.shape;
+    let scale = (0..D).map(|k| l[(k, k)].abs()).product::<f64>().powf(1.0 / D as f64);
+    let mut best: Option<(f64, Matrix<D>, Vector<D>)> = None;
+    for shape in [l, Matrix::<D>::identity() * scale] {
+        if let Some((score, ls, ds)) = containing_ball(&region.polytope, &pts, &shape) {
+            if best.as_ref().is_none_or(|b| score > b.0) {
+                best = Some((score, ls, ds));
+            }
+        }
+    }
+    let (_, ls, ds) = best.ok_or_else(|| {
+        Error::planning(
+            "route",
+            format!("the {what} configuration does not fit inside an obstacle-free ellipsoid"),
+        )
+    })?;
+    let ellipsoid = Ellipsoid::from_shape(&ls, ds)?;
+    if let Some(i) = pts.iter().position(|p| ellipsoid.barrier(p) < margin) {
+        return Err(Error::planning(
+            "route",
+            format!(
+                "the {what} configuration does not fit inside an obstacle-free ellipsoid (edge point {} at {:?} has no room)",
+                i + 1,
+                pts[i].as_slice()
+            ),
+        ));
+    }
+    let mut polytope = region.polytope.clone();
+    let rinv = lower_inverse(&ls);
+    for k in 0..D {
+        let r = rinv.row(k).transpose();
+        let rd = r.dot(&ds);
+        polytope.push(r, 1.0 + rd);
+        polytope.push(-r, 1.0 - rd);
+    }
+    Ok(Region { polytope, ellipsoid, shape: (ls, ds), mvie_gap: 0.0, ..region })
+}
+
+/// In `y = S^{-1} x` coordinates: the best ball center, its radius, as `(score, L, d)` of the
+/// ellipsoid `{L w + d}` in `x`, or `None` if the points do not fit.
+fn containing_ball<const D: usize>(
+    poly: &Polytope<D>,
+    pts: &[Vector<D>],
+    s: &Matrix<D>,
+) -> Option<(f64, Matrix<D>, Vector<D>)> {
+    let sinv = s.try_inverse()?;
+    let ys: Vec<Vector<D>> = pts.iter().map(|p| sinv * p).collect();
+    let faces: Vec<(Vector<D>, f64)> = poly
+        .normals
+        .iter()
+        .zip(&poly.offsets)
+        .map(|(a, b)| {
+            let at = s.transpose() * a;
+            let n = at.norm();
+            (at / n, b / n)
+        })
+        .collect();
+    let inscribed = |c: &Vector<D>| faces.iter().map(|(a, b)| b - a.dot(c)).fold(f64::INFINITY, f64::min);
+    let enclosing = |c: &Vector<D>| ys.iter().map(|y| (y - c).norm()).fold(0.0, f64::max);
+    let score = |c: &Vector<D>| inscribed(c) - enclosing(c);
+    let mut c = ys.iter().fold(Vector::<D>::zeros(), |a, y| a + y) / ys.len() as f64;
+    let mut f = score(&c);
+    let mut h = ys.iter().map(|y| (y - c).norm()).fold(0.0, f64::max).max(1e-3);
+    while h > 1e-10 {
+        let mut improved = false;
+        for k in 0..D {
+            for sgn in [1.0, -1.0] {
+                let mut cn = c;
+                cn[k] += sgn * h;
+                let fnew = score(&cn);
+                if fnew > f {
+                    c = cn;
+                    f = fnew;
+                    improved = true;
+                }
+            }
+        }
+        if !improved {
+            h *= 0.5;
+        }
+    }
+    if f <= 0.0 {
+        return None;
+    }
+    let sigma = inscribed(&c);
+    Some((f / sigma, s * sigma, s * c))
+}

@@ -1,0 +1,159 @@
+//! A collision-free path for a reference point on a uniform grid (A*, 8- or 26-connected), used
+//! to place region seeds automatically. Cells are scored by a lower bound on their clearance
+//! (the largest facet violation of each obstacle, which never exceeds the true distance), and the
+//! path cost favours clearance so seeds sit in the middle of corridors.
+
+use crate::geometry::Vector;
+use crate::scene::Scene;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// The grid over the workspace.
+pub struct Grid<const D: usize> {
+    /// Cells per axis.
+    pub dims: [usize; 3],
+    /// Cell size per axis.
+    pub cell: Vector<D>,
+    /// Lower corner.
+    pub origin: Vector<D>,
+    /// Clearance lower bound of each cell center (to obstacles and workspace faces).
+    pub clearance: Vec<f64>,
+}
+
+impl<const D: usize> Grid<D> {
+    /// A grid of about `cells` cells per axis.
+    pub fn new(scene: &Scene<D>, cells: usize) -> Self {
+        let size = scene.upper - scene.lower;
+        let h = size.max() / cells as f64;
+        let mut dims = [1usize; 3];
+        for k in 0..D {
+            dims[k] = ((size[k] / h).round() as usize).max(2);
+        }
+        let cell = Vector::<D>::from_fn(|k, _| size[k] / dims[k] as f64);
+        let total: usize = dims.iter().product();
+        let mut g = Grid { dims, cell, origin: scene.lower, clearance: vec![0.0; total] };
+        for idx in 0..total {
+            let p = g.center(idx);
+            let mut c = f64::INFINITY;
+            for k in 0..D {
+                c = c.min(p[k] - scene.lower[k]).min(scene.upper[k] - p[k]);
+            }
+            for ob in &scene.obstacles {
+                // quick bound from the bounding box first
+                let mut bb: f64 = 0.0;
+                for k in 0..D {
+                    bb = bb.max(ob.lower[k] - p[k]).max(p[k] - ob.upper[k]);
+                }
+                if bb >= c {
+                    continue;
+                }
+                c = c.min(ob.polytope.max_violation(&p).max(bb));
+            }
+            g.clearance[idx] = c;
+        }
+        g
+    }
+
+    fn coords(&self, idx: usize) -> [usize; 3] {
+        [idx % self.dims[0], (idx / self.dims[0]) % self.dims[1], idx / (self.dims[0] * self.dims[1])]
+    }
+
+    /// The center of cell `idx`.
+    pub fn center(&self, idx: usize) -> Vector<D> {
+        let c = self.coords(idx);
+        Vector::<D>::from_fn(|k, _| self.origin[k] + (c[k] as f64 + 0.5) * self.cell[k])
+    }
+
+    /// The cell containing `p` (clamped).
+    pub fn cell_of(&self, p: &Vector<D>) -> usize {
+        let mut c = [0usize; 3];
+        for k in 0..D {
+            let f = ((p[k] - self.origin[k]) / self.cell[k]).floor();
+            c[k] = (f.max(0.0) as usize).min(self.dims[k] - 1);
+        }
+        c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
+    }
+
+    /// A* from `from` to `to` through cells with clearance >= `min_clear`; the path runs from
+    /// `from` through cell centers to `to`.
+    pub fn path(&self, from: &Vector<D>, to: &Vector<D>, min_clear: f64) -> Option<Vec<Vector<D>>> {
+        let s = self.cell_of(from);
+        let t = self.cell_of(to);
+        let n = self.clearance.len();
+        let mut cost = vec![f64::INFINITY; n];
+        let mut prev = vec![usize::MAX; n];
+        let mut heap = BinaryHeap::new();
+        cost[s] = 0.0;
+        let goal = self.center(t);
+        heap.push(Node { f: (self.center(s) - goal).norm(), idx: s });
+        let hmin = self.cell.min();
+        while let Some(Node { idx, .. }) = heap.pop() {
+            if idx == t {
+                break;
+            }
+            let c = self.coords(idx);
+            let here = self.center(idx);
+            let steps: i64 = if D == 2 { 1 } else { 1 };
+            let zr = if D == 3 { -steps..=steps } else { 0..=0 };
+            for dz in zr {
+                for dy in -steps..=steps {
+                    for dx in -steps..=steps {
+                        if dx == 0 && dy == 0 && dz == 0 {
+                            continue;
+                        }
+                        let nc = [c[0] as i64 + dx, c[1] as i64 + dy, c[2] as i64 + dz];
+                        if (0..3).any(|k| nc[k] < 0 || nc[k] >= self.dims[k] as i64) {
+                            continue;
+                        }
+                        let ni = nc[0] as usize + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize);
+                        let clear = self.clearance[ni];
+                        if clear < min_clear && ni != t {
+                            continue;
+                        }
+                        let there = self.center(ni);
+                        let len = (there - here).norm();
+                        let step = len * (1.0 + hmin / clear.max(0.1 * hmin));
+                        let nc_cost = cost[idx] + step;
+                        if nc_cost < cost[ni] {
+                            cost[ni] = nc_cost;
+                            prev[ni] = idx;
+                            heap.push(Node { f: nc_cost + (there - goal).norm(), idx: ni });
+                        }
+                    }
+                }
+            }
+        }
+        if !cost[t].is_finite() {
+            return None;
+        }
+        let mut cells = vec![t];
+        while let Some(&last) = cells.last() {
+            if last == s {
+                break;
+            }
+            cells.push(prev[last]);
+        }
+        cells.reverse();
+        let mut pts = vec![*from];
+        pts.extend(cells.iter().skip(1).take(cells.len().saturating_sub(2)).map(|&i| self.center(i)));
+        pts.push(*to);
+        Some(pts)
+    }
+}
+
+#[derive(PartialEq)]
+struct Node {
+    f: f64,
+    idx: usize,
+}
+impl Eq for Node {}
+impl Ord for Node {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f)
+    }
+}
+impl PartialOrd for Node {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}

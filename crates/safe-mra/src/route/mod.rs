@@ -1,0 +1,371 @@
+//! The ellipsoid graph and the route through it (paper Sec. III-A, Remark 2).
+//!
+//! Nodes are regions. Two regions are joined when a transition state exists in the intersection
+//! of their ellipsoids: a whole-arm configuration with every edge point inside both with a margin
+//! (found by [`transition`](crate::transition)); the configuration found is kept as the edge's
+//! witness. The route is the shortest path (by distance between ellipsoid centers, a proxy for
+//! base travel) from the region built around the start configuration to the one built around the
+//! goal configuration; its transition states are then solved in order by eq. 8, each closest to
+//! the previous one, and the goal configuration closes the list.
+//!
+//! Seeds are explicit, or automatic: along an A* grid path of the arm's centroid from start to
+//! goal, one every `seed_spacing`; while no route exists, a seed is added halfway between the
+//! last seed whose region the start reaches and the next one, until a route exists, the two seeds
+//! are closer than a grid cell (the gap cannot be bridged: the error says where), or
+//! `max_regions` is spent.
+
+mod arm_region;
+mod grid;
+
+pub use arm_region::arm_region;
+pub use grid::Grid;
+
+use crate::error::{Error, Result};
+use crate::geometry::{Ellipsoid, Vector};
+use crate::kinematics::{Config, Kinematics};
+use crate::regions::{Inflator, IrisSettings, Region};
+use crate::scene::Scene;
+use crate::transition::{TransitionSettings, TransitionSolver};
+
+/// Settings of route planning.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RouteSettings {
+    /// Region inflation.
+    pub iris: IrisSettings,
+    /// Transition states.
+    pub transition: TransitionSettings,
+    /// Regions at most (automatic seeding).
+    pub max_regions: usize,
+    /// Distance between automatic seeds along the path; `None`: half the arm's length, at least
+    /// two grid cells.
+    pub seed_spacing: Option<f64>,
+    /// Grid cells along the longest workspace axis for the seed path.
+    pub grid_cells: usize,
+}
+
+impl Default for RouteSettings {
+    fn default() -> Self {
+        RouteSettings {
+            iris: IrisSettings::default(),
+            transition: TransitionSettings::default(),
+            max_regions: 80,
+            seed_spacing: None,
+            grid_cells: 0,
+        }
+    }
+}
+
+/// Regions, the route through them and its transition states.
+#[derive(Clone, Debug)]
+pub struct Plan<const D: usize> {
+    /// Every region built (index 0 holds the start, index 1 the goal).
+    pub regions: Vec<Region<D>>,
+    /// Edges of the ellipsoid graph.
+    pub edges: Vec<(usize, usize)>,
+    /// Region indices from start to goal.
+    pub route: Vec<usize>,
+    /// Transition states between consecutive route regions, then the goal.
+    pub waypoints: Vec<Config<D>>,
+}
+
+struct Builder<'a, const D: usize, R: Kinematics<D>> {
+    robot: &'a R,
+    start: &'a Config<D>,
+    goal: &'a Config<D>,
+    settings: RouteSettings,
+    inflator: Inflator<D>,
+    solver: TransitionSolver<D>,
+    regions: Vec<Region<D>>,
+    adj: Vec<Vec<(usize, f64)>>,
+    witness: std::collections::HashMap<(usize, usize), Config<D>>,
+}
+
+fn centroid<const D: usize>(robot: &impl Kinematics<D>, q: &Config<D>) -> Vector<D> {
+    let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
+    robot.positions(q, &mut pts);
+    pts.iter().fold(Vector::<D>::zeros(), |a, p| a + p) / pts.len() as f64
+}
+
+impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
+    fn add_region(&mut self, r: Region<D>) -> usize {
+        let idx = self.regions.len();
+        self.regions.push(r);
+        self.adj.push(Vec::new());
+        for j in 0..idx {
+            if let Some(w) = self.connect(j, idx) {
+                let d = (self.regions[j].ellipsoid.center() - self.regions[idx].ellipsoid.center()).norm();
+                self.adj[j].push((idx, d));
+                self.adj[idx].push((j, d));
+                self.witness.insert((j, idx), w.clone());
+                self.witness.insert((idx, j), w);
+            }
+        }
+        idx
+    }
+
+    /// A transition state between regions `i` and `j`, if one is found.
+    fn connect(&mut self, i: usize, j: usize) -> Option<Config<D>> {
+        let (ei, ej) = (&self.regions[i].ellipsoid, &self.regions[j].ellipsoid);
+        let (lo_i, hi_i) = ei.bounding_box();
+        let (lo_j, hi_j) = ej.bounding_box();
+        if (0..D).any(|k| lo_i[k] > hi_j[k] || lo_j[k] > hi_i[k]) {
+            return None;
+        }
+        // the deepest point of the intersection on the segment between the centers
+        let (ci, cj) = (*ei.center(), *ej.center());
+        let depth = |t: f64| {
+            let p = ci + (cj - ci) * t;
+            ei.barrier(&p).min(ej.barrier(&p))
+        };
+        let (mut a, mut b) = (0.0, 1.0);
+        for _ in 0..60 {
+            let m1 = a + (b - a) / 3.0;
+            let m2 = b - (b - a) / 3.0;
+            if depth(m1) < depth(m2) { a = m1 } else { b = m2 }
+        }
+        let t = 0.5 * (a + b);
+        if depth(t) <= 0.0 {
+            return None;
+        }
+        let p = ci + (cj - ci) * t;
+        let ells: [&Ellipsoid<D>; 2] = [ei, ej];
+        let axes = self.robot.base_axes().to_vec();
+        for template in [self.start, self.goal] {
+            let mut guess = template.clone();
+            let c = centroid(self.robot, template);
+            for &ax in &axes {
+                guess.base[ax] += p[ax] - c[ax];
+            }
+            if let Ok(q) = self.solver.solve(self.robot, &ells, &guess, &guess, &self.settings.transition) {
+                return Some(q);
+            }
+        }
+        None
+    }
+
+    /// Dijkstra from region 0 to region 1.
+    fn shortest(&self) -> Option<Vec<usize>> {
+        let n = self.regions.len();
+        let mut dist = vec![f64::INFINITY; n];
+        let mut prev = vec![usize::MAX; n];
+        let mut done = vec![false; n];
+        dist[0] = 0.0;
+        for _ in 0..n {
+            let u = (0..n).filter(|&i| !done[i]).min_by(|&a, &b| dist[a].total_cmp(&dist[b]))?;
+            if !dist[u].is_finite() {
+                return None;
+            }
+            if u == 1 {
+                break;
+            }
+            done[u] = true;
+            for &(v, w) in &self.adj[u] {
+                if dist[u] + w < dist[v] {
+                    dist[v] = dist[u] + w;
+                    prev[v] = u;
+                }
+            }
+        }
+        if !dist[1].is_finite() {
+            return None;
+        }
+        let mut route = vec![1];
+        while *route.last().unwrap() != 0 {
+            route.push(prev[*route.last().unwrap()]);
+        }
+        route.reverse();
+        Some(route)
+    }
+
+    fn reachable(&self) -> Vec<bool> {
+        let mut seen = vec![false; self.regions.len()];
+        let mut stack = vec![0];
+        seen[0] = true;
+        while let Some(u) = stack.pop() {
+            for &(v, _) in &self.adj[u] {
+                if !seen[v] {
+                    seen[v] = true;
+                    stack.push(v);
+                }
+            }
+        }
+        seen
+    }
+
+    fn waypoints(&mut self, route: &[usize]) -> Result<Vec<Config<D>>> {
+        let mut out = Vec::with_capacity(route.len());
+        let mut prev = self.start.clone();
+        for k in 0..route.len().saturating_sub(1) {
+            let (a, b) = (route[k], route[k + 1]);
+            let ells: [&Ellipsoid<D>; 2] = [&self.regions[a].ellipsoid, &self.regions[b].ellipsoid];
+            let w = match self.solver.solve(self.robot, &ells, &prev, &prev, &self.settings.transition) {
+                Ok(w) => w,
+                Err(_) => {
+                    let init = self.witness[&(a, b)].clone();
+                    self.solver.solve(self.robot, &ells, &prev, &init, &self.settings.transition).map_err(|e| {
+                        Error::planning(
+                            "transition",
+                            format!("no transition state between regions {a} and {b} (best barrier {:.4})", e.best_barrier),
+                        )
+                    })?
+                }
+            };
+            out.push(w.clone());
+            prev = w;
+        }
+        out.push(self.goal.clone());
+        Ok(out)
+    }
+}
+
+/// Builds regions, the graph, the route and its transition states for moving `robot` from
+/// `start` to `goal` in `scene`. `seeds`: explicit region seeds (each one point or several), or
+/// `None` for automatic seeding.
+pub fn plan<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    seeds: Option<&[Vec<Vector<D>>]>,
+    settings: &RouteSettings,
+) -> Result<Plan<D>> {
+    let mut b = Builder {
+        robot,
+        start,
+        goal,
+        settings: *settings,
+        inflator: Inflator::new(),
+        solver: TransitionSolver::new(robot),
+        regions: Vec::new(),
+        adj: Vec::new(),
+        witness: Default::default(),
+    };
+    let margin = settings.transition.margin;
+    let iris: IrisSettings = settings.iris;
+    let r0 = arm_region(&mut b.inflator, scene, robot, start, &iris, margin, "start")?;
+    b.add_region(r0);
+    let r1 = arm_region(&mut b.inflator, scene, robot, goal, &iris, margin, "goal")?;
+    b.add_region(r1);
+    if let Some(seeds) = seeds {
+        for (i, s) in seeds.iter().enumerate() {
+            let r = b.inflator.inflate(scene, s, &iris).map_err(|e| match e {
+                Error::Planning { message, .. } => Error::planning("regions", format!("regions.seeds[{i}]: {message}")),
+                other => other,
+            })?;
+            b.add_region(r);
+        }
+        let route = b.shortest().ok_or_else(|| {
+            let reach = b.reachable();
+            let n = reach.iter().filter(|r| **r).count();
+            Error::planning(
+                "route",
+                format!(
+                    "no route from the start region to the goal region: the start reaches {n} of {} regions; \
+                     add seeds where consecutive regions cannot both hold the arm, or omit `seeds` for automatic seeding",
+                    b.regions.len()
+                ),
+            )
+        })?;
+        let waypoints = b.waypoints(&route)?;
+        return Ok(finish(b, route, waypoints));
+    }
+    // automatic seeds along a grid path of the arm's centroid
+    let cells = if settings.grid_cells > 0 { settings.grid_cells } else if D == 2 { 120 } else { 40 };
+    let grid = Grid::new(scene, cells);
+    let from = centroid(robot, start);
+    let to = centroid(robot, goal);
+    let reach: f64 = robot.link_lengths().iter().sum();
+    let min_clear = settings.iris.margin;
+    // prefer a path with room for the arm; relax the clearance until one exists
+    let path = [0.5 * reach, 0.3 * reach, 0.15 * reach, 0.0]
+        .iter()
+        .find_map(|c| grid.path(&from, &to, min_clear + c + 1e-9))
+        .ok_or_else(|| {
+            Error::planning(
+                "route",
+                format!(
+                    "the goal is unreachable: no collision-free path from {:?} to {:?} exists on a {}-cell grid",
+                    from.as_slice(),
+                    to.as_slice(),
+                    cells
+                ),
+            )
+        })?;
+    let hcell = grid.cell.max();
+    let spacing = settings.seed_spacing.unwrap_or((0.5 * reach).max(2.0 * hcell));
+    // seeds every `spacing` of arc length
+    let mut seeds_pts = vec![path[0]];
+    let mut acc = 0.0;
+    for w in path.windows(2) {
+        acc += (w[1] - w[0]).norm();
+        if acc >= spacing {
+            seeds_pts.push(w[1]);
+            acc = 0.0;
+        }
+    }
+    if (seeds_pts.last().unwrap() - path.last().unwrap()).norm() > 1e-9 {
+        seeds_pts.push(*path.last().unwrap());
+    }
+    // ordered chain: region 0, seeds..., region 1 (each seed with its region index)
+    let mut chain: Vec<(Vector<D>, Option<usize>)> = Vec::new();
+    for s in seeds_pts {
+        let idx = b.inflator.inflate(scene, &[s], &iris).ok().map(|r| b.add_region(r));
+        chain.push((s, idx));
+        if let Some(route) = b.shortest() {
+            let waypoints = b.waypoints(&route)?;
+            return Ok(finish(b, route, waypoints));
+        }
+    }
+    loop {
+        if let Some(route) = b.shortest() {
+            let waypoints = b.waypoints(&route)?;
+            return Ok(finish(b, route, waypoints));
+        }
+        let reach = b.reachable();
+        // the first place along the chain where reachability is lost
+        let mut gap = None;
+        for k in 0..chain.len() {
+            let here = chain[k].1.is_some_and(|i| reach[i]);
+            if k == 0 && !here {
+                gap = Some(0);
+                break;
+            }
+            if here {
+                let next_reached = chain[k + 1..].iter().any(|c| c.1.is_some_and(|i| reach[i]));
+                if !next_reached && k + 1 < chain.len() {
+                    gap = Some(k + 1);
+                    break;
+                }
+            }
+        }
+        let k = gap.unwrap_or(chain.len() - 1);
+        let (p, q) = if k == 0 { (from, chain[0].0) } else { (chain[k - 1].0, chain[k].0) };
+        if (q - p).norm() < 0.5 * hcell || b.regions.len() >= settings.max_regions {
+            return Err(Error::planning(
+                "route",
+                format!(
+                    "no route: the arm cannot pass between {:?} and {:?} (consecutive regions there cannot both hold \
+                     the whole arm with margin {margin}; {} regions built)",
+                    p.as_slice(),
+                    q.as_slice(),
+                    b.regions.len()
+                ),
+            ));
+        }
+        let mid = (p + q) * 0.5;
+        let idx = b.inflator.inflate(scene, &[mid], &iris).ok().map(|r| b.add_region(r));
+        chain.insert(k, (mid, idx));
+    }
+}
+
+fn finish<const D: usize, R: Kinematics<D>>(b: Builder<'_, D, R>, route: Vec<usize>, waypoints: Vec<Config<D>>) -> Plan<D> {
+    let mut edges = Vec::new();
+    for (i, list) in b.adj.iter().enumerate() {
+        for &(j, _) in list {
+            if i < j {
+                edges.push((i, j));
+            }
+        }
+    }
+    Plan { regions: b.regions, edges, route, waypoints }
+}

@@ -1,0 +1,249 @@
+//! Transition states (paper eq. 8): a whole-arm configuration inside the intersection of
+//! consecutive ellipsoids.
+//!
+//! The paper prints `argmax 1/2 |X_{k+1} - X_k|^2`; maximizing the distance would throw the arm
+//! to the far side of the intersection (and is unbounded without the constraint), which is at
+//! odds with the aim of a short motion. We read it as the closest such configuration:
+//!
+//! ```text
+//! X_{k+1} = argmin 1/2 |q - X_k|^2   s.t.  H_k(x_i(q)) >= margin, H_{k+1}(x_i(q)) >= margin  for all i
+//! ```
+//!
+//! in input coordinates (driven base axes and joint angles, angle differences wrapped). The
+//! constraints are nonlinear in `q`; the problem is solved by sequential QP with the project's QP
+//! solver and a trust region. Phase 1 maximizes the smallest barrier value until every edge point
+//! has `margin`; phase 2 then moves towards the reference while every accepted iterate stays
+//! feasible, so the result is always a certified transition state. Failure is reported with the
+//! best barrier value reached, never hidden.
+
+use crate::error::{Error, Result};
+use crate::geometry::Ellipsoid;
+use crate::kinematics::{Config, KinState, Kinematics, wrap_angle};
+use mra_qp::{Problem, QpWorkspace, Status};
+
+/// Settings of the transition-state solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TransitionSettings {
+    /// Required barrier value `H >= margin` at every edge point in both ellipsoids.
+    pub margin: f64,
+    /// Sequential-QP iterations at most (per phase).
+    pub max_iterations: usize,
+    /// Initial trust-region half-width in input coordinates (metres / radians).
+    pub trust: f64,
+}
+
+impl Default for TransitionSettings {
+    fn default() -> Self {
+        TransitionSettings { margin: 0.02, max_iterations: 300, trust: 0.3 }
+    }
+}
+
+/// Why no transition state was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoTransition {
+    /// The best smallest barrier value reached (negative: some edge point stays outside).
+    pub best_barrier: f64,
+}
+
+/// Reusable buffers of the solver.
+#[derive(Clone, Debug)]
+pub struct TransitionSolver<const D: usize> {
+    kin: KinState<D>,
+    qp: QpWorkspace,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    target: Vec<f64>,
+    weights: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    step: Vec<f64>,
+    pts: Vec<crate::geometry::Vector<D>>,
+}
+
+impl<const D: usize> TransitionSolver<D> {
+    /// Buffers for `robot`.
+    pub fn new(robot: &impl Kinematics<D>) -> Self {
+        let n = robot.edge_points();
+        let m = robot.inputs();
+        TransitionSolver {
+            kin: KinState::new(n, m),
+            qp: QpWorkspace::new(m + 1, 4 * n),
+            a: Vec::new(),
+            b: Vec::new(),
+            target: vec![0.0; m + 1],
+            weights: vec![1.0; m + 1],
+            lo: vec![0.0; m + 1],
+            hi: vec![0.0; m + 1],
+            step: vec![0.0; m + 1],
+            pts: vec![crate::geometry::Vector::<D>::zeros(); n],
+        }
+    }
+
+    /// The smallest barrier value over every edge point and ellipsoid at `q`.
+    pub fn min_barrier(&mut self, robot: &impl Kinematics<D>, q: &Config<D>, ells: &[&Ellipsoid<D>]) -> f64 {
+        robot.positions(q, &mut self.pts);
+        let mut h = f64::INFINITY;
+        for e in ells {
+            for p in &self.pts {
+                h = h.min(e.barrier(p));
+            }
+        }
+        h
+    }
+
+    /// Linearized constraints `H + grad H^T J delta >= rhs_shift (+ tau)` into `a`, `b`
+    /// (with an extra column for tau when `with_tau`).
+    fn linearize(&mut self, robot: &impl Kinematics<D>, q: &Config<D>, ells: &[&Ellipsoid<D>], shift: f64, with_tau: bool) {
+        robot.forward(q, &mut self.kin);
+        let m = self.kin.inputs();
+        let cols = if with_tau { m + 1 } else { m };
+        self.a.clear();
+        self.b.clear();
+        for e in ells {
+            for i in 0..self.kin.points.len() {
+                let x = self.kin.points[i];
+                let g = e.gradient(&x);
+                for j in 0..m {
+                    let mut v = 0.0;
+                    for r in 0..D {
+                        v += g[r] * self.kin.jac(i, r, j);
+                    }
+                    self.a.push(v);
+                }
+                if with_tau {
+                    self.a.push(-1.0);
+                }
+                self.b.push(shift - e.barrier(&x));
+            }
+        }
+        debug_assert_eq!(self.a.len(), cols * self.b.len());
+    }
+
+    /// Finds a configuration with every edge point inside all `ells` by `margin`, as close as the
+    /// SQP can get to `reference`, starting from `init`.
+    pub fn solve(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        ells: &[&Ellipsoid<D>],
+        reference: &Config<D>,
+        init: &Config<D>,
+        settings: &TransitionSettings,
+    ) -> std::result::Result<Config<D>, NoTransition> {
+        let m = robot.inputs();
+        let axes = robot.base_axes().to_vec();
+        let mut q = init.clone();
+        let mut trial = init.clone();
+        let margin = settings.margin;
+        // Phase 1: maximize tau = min barrier.
+        let mut h = self.min_barrier(robot, &q, ells);
+        let mut trust = settings.trust;
+        let mut it = 0;
+        while h < margin {
+            it += 1;
+            if it > settings.max_iterations || trust < 1e-9 {
+                return Err(NoTransition { best_barrier: h });
+            }
+            self.linearize(robot, &q, ells, 0.0, true);
+            // variables (delta, tau): min eps/2 |delta|^2 + 1/2 (tau - (h + 1))^2
+            for j in 0..m {
+                self.target[j] = 0.0;
+                self.weights[j] = 1e-4;
+                self.lo[j] = -trust;
+                self.hi[j] = trust;
+            }
+            self.target[m] = h + 1.0;
+            self.weights[m] = 1.0;
+            self.lo[m] = f64::NEG_INFINITY;
+            self.hi[m] = f64::INFINITY;
+            let p = Problem::new(&self.target[..m + 1], &self.a, &self.b)
+                .with_weights(&self.weights[..m + 1])
+                .with_bounds(&self.lo[..m + 1], &self.hi[..m + 1]);
+            self.qp.reset_warm_start();
+            match self.qp.solve(&p, &mut self.step[..m + 1]) {
+                Ok(Status::Optimal) => {}
+                _ => return Err(NoTransition { best_barrier: h }),
+            }
+            trial.copy_from(&q);
+            trial.integrate(&axes, &self.step[..m], 1.0);
+            let h_new = self.min_barrier(robot, &trial, ells);
+            if h_new > h + 1e-12 {
+                let predicted = self.step[m] - h;
+                q.copy_from(&trial);
+                if h_new - h > 0.5 * predicted {
+                    trust = (trust * 2.0).min(10.0 * settings.trust);
+                }
+                h = h_new;
+            } else {
+                trust *= 0.3;
+            }
+        }
+        // Phase 2: move towards the reference, staying feasible.
+        let mut trust = settings.trust;
+        for _ in 0..settings.max_iterations {
+            if trust < 1e-7 {
+                break;
+            }
+            self.linearize(robot, &q, ells, margin, false);
+            // target delta = reference - q (wrapped angles)
+            let n1 = axes.len();
+            for (k, &ax) in axes.iter().enumerate() {
+                self.target[k] = reference.base[ax] - q.base[ax];
+            }
+            for j in 0..q.angles.len() {
+                self.target[n1 + j] = wrap_angle(reference.angles[j] - q.angles[j]);
+            }
+            let dist: f64 = self.target[..m].iter().map(|v| v * v).sum::<f64>().sqrt();
+            if dist < 1e-9 {
+                break;
+            }
+            for j in 0..m {
+                self.lo[j] = -trust;
+                self.hi[j] = trust;
+            }
+            let p = Problem::new(&self.target[..m], &self.a, &self.b).with_bounds(&self.lo[..m], &self.hi[..m]);
+            self.qp.reset_warm_start();
+            match self.qp.solve(&p, &mut self.step[..m]) {
+                Ok(Status::Optimal) => {}
+                _ => {
+                    trust *= 0.3;
+                    continue;
+                }
+            }
+            let len: f64 = self.step[..m].iter().map(|v| v * v).sum::<f64>().sqrt();
+            if len < 1e-10 {
+                break;
+            }
+            trial.copy_from(&q);
+            trial.integrate(&axes, &self.step[..m], 1.0);
+            if self.min_barrier(robot, &trial, ells) >= margin {
+                q.copy_from(&trial);
+                trust = (trust * 1.5).min(10.0 * settings.trust);
+            } else {
+                trust *= 0.3;
+            }
+        }
+        Ok(q)
+    }
+}
+
+/// Checks that `q` is inside every ellipsoid by `margin`, as a library error naming `what`.
+pub fn check_inside<const D: usize>(
+    robot: &impl Kinematics<D>,
+    q: &Config<D>,
+    ell: &Ellipsoid<D>,
+    margin: f64,
+    what: &str,
+) -> Result<()> {
+    let mut pts = vec![crate::geometry::Vector::<D>::zeros(); robot.edge_points()];
+    robot.positions(q, &mut pts);
+    for (i, p) in pts.iter().enumerate() {
+        let h = ell.barrier(p);
+        if h < margin {
+            return Err(Error::planning(
+                "transition",
+                format!("{what}: edge point {} at {:?} is outside its region (H = {h:.4})", i + 1, p.as_slice()),
+            ));
+        }
+    }
+    Ok(())
+}

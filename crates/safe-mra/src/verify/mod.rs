@@ -1,0 +1,298 @@
+//! Independent verification: every link against every original obstacle at every recorded step.
+//!
+//! This module shares no code with planning or control: obstacles are taken as the raw vertex
+//! lists of the scenario (a box's corners, a polytope's vertices), and distances are computed
+//! here from scratch. The distance between a link segment `[p, q]` and an obstacle `conv(V)` is
+//! the norm of the minimum-norm point of `conv({p - v, q - v : v in V})` (their Minkowski
+//! difference), found exactly by Wolfe's algorithm (Math. Programming 11, 1976). When they
+//! intersect, the penetration depth is the largest depth of a segment point below the obstacle's
+//! facets (found here by brute-force facet enumeration); clearance is then negative. A capsule of
+//! radius `r` has clearance `distance - r`.
+
+use nalgebra::SVector;
+
+/// The outcome of a verification.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Verdict {
+    /// The smallest clearance over every step, link and obstacle (negative: penetration).
+    pub min_clearance: f64,
+    /// Steps at which some link has clearance < 0.
+    pub colliding_steps: usize,
+    /// Where the minimum occurred: (step, link, obstacle).
+    pub worst: Option<(usize, usize, usize)>,
+}
+
+/// An obstacle as the verifier sees it.
+#[derive(Clone, Debug)]
+pub struct VerifyObstacle<const D: usize> {
+    vertices: Vec<SVector<f64, D>>,
+    lo: SVector<f64, D>,
+    hi: SVector<f64, D>,
+    facets: Vec<(SVector<f64, D>, f64)>,
+}
+
+impl<const D: usize> VerifyObstacle<D> {
+    /// From raw vertices (at least D + 1, full-dimensional).
+    pub fn new(vertices: Vec<SVector<f64, D>>) -> Self {
+        let mut lo = vertices[0];
+        let mut hi = vertices[0];
+        for v in &vertices {
+            lo = lo.inf(v);
+            hi = hi.sup(v);
+        }
+        let facets = facets(&vertices);
+        VerifyObstacle { vertices, lo, hi, facets }
+    }
+
+    /// The box `[lo, hi]`.
+    pub fn from_box(lo: SVector<f64, D>, hi: SVector<f64, D>) -> Self {
+        let corners = (0..1usize << D)
+            .map(|m| SVector::<f64, D>::from_fn(|k, _| if m >> k & 1 == 1 { hi[k] } else { lo[k] }))
+            .collect();
+        Self::new(corners)
+    }
+}
+
+fn facets<const D: usize>(v: &[SVector<f64, D>]) -> Vec<(SVector<f64, D>, f64)> {
+    let n = v.len();
+    let scale = v.iter().map(|p| p.norm()).fold(1.0, f64::max);
+    let mut out: Vec<(SVector<f64, D>, f64)> = Vec::new();
+    let mut try_plane = |nrm: SVector<f64, D>, p0: &SVector<f64, D>| {
+        let len = nrm.norm();
+        if len < 1e-12 * scale {
+            return;
+        }
+        let nrm = nrm / len;
+        let off = nrm.dot(p0);
+        let max = v.iter().map(|p| nrm.dot(p) - off).fold(f64::NEG_INFINITY, f64::max);
+        let min = v.iter().map(|p| nrm.dot(p) - off).fold(f64::INFINITY, f64::min);
+        let tol = 1e-9 * scale;
+        let plane = if max <= tol { (nrm, off) } else if min >= -tol { (-nrm, -off) } else { return };
+        if !out.iter().any(|(a, b)| (a - plane.0).norm() < 1e-9 && (b - plane.1).abs() < tol) {
+            out.push(plane);
+        }
+    };
+    for i in 0..n {
+        for j in i + 1..n {
+            let e1 = v[j] - v[i];
+            if D == 2 {
+                let mut nrm = SVector::<f64, D>::zeros();
+                nrm[0] = -e1[1];
+                nrm[1] = e1[0];
+                try_plane(nrm, &v[i]);
+            } else {
+                for k in j + 1..n {
+                    let e2 = v[k] - v[i];
+                    let mut nrm = SVector::<f64, D>::zeros();
+                    nrm[0] = e1[1] * e2[2] - e1[2] * e2[1];
+                    nrm[1] = e1[2] * e2[0] - e1[0] * e2[2];
+                    nrm[2] = e1[0] * e2[1] - e1[1] * e2[0];
+                    try_plane(nrm, &v[i]);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Solves the small dense system `m x = r` (n <= 6) by Gaussian elimination with pivoting.
+fn solve_small(m: &mut [[f64; 6]; 6], r: &mut [f64; 6], n: usize) -> bool {
+    for c in 0..n {
+        let p = (c..n).max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs())).unwrap();
+        if m[p][c].abs() < 1e-300 {
+            return false;
+        }
+        m.swap(c, p);
+        r.swap(c, p);
+        for row in c + 1..n {
+            let f = m[row][c] / m[c][c];
+            for k in c..n {
+                m[row][k] -= f * m[c][k];
+            }
+            r[row] -= f * r[c];
+        }
+    }
+    for c in (0..n).rev() {
+        let mut s = r[c];
+        for k in c + 1..n {
+            s -= m[c][k] * r[k];
+        }
+        r[c] = s / m[c][c];
+    }
+    true
+}
+
+/// Minimum-norm point of `conv(points)` (Wolfe's algorithm); returns its norm.
+pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
+    let scale = points.iter().map(|p| p.norm_squared()).fold(0.0, f64::max).max(1e-300);
+    let first = (0..points.len()).min_by(|&a, &b| points[a].norm_squared().total_cmp(&points[b].norm_squared())).unwrap();
+    let mut set: Vec<usize> = vec![first];
+    let mut lam: Vec<f64> = vec![1.0];
+    let mut x = points[first];
+    for _ in 0..200 {
+        let j = (0..points.len()).min_by(|&a, &b| points[a].dot(&x).total_cmp(&points[b].dot(&x))).unwrap();
+        if x.norm_squared() - x.dot(&points[j]) <= 1e-14 * scale || set.contains(&j) || set.len() > D {
+            break;
+        }
+        set.push(j);
+        lam.push(0.0);
+        loop {
+            // affine minimizer: [G 1; 1^T 0] [a; mu] = [0; 1]
+            let k = set.len();
+            let mut m = [[0.0; 6]; 6];
+            let mut r = [0.0; 6];
+            for a in 0..k {
+                for b in 0..k {
+                    m[a][b] = points[set[a]].dot(&points[set[b]]);
+                }
+                m[a][k] = 1.0;
+                m[k][a] = 1.0;
+            }
+            r[k] = 1.0;
+            if !solve_small(&mut m, &mut r, k + 1) {
+                // degenerate set: drop the newest point
+                set.pop();
+                lam.pop();
+                break;
+            }
+            let alpha = &r[..k];
+            if alpha.iter().all(|a| *a > 1e-14) {
+                lam.copy_from_slice(alpha);
+                break;
+            }
+            let mut theta: f64 = 1.0;
+            for i in 0..k {
+                if alpha[i] <= 1e-14 {
+                    let den = lam[i] - alpha[i];
+                    if den > 0.0 {
+                        theta = theta.min(lam[i] / den);
+                    }
+                }
+            }
+            for i in 0..k {
+                lam[i] = theta * alpha[i] + (1.0 - theta) * lam[i];
+            }
+            let mut i = 0;
+            while i < set.len() {
+                if lam[i] <= 1e-14 {
+                    set.remove(i);
+                    lam.remove(i);
+                } else {
+                    i += 1;
+                }
+            }
+            let total: f64 = lam.iter().sum();
+            for l in lam.iter_mut() {
+                *l /= total;
+            }
+            if set.len() <= 1 {
+                break;
+            }
+        }
+        x = set.iter().zip(&lam).fold(SVector::<f64, D>::zeros(), |acc, (&i, &l)| acc + points[i] * l);
+    }
+    x.norm()
+}
+
+/// Exact clearance between segment `[p, q]` with radius `r` and an obstacle.
+pub fn segment_clearance<const D: usize>(p: &SVector<f64, D>, q: &SVector<f64, D>, r: f64, ob: &VerifyObstacle<D>) -> f64 {
+    let mut diff = Vec::with_capacity(2 * ob.vertices.len());
+    for v in &ob.vertices {
+        diff.push(p - v);
+        diff.push(q - v);
+    }
+    let d = min_norm(&diff);
+    if d > 1e-12 {
+        return d - r;
+    }
+    // penetration: the deepest segment point below the facets (concave in t: ternary search)
+    let depth = |t: f64| {
+        let x = p + (q - p) * t;
+        ob.facets.iter().map(|(a, b)| b - a.dot(&x)).fold(f64::INFINITY, f64::min)
+    };
+    let (mut a, mut b) = (0.0, 1.0);
+    for _ in 0..100 {
+        let m1 = a + (b - a) / 3.0;
+        let m2 = b - (b - a) / 3.0;
+        if depth(m1) < depth(m2) { a = m1 } else { b = m2 }
+    }
+    -depth(0.5 * (a + b)).max(depth(0.0)).max(depth(1.0)).max(0.0) - r
+}
+
+/// A lower bound on the clearance from the bounding boxes (cheap broad phase).
+fn aabb_gap<const D: usize>(p: &SVector<f64, D>, q: &SVector<f64, D>, ob: &VerifyObstacle<D>) -> f64 {
+    let lo = p.inf(q);
+    let hi = p.sup(q);
+    let mut g2 = 0.0;
+    for k in 0..D {
+        let gap = (ob.lo[k] - hi[k]).max(lo[k] - ob.hi[k]).max(0.0);
+        g2 += gap * gap;
+    }
+    g2.sqrt()
+}
+
+/// Verifies a trajectory: `steps` yields the edge points of the arm at each recorded step.
+pub fn verify<'a, const D: usize>(
+    obstacles: &[VerifyObstacle<D>],
+    radius: f64,
+    steps: impl IntoIterator<Item = &'a [SVector<f64, D>]>,
+) -> Verdict {
+    let mut v = Verdict { min_clearance: f64::INFINITY, colliding_steps: 0, worst: None };
+    for (s, pts) in steps.into_iter().enumerate() {
+        let mut collides = false;
+        for l in 0..pts.len().saturating_sub(1) {
+            for (o, ob) in obstacles.iter().enumerate() {
+                let lb = aabb_gap(&pts[l], &pts[l + 1], ob) - radius;
+                if lb > v.min_clearance && lb > 0.0 {
+                    continue;
+                }
+                let c = segment_clearance(&pts[l], &pts[l + 1], radius, ob);
+                if c < v.min_clearance {
+                    v.min_clearance = c;
+                    v.worst = Some((s, l, o));
+                }
+                collides |= c < 0.0;
+            }
+        }
+        if collides {
+            v.colliding_steps += 1;
+        }
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Vector2, Vector3};
+
+    #[test]
+    fn segment_box_distances() {
+        let ob = VerifyObstacle::from_box(Vector2::new(0.0, 0.0), Vector2::new(1.0, 1.0));
+        // parallel above the box
+        assert!((segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.0, &ob) - 1.0).abs() < 1e-12);
+        // diagonal off the corner
+        let d = segment_clearance(&Vector2::new(2.0, 1.0), &Vector2::new(1.0, 2.0), 0.0, &ob);
+        assert!((d - 0.5f64.sqrt()).abs() < 1e-12, "{d}");
+        // crossing through the middle: penetration depth 0.5
+        let d = segment_clearance(&Vector2::new(-1.0, 0.5), &Vector2::new(2.0, 0.5), 0.0, &ob);
+        assert!((d + 0.5).abs() < 1e-9, "{d}");
+        // capsule radius
+        assert!((segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.25, &ob) - 0.75).abs() < 1e-12);
+    }
+
+    #[test]
+    fn segment_tetrahedron_distance() {
+        let ob = VerifyObstacle::new(vec![
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 1.0, 0.0),
+            Vector3::new(0.0, 0.0, 1.0),
+        ]);
+        // the segment from (1,1,1) to (2,2,2): nearest to the face x+y+z=1 at distance (3-1)/sqrt 3
+        let d = segment_clearance(&Vector3::new(1.0, 1.0, 1.0), &Vector3::new(2.0, 2.0, 2.0), 0.0, &ob);
+        assert!((d - 2.0 / 3f64.sqrt()).abs() < 1e-12, "{d}");
+        let d = segment_clearance(&Vector3::new(-1.0, -1.0, 0.5), &Vector3::new(-1.0, 2.0, 0.5), 0.0, &ob);
+        assert!((d - 1.0).abs() < 1e-12, "{d}");
+    }
+}
