@@ -48,7 +48,9 @@ struct View<const D: usize> {
 impl<const D: usize> View<D> {
     fn new() -> Self {
         if D == 2 {
-            View { p: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] }
+            View {
+                p: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            }
         } else {
             let (az, el) = (-50f64.to_radians(), 28f64.to_radians());
             View {
@@ -91,8 +93,14 @@ impl<const D: usize> View<D> {
         (0..=96)
             .map(|k| {
                 let t = std::f64::consts::TAU * k as f64 / 96.0;
-                let (a, bb) = (l[0].max(0.0).sqrt() * t.cos(), l[1].max(0.0).sqrt() * t.sin());
-                (c.0 + v[(0, 0)] * a + v[(0, 1)] * bb, c.1 + v[(1, 0)] * a + v[(1, 1)] * bb)
+                let (a, bb) = (
+                    l[0].max(0.0).sqrt() * t.cos(),
+                    l[1].max(0.0).sqrt() * t.sin(),
+                );
+                (
+                    c.0 + v[(0, 0)] * a + v[(0, 1)] * bb,
+                    c.1 + v[(1, 0)] * a + v[(1, 1)] * bb,
+                )
             })
             .collect()
     }
@@ -105,11 +113,17 @@ fn hull2(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     if pts.len() < 3 {
         return pts;
     }
-    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
+    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
     let mut h: Vec<(f64, f64)> = Vec::new();
     for pass in 0..2 {
         let start = h.len();
-        let it: Box<dyn Iterator<Item = &(f64, f64)>> = if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
+        let it: Box<dyn Iterator<Item = &(f64, f64)>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
         for &p in it {
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], p) <= 0.0 {
                 h.pop();
@@ -136,7 +150,12 @@ impl<'a, const D: usize> Scene2<'a, D> {
             let c = Vector::<D>::from_fn(|k, _| if mask >> k & 1 == 1 { hi[k] } else { lo[k] });
             xs.push(view.proj(&c));
         }
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for (x, y) in xs {
             x0 = x0.min(x);
             x1 = x1.max(x);
@@ -144,7 +163,11 @@ impl<'a, const D: usize> Scene2<'a, D> {
             y1 = y1.max(y);
         }
         let pad = 0.03 * (x1 - x0).max(y1 - y0);
-        Scene2 { problem, view, bounds: ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)) }
+        Scene2 {
+            problem,
+            view,
+            bounds: ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)),
+        }
     }
 
     fn size(&self) -> (u32, u32) {
@@ -155,21 +178,39 @@ impl<'a, const D: usize> Scene2<'a, D> {
     }
 
     fn axis_labels(&self) -> (&'static str, &'static str) {
-        if D == 2 { ("x [m]", "y [m]") } else { ("projected [m]", "projected height [m]") }
+        if D == 2 {
+            ("x [m]", "y [m]")
+        } else {
+            ("projected [m]", "projected height [m]")
+        }
     }
 
     /// Obstacles (grey) and the workspace outline.
-    fn draw_scene<DB: DrawingBackend>(&self, chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>) -> Result<(), String> {
+    fn draw_scene<DB: DrawingBackend>(
+        &self,
+        chart: &mut ChartContext<
+            '_,
+            DB,
+            Cartesian2d<
+                plotters::coord::types::RangedCoordf64,
+                plotters::coord::types::RangedCoordf64,
+            >,
+        >,
+    ) -> Result<(), String> {
         let (lo, hi) = (self.problem.scene.lower, self.problem.scene.upper);
         // workspace wireframe (all box edges)
         for mask in 0..(1usize << D) {
             for k in 0..D {
                 if mask >> k & 1 == 0 {
-                    let a = Vector::<D>::from_fn(|i, _| if mask >> i & 1 == 1 { hi[i] } else { lo[i] });
+                    let a =
+                        Vector::<D>::from_fn(|i, _| if mask >> i & 1 == 1 { hi[i] } else { lo[i] });
                     let mut b = a;
                     b[k] = hi[k];
                     chart
-                        .draw_series(std::iter::once(PathElement::new(vec![self.view.proj(&a), self.view.proj(&b)], BLACK.mix(0.5))))
+                        .draw_series(std::iter::once(PathElement::new(
+                            vec![self.view.proj(&a), self.view.proj(&b)],
+                            BLACK.mix(0.5),
+                        )))
                         .map_err(|e| e.to_string())?;
                 }
             }
@@ -178,34 +219,63 @@ impl<'a, const D: usize> Scene2<'a, D> {
         for ob in &self.problem.scene.obstacles {
             let poly = hull2(ob.vertices.iter().map(|v| self.view.proj(v)).collect());
             let s = chart
-                .draw_series(std::iter::once(Polygon::new(poly.clone(), RGBColor(150, 150, 150).mix(if D == 2 { 0.9 } else { 0.55 }).filled())))
+                .draw_series(std::iter::once(Polygon::new(
+                    poly.clone(),
+                    RGBColor(150, 150, 150)
+                        .mix(if D == 2 { 0.9 } else { 0.55 })
+                        .filled(),
+                )))
                 .map_err(|e| e.to_string())?;
             if first {
-                s.label("obstacle").legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], RGBColor(150, 150, 150).filled()));
+                s.label("obstacle").legend(|(x, y)| {
+                    Rectangle::new(
+                        [(x, y - 5), (x + 15, y + 5)],
+                        RGBColor(150, 150, 150).filled(),
+                    )
+                });
                 first = false;
             }
             let mut outline = poly;
             if let Some(f) = outline.first().copied() {
                 outline.push(f);
             }
-            chart.draw_series(std::iter::once(PathElement::new(outline, RGBColor(90, 90, 90)))).map_err(|e| e.to_string())?;
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    outline,
+                    RGBColor(90, 90, 90),
+                )))
+                .map_err(|e| e.to_string())?;
         }
         Ok(())
     }
 
     fn draw_arm<DB: DrawingBackend>(
         &self,
-        chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+        chart: &mut ChartContext<
+            '_,
+            DB,
+            Cartesian2d<
+                plotters::coord::types::RangedCoordf64,
+                plotters::coord::types::RangedCoordf64,
+            >,
+        >,
         pts: &[Vector<D>],
         alpha: f64,
         size: u32,
     ) -> Result<(), String> {
         let line: Vec<_> = pts.iter().map(|p| self.view.proj(p)).collect();
         chart
-            .draw_series(std::iter::once(PathElement::new(line.clone(), RGBColor(40, 40, 200).mix(alpha).stroke_width(2))))
+            .draw_series(std::iter::once(PathElement::new(
+                line.clone(),
+                RGBColor(40, 40, 200).mix(alpha).stroke_width(2),
+            )))
             .map_err(|e| e.to_string())?;
         chart
-            .draw_series(line.iter().enumerate().map(|(i, p)| Circle::new(*p, size, color(i).mix(alpha).filled())))
+            .draw_series(
+                line.iter()
+                    .enumerate()
+                    .map(|(i, p)| Circle::new(*p, size, color(i).mix(alpha).filled())),
+            )
             .map_err(|e| e.to_string())?;
         Ok(())
     }
@@ -231,25 +301,53 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     root.fill(&WHITE).map_err(chart_err)?;
     let ((x0, x1), (y0, y1)) = s.bounds;
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{}: obstacle-free ellipsoids and transition states", s.problem.name), ("sans-serif", 22))
+        .caption(
+            format!(
+                "{}: obstacle-free ellipsoids and transition states",
+                s.problem.name
+            ),
+            ("sans-serif", 22),
+        )
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(50)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(chart_err)?;
     let (xl, yl) = s.axis_labels();
-    chart.configure_mesh().x_desc(xl).y_desc(yl).disable_mesh().draw().map_err(chart_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(xl)
+        .y_desc(yl)
+        .disable_mesh()
+        .draw()
+        .map_err(chart_err)?;
     s.draw_scene(&mut chart)?;
     for (i, r) in regions.iter().enumerate() {
         let on_route = route.contains(&i);
-        let col = if on_route { RGBColor(220, 60, 160) } else { RGBColor(120, 160, 220) };
+        let col = if on_route {
+            RGBColor(220, 60, 160)
+        } else {
+            RGBColor(120, 160, 220)
+        };
         let series = chart
-            .draw_series(std::iter::once(PathElement::new(s.view.ellipse(r.ellipsoid.center(), r.ellipsoid.matrix()), col.stroke_width(if on_route { 2 } else { 1 }))))
+            .draw_series(std::iter::once(PathElement::new(
+                s.view.ellipse(r.ellipsoid.center(), r.ellipsoid.matrix()),
+                col.stroke_width(if on_route { 2 } else { 1 }),
+            )))
             .map_err(chart_err)?;
         if i == route.first().copied().unwrap_or(0) {
-            series.label("region on the route").legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col.stroke_width(2)));
-        } else if !on_route && !route.is_empty() && i == (0..regions.len()).find(|j| !route.contains(j)).unwrap_or(usize::MAX) {
-            series.label("other region").legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col));
+            series.label("region on the route").legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 15, y)], col.stroke_width(2))
+            });
+        } else if !on_route
+            && !route.is_empty()
+            && i == (0..regions.len())
+                .find(|j| !route.contains(j))
+                .unwrap_or(usize::MAX)
+        {
+            series
+                .label("other region")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col));
         }
     }
     s.draw_arm(&mut chart, &positions(s.problem, &s.problem.start), 1.0, 5)?;
@@ -259,7 +357,11 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     for i in 0..Kinematics::<D>::edge_points(&s.problem.robot) {
         let c = color(i);
         chart
-            .draw_series(std::iter::once(Circle::new((f64::NAN, f64::NAN), 0, c.filled())))
+            .draw_series(std::iter::once(Circle::new(
+                (f64::NAN, f64::NAN),
+                0,
+                c.filled(),
+            )))
             .map_err(chart_err)?
             .label(format!("edge point {}", i + 1))
             .legend(move |(x, y)| Circle::new((x + 7, y), 4, c.filled()));
@@ -274,28 +376,47 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     root.present().map_err(chart_err)
 }
 
-fn motion<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Shift>, s: &Scene2<'_, D>, traj: &Trajectory<D>) -> Result<(), String> {
+fn motion<DB: DrawingBackend, const D: usize>(
+    root: DrawingArea<DB, Shift>,
+    s: &Scene2<'_, D>,
+    traj: &Trajectory<D>,
+) -> Result<(), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let ((x0, x1), (y0, y1)) = s.bounds;
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{}: safe motion and edge-point paths", s.problem.name), ("sans-serif", 22))
+        .caption(
+            format!("{}: safe motion and edge-point paths", s.problem.name),
+            ("sans-serif", 22),
+        )
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(50)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(chart_err)?;
     let (xl, yl) = s.axis_labels();
-    chart.configure_mesh().x_desc(xl).y_desc(yl).disable_mesh().draw().map_err(chart_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(xl)
+        .y_desc(yl)
+        .disable_mesh()
+        .draw()
+        .map_err(chart_err)?;
     s.draw_scene(&mut chart)?;
     let n = traj.n_ep;
     let steps = traj.len();
     let snaps = 24.min(steps.max(1));
     for k in 0..snaps {
-        let st = if snaps > 1 { k * (steps - 1) / (snaps - 1) } else { 0 };
+        let st = if snaps > 1 {
+            k * (steps - 1) / (snaps - 1)
+        } else {
+            0
+        };
         s.draw_arm(&mut chart, traj.points_at(st), 0.35, 3)?;
     }
     for i in 0..n {
-        let path: Vec<_> = (0..steps).map(|st| s.view.proj(&traj.points_at(st)[i])).collect();
+        let path: Vec<_> = (0..steps)
+            .map(|st| s.view.proj(&traj.points_at(st)[i]))
+            .collect();
         let c = color(i);
         chart
             .draw_series(std::iter::once(PathElement::new(path, c.stroke_width(2))))
@@ -316,22 +437,37 @@ fn motion<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Shift>, s: &
     root.present().map_err(chart_err)
 }
 
-fn barrier_distance<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Shift>, name: &str, traj: &Trajectory<D>) -> Result<(), String> {
+fn barrier_distance<DB: DrawingBackend, const D: usize>(
+    root: DrawingArea<DB, Shift>,
+    name: &str,
+    traj: &Trajectory<D>,
+) -> Result<(), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let n = traj.n_ep;
     let tmax = traj.t.last().copied().unwrap_or(1.0).max(1e-6);
     let dmax = traj.distance.iter().copied().fold(0.0, f64::max).max(1e-3);
     let dmin = traj.distance.iter().copied().fold(0.0, f64::min);
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{name}: distance of each edge point to the current safe-set boundary"), ("sans-serif", 20))
+        .caption(
+            format!("{name}: distance of each edge point to the current safe-set boundary"),
+            ("sans-serif", 20),
+        )
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..tmax, (dmin - 0.05 * dmax)..(1.05 * dmax))
         .map_err(chart_err)?;
-    chart.configure_mesh().x_desc("time [s]").y_desc("distance to boundary [m]").draw().map_err(chart_err)?;
     chart
-        .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (tmax, 0.0)], BLACK.stroke_width(1))))
+        .configure_mesh()
+        .x_desc("time [s]")
+        .y_desc("distance to boundary [m]")
+        .draw()
+        .map_err(chart_err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (tmax, 0.0)],
+            BLACK.stroke_width(1),
+        )))
         .map_err(chart_err)?
         .label("boundary (0)")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
@@ -339,7 +475,10 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(root: DrawingArea<DB, Sh
     let stride = (traj.len() / 4000).max(1);
     for i in 0..n {
         let c = color(i);
-        let pts: Vec<(f64, f64)> = (0..traj.len()).step_by(stride).map(|s| (traj.t[s], traj.distance[s * n + i])).collect();
+        let pts: Vec<(f64, f64)> = (0..traj.len())
+            .step_by(stride)
+            .map(|s| (traj.t[s], traj.distance[s * n + i]))
+            .collect();
         chart
             .draw_series(LineSeries::new(pts, c.stroke_width(2)))
             .map_err(chart_err)?
@@ -369,19 +508,62 @@ pub fn write_all<const D: usize>(
     let s = Scene2::new(problem);
     let (w, h) = s.size();
     let mut written = Vec::new();
-    let wrap = |r: Result<(), String>, f: &str| r.map_err(|e| CliError(format!("{f}: cannot draw: {e}")));
+    let wrap =
+        |r: Result<(), String>, f: &str| r.map_err(|e| CliError(format!("{f}: cannot draw: {e}")));
     for ext in ["svg", "png"] {
         let f1 = dir.join(format!("scene_regions.{ext}"));
         let f2 = dir.join(format!("motion.{ext}"));
         let f3 = dir.join(format!("barrier_distance.{ext}"));
         if ext == "svg" {
-            wrap(scene_regions(SVGBackend::new(&f1, (w, h)).into_drawing_area(), &s, regions, route, waypoints), &f1.display().to_string())?;
-            wrap(motion(SVGBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj), &f2.display().to_string())?;
-            wrap(barrier_distance(SVGBackend::new(&f3, (1000, 500)).into_drawing_area(), &problem.name, traj), &f3.display().to_string())?;
+            wrap(
+                scene_regions(
+                    SVGBackend::new(&f1, (w, h)).into_drawing_area(),
+                    &s,
+                    regions,
+                    route,
+                    waypoints,
+                ),
+                &f1.display().to_string(),
+            )?;
+            wrap(
+                motion(SVGBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj),
+                &f2.display().to_string(),
+            )?;
+            wrap(
+                barrier_distance(
+                    SVGBackend::new(&f3, (1000, 500)).into_drawing_area(),
+                    &problem.name,
+                    traj,
+                ),
+                &f3.display().to_string(),
+            )?;
         } else {
-            wrap(scene_regions(BitMapBackend::new(&f1, (w, h)).into_drawing_area(), &s, regions, route, waypoints), &f1.display().to_string())?;
-            wrap(motion(BitMapBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj), &f2.display().to_string())?;
-            wrap(barrier_distance(BitMapBackend::new(&f3, (1000, 500)).into_drawing_area(), &problem.name, traj), &f3.display().to_string())?;
+            wrap(
+                scene_regions(
+                    BitMapBackend::new(&f1, (w, h)).into_drawing_area(),
+                    &s,
+                    regions,
+                    route,
+                    waypoints,
+                ),
+                &f1.display().to_string(),
+            )?;
+            wrap(
+                motion(
+                    BitMapBackend::new(&f2, (w, h)).into_drawing_area(),
+                    &s,
+                    traj,
+                ),
+                &f2.display().to_string(),
+            )?;
+            wrap(
+                barrier_distance(
+                    BitMapBackend::new(&f3, (1000, 500)).into_drawing_area(),
+                    &problem.name,
+                    traj,
+                ),
+                &f3.display().to_string(),
+            )?;
         }
         for f in [f1, f2, f3] {
             written.push(f.display().to_string());

@@ -36,13 +36,14 @@ pub fn read_input(path: &str) -> CliResult<String> {
 
 /// Writes a file, creating its directory.
 pub fn write_file(path: &Path, contents: &[u8]) -> CliResult<()> {
-    if let Some(dir) = path.parent() {
-        if !dir.as_os_str().is_empty() {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| CliError(format!("{}: cannot create: {e}", dir.display())))?;
-        }
+    if let Some(dir) = path.parent()
+        && !dir.as_os_str().is_empty()
+    {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError(format!("{}: cannot create: {e}", dir.display())))?;
     }
-    std::fs::write(path, contents).map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+    std::fs::write(path, contents)
+        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 
 /// Serializes to pretty JSON.

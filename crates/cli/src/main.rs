@@ -3,6 +3,8 @@
 //! Exit codes: 0 success; 1 the run finished but did not reach the goal safely; 2 bad input or a
 //! planning stage that cannot succeed (the message names the problem).
 
+#![allow(clippy::needless_range_loop)]
+
 mod commands;
 mod figures;
 mod io;
@@ -12,7 +14,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "safe-mra", version, about = "Safe control of a structured mobile robotic arm with CBFs on obstacle-free ellipsoids")]
+#[command(
+    name = "safe-mra",
+    version,
+    about = "Safe control of a structured mobile robotic arm with CBFs on obstacle-free ellipsoids"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -74,16 +80,24 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         None => commands::run::run(None, None, None, false),
-        Some(Command::Run { scenario, out, n_ep, no_figures }) => {
-            commands::run::run(scenario.as_deref(), out, n_ep, no_figures)
-        }
+        Some(Command::Run {
+            scenario,
+            out,
+            n_ep,
+            no_figures,
+        }) => commands::run::run(scenario.as_deref(), out, n_ep, no_figures),
         Some(Command::Filter { input }) => commands::filter::run(&input),
-        Some(Command::Regions { scenario, json, n_ep }) => {
-            commands::regions::run(scenario.as_deref(), json, n_ep)
-        }
-        Some(Command::Bench { n_ep, json, steps, scenario }) => {
-            commands::bench::run(n_ep, json, steps, scenario)
-        }
+        Some(Command::Regions {
+            scenario,
+            json,
+            n_ep,
+        }) => commands::regions::run(scenario.as_deref(), json, n_ep),
+        Some(Command::Bench {
+            n_ep,
+            json,
+            steps,
+            scenario,
+        }) => commands::bench::run(n_ep, json, steps, scenario),
         Some(Command::Scenarios) => commands::scenarios::run(),
     };
     match result {

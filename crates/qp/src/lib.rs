@@ -37,6 +37,10 @@
 //! assert_eq!(ws.active(), &[mra_qp::Constraint::Row(0)]);
 //! ```
 #![warn(missing_docs)]
+// Index loops mirror the math (rows, columns, axes) in the numeric kernels.
+#![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is deliberate: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use std::fmt;
 
@@ -113,7 +117,11 @@ pub enum QpError {
 impl fmt::Display for QpError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            QpError::Dimension { what, expected, got } => {
+            QpError::Dimension {
+                what,
+                expected,
+                got,
+            } => {
                 write!(f, "{what} has length {got}, expected {expected}")
             }
             QpError::NonFinite { what, index } => write!(f, "{what}[{index}] is not finite"),
@@ -149,7 +157,14 @@ pub struct Problem<'a> {
 impl<'a> Problem<'a> {
     /// `min 1/2 |u - target|^2` s.t. `a u >= b` (`a` row-major with `target.len()` columns).
     pub fn new(target: &'a [f64], a: &'a [f64], b: &'a [f64]) -> Self {
-        Problem { target, weights: None, a, b, lower: None, upper: None }
+        Problem {
+            target,
+            weights: None,
+            a,
+            b,
+            lower: None,
+            upper: None,
+        }
     }
 
     /// Sets the diagonal weights `W`.
@@ -194,7 +209,10 @@ impl<'a> Problem<'a> {
             check_len("lower", lo.len(), n)?;
             for (i, v) in lo.iter().enumerate() {
                 if v.is_nan() || *v == f64::INFINITY {
-                    return Err(QpError::NonFinite { what: "lower", index: i });
+                    return Err(QpError::NonFinite {
+                        what: "lower",
+                        index: i,
+                    });
                 }
             }
         }
@@ -202,7 +220,10 @@ impl<'a> Problem<'a> {
             check_len("upper", hi.len(), n)?;
             for (i, v) in hi.iter().enumerate() {
                 if v.is_nan() || *v == f64::NEG_INFINITY {
-                    return Err(QpError::NonFinite { what: "upper", index: i });
+                    return Err(QpError::NonFinite {
+                        what: "upper",
+                        index: i,
+                    });
                 }
             }
         }
@@ -218,7 +239,15 @@ impl<'a> Problem<'a> {
 }
 
 fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), QpError> {
-    if got != expected { Err(QpError::Dimension { what, expected, got }) } else { Ok(()) }
+    if got != expected {
+        Err(QpError::Dimension {
+            what,
+            expected,
+            got,
+        })
+    } else {
+        Ok(())
+    }
 }
 
 fn check_finite(what: &'static str, v: &[f64]) -> Result<(), QpError> {
@@ -241,7 +270,11 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { feasibility_tol: 1e-11, dependence_tol: 1e-11, warm_start: true }
+        Settings {
+            feasibility_tol: 1e-11,
+            dependence_tol: 1e-11,
+            warm_start: true,
+        }
     }
 }
 
@@ -429,7 +462,9 @@ impl QpWorkspace {
                     self.mt = 0;
                     self.act_len = 0;
                     self.z[..n].fill(0.0);
-                    return Some(Status::Infeasible { constraint: Constraint::Row(row) });
+                    return Some(Status::Infeasible {
+                        constraint: Constraint::Row(row),
+                    });
                 }
                 continue;
             }
@@ -444,25 +479,25 @@ impl QpWorkspace {
         for jx in 0..n {
             let k = p.target[jx];
             let sw = self.sqrt_w[jx];
-            if let Some(lo) = p.lower {
-                if lo[jx].is_finite() {
-                    self.nrm[mt * n..(mt + 1) * n].fill(0.0);
-                    self.nrm[mt * n + jx] = 1.0;
-                    self.c[mt] = sw * (lo[jx] - k);
-                    self.scale[mt] = sw;
-                    self.id[mt] = Constraint::Lower(jx);
-                    mt += 1;
-                }
+            if let Some(lo) = p.lower
+                && lo[jx].is_finite()
+            {
+                self.nrm[mt * n..(mt + 1) * n].fill(0.0);
+                self.nrm[mt * n + jx] = 1.0;
+                self.c[mt] = sw * (lo[jx] - k);
+                self.scale[mt] = sw;
+                self.id[mt] = Constraint::Lower(jx);
+                mt += 1;
             }
-            if let Some(hi) = p.upper {
-                if hi[jx].is_finite() {
-                    self.nrm[mt * n..(mt + 1) * n].fill(0.0);
-                    self.nrm[mt * n + jx] = -1.0;
-                    self.c[mt] = -sw * (hi[jx] - k);
-                    self.scale[mt] = sw;
-                    self.id[mt] = Constraint::Upper(jx);
-                    mt += 1;
-                }
+            if let Some(hi) = p.upper
+                && hi[jx].is_finite()
+            {
+                self.nrm[mt * n..(mt + 1) * n].fill(0.0);
+                self.nrm[mt * n + jx] = -1.0;
+                self.c[mt] = -sw * (hi[jx] - k);
+                self.scale[mt] = sw;
+                self.id[mt] = Constraint::Upper(jx);
+                mt += 1;
             }
         }
         self.mt = mt;
@@ -586,9 +621,15 @@ impl QpWorkspace {
                 }
                 let dependent = dd2.sqrt() <= self.settings.dependence_tol;
                 let sp = self.slack(p);
-                let t2 = if dependent { f64::INFINITY } else { (-sp / dd2).max(0.0) };
+                let t2 = if dependent {
+                    f64::INFINITY
+                } else {
+                    (-sp / dd2).max(0.0)
+                };
                 if t1.is_infinite() && t2.is_infinite() {
-                    return Status::Infeasible { constraint: self.id[p] };
+                    return Status::Infeasible {
+                        constraint: self.id[p],
+                    };
                 }
                 if t2.is_infinite() {
                     // dual step only, then drop

@@ -48,23 +48,23 @@ pub fn solve(problem: &Problem<'_>) -> Reference {
         row += 1;
     }
     for c in 0..n {
-        if let Some(lo) = problem.lower {
-            if lo[c].is_finite() {
-                ri.push(row);
-                ci.push(c);
-                vals.push(-1.0);
-                rhs.push(-lo[c]);
-                row += 1;
-            }
+        if let Some(lo) = problem.lower
+            && lo[c].is_finite()
+        {
+            ri.push(row);
+            ci.push(c);
+            vals.push(-1.0);
+            rhs.push(-lo[c]);
+            row += 1;
         }
-        if let Some(hi) = problem.upper {
-            if hi[c].is_finite() {
-                ri.push(row);
-                ci.push(c);
-                vals.push(1.0);
-                rhs.push(hi[c]);
-                row += 1;
-            }
+        if let Some(hi) = problem.upper
+            && hi[c].is_finite()
+        {
+            ri.push(row);
+            ci.push(c);
+            vals.push(1.0);
+            rhs.push(hi[c]);
+            row += 1;
         }
     }
     let a = CscMatrix::new_from_triplets(row, n, ri, ci, vals);
@@ -93,7 +93,9 @@ pub fn solve(problem: &Problem<'_>) -> Reference {
     let status = solver.solution.status;
     let x = solver.solution.x.clone();
     let objective = 0.5
-        * (0..n).map(|i| w[i] * (x[i] - problem.target[i]).powi(2)).sum::<f64>();
+        * (0..n)
+            .map(|i| w[i] * (x[i] - problem.target[i]).powi(2))
+            .sum::<f64>();
     let solved = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved);
     Reference {
         solution: if solved { Some(x) } else { None },

@@ -36,7 +36,11 @@ fn instance(rng: &mut ChaCha8Rng, kind: usize) -> Instance {
     };
     for i in 0..m {
         let row: Vec<f64> = (0..n).map(|_| normal(rng)).collect();
-        let slack = if rng.gen_bool(0.3) { 0.0 } else { rng.gen_range(0.0..2.0) };
+        let slack = if rng.gen_bool(0.3) {
+            0.0
+        } else {
+            rng.gen_range(0.0..2.0)
+        };
         match kind {
             // redundant: exact and scaled copies of earlier rows
             1 if i > 0 && rng.gen_bool(0.5) => {
@@ -45,7 +49,13 @@ fn instance(rng: &mut ChaCha8Rng, kind: usize) -> Instance {
                 let prev: Vec<f64> = a[j * n..(j + 1) * n].iter().map(|v| v * s).collect();
                 let pb = b[j] * s;
                 a.extend_from_slice(&prev);
-                b.push(pb - if rng.gen_bool(0.5) { 0.0 } else { rng.gen_range(0.0..1.0) });
+                b.push(
+                    pb - if rng.gen_bool(0.5) {
+                        0.0
+                    } else {
+                        rng.gen_range(0.0..1.0)
+                    },
+                );
             }
             // parallel opposite rows: slabs
             2 if i > 0 && rng.gen_bool(0.5) => {
@@ -57,25 +67,50 @@ fn instance(rng: &mut ChaCha8Rng, kind: usize) -> Instance {
             3 if i > 0 && rng.gen_bool(0.6) => {
                 let j = rng.gen_range(0..i);
                 let eps = 10f64.powf(rng.gen_range(-9.0..-4.0));
-                let near: Vec<f64> =
-                    a[j * n..(j + 1) * n].iter().map(|v| v + eps * normal(rng)).collect();
+                let near: Vec<f64> = a[j * n..(j + 1) * n]
+                    .iter()
+                    .map(|v| v + eps * normal(rng))
+                    .collect();
                 push(&mut a, &mut b, &near, slack);
             }
             _ => push(&mut a, &mut b, &row, slack),
         }
     }
-    let mut inst = Instance { k, w: None, a, b, lo: None, hi: None };
+    let mut inst = Instance {
+        k,
+        w: None,
+        a,
+        b,
+        lo: None,
+        hi: None,
+    };
     if kind == 4 || rng.gen_bool(0.2) {
-        inst.w = Some((0..n).map(|_| 10f64.powf(rng.gen_range(-2.0..2.0))).collect());
+        inst.w = Some(
+            (0..n)
+                .map(|_| 10f64.powf(rng.gen_range(-2.0..2.0)))
+                .collect(),
+        );
     }
     if kind == 5 || rng.gen_bool(0.2) {
         let lo: Vec<f64> = x0
             .iter()
-            .map(|x| if rng.gen_bool(0.2) { f64::NEG_INFINITY } else { x - rng.gen_range(0.0..2.0) })
+            .map(|x| {
+                if rng.gen_bool(0.2) {
+                    f64::NEG_INFINITY
+                } else {
+                    x - rng.gen_range(0.0..2.0)
+                }
+            })
             .collect();
         let hi: Vec<f64> = x0
             .iter()
-            .map(|x| if rng.gen_bool(0.2) { f64::INFINITY } else { x + rng.gen_range(0.0..2.0) })
+            .map(|x| {
+                if rng.gen_bool(0.2) {
+                    f64::INFINITY
+                } else {
+                    x + rng.gen_range(0.0..2.0)
+                }
+            })
             .collect();
         inst.lo = Some(lo);
         inst.hi = Some(hi);
@@ -133,8 +168,9 @@ fn max_violation(p: &Problem<'_>, u: &[f64]) -> f64 {
 fn kkt_residual(p: &Problem<'_>, u: &[f64], ws: &QpWorkspace) -> f64 {
     use mra_qp::Constraint;
     let n = p.n();
-    let mut g: Vec<f64> =
-        (0..n).map(|i| p.weights.map_or(1.0, |w| w[i]) * (u[i] - p.target[i])).collect();
+    let mut g: Vec<f64> = (0..n)
+        .map(|i| p.weights.map_or(1.0, |w| w[i]) * (u[i] - p.target[i]))
+        .collect();
     let scale = 1.0 + g.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let mut res: f64 = 0.0;
     for (c, &lam) in ws.active().iter().zip(ws.multipliers()) {
@@ -176,7 +212,10 @@ fn agrees_with_clarabel_on_10000_instances() {
                     counts[2] += 1;
                 }
                 let ours = ws.objective();
-                assert!(kkt_residual(&p, &u, &ws) <= 1e-8, "case {case}: KKT residual");
+                assert!(
+                    kkt_residual(&p, &u, &ws) <= 1e-8,
+                    "case {case}: KKT residual"
+                );
                 // Clarabel's "AlmostSolved" is a reduced-accuracy answer: ours, certified by KKT
                 // above, must then be at least as good; otherwise the two must agree.
                 let agree = if r.status == "AlmostSolved" {
@@ -187,16 +226,28 @@ fn agrees_with_clarabel_on_10000_instances() {
                 assert!(
                     agree,
                     "case {case} kind {kind}: objective {ours} vs Clarabel {} ({}), our violation {}, ref violation {}",
-                    r.objective, r.status, max_violation(&p, &u), max_violation(&p, r.solution.as_ref().unwrap())
+                    r.objective,
+                    r.status,
+                    max_violation(&p, &u),
+                    max_violation(&p, r.solution.as_ref().unwrap())
                 );
-                assert!(max_violation(&p, &u) <= 1e-9, "case {case}: infeasible output");
+                assert!(
+                    max_violation(&p, &u) <= 1e-9,
+                    "case {case}: infeasible output"
+                );
             }
             (None, Status::Infeasible { .. }) if r.infeasible => counts[1] += 1,
             // Clarabel gave up (InsufficientProgress, MaxIterations): ours must carry a KKT
             // certificate instead; such cases must stay rare.
             (None, Status::Optimal) if !r.infeasible => {
-                assert!(kkt_residual(&p, &u, &ws) <= 1e-8, "case {case}: KKT residual");
-                assert!(max_violation(&p, &u) <= 1e-9, "case {case}: infeasible output");
+                assert!(
+                    kkt_residual(&p, &u, &ws) <= 1e-8,
+                    "case {case}: KKT residual"
+                );
+                assert!(
+                    max_violation(&p, &u) <= 1e-9,
+                    "case {case}: infeasible output"
+                );
                 inconclusive += 1;
             }
             (ref_sol, s) => panic!(
@@ -206,7 +257,13 @@ fn agrees_with_clarabel_on_10000_instances() {
             ),
         }
     }
-    assert!(inconclusive <= 50, "Clarabel failed on {inconclusive} instances");
+    assert!(
+        inconclusive <= 50,
+        "Clarabel failed on {inconclusive} instances"
+    );
     assert!(counts[1] >= 1000, "too few infeasible cases: {counts:?}");
-    assert!(counts[2] >= 5000, "too few cases with active constraints: {counts:?}");
+    assert!(
+        counts[2] >= 5000,
+        "too few cases with active constraints: {counts:?}"
+    );
 }

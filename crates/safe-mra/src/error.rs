@@ -24,12 +24,18 @@ pub enum Error {
 impl Error {
     /// Shorthand for [`Error::Invalid`].
     pub fn invalid(field: impl Into<String>, problem: impl Into<String>) -> Self {
-        Error::Invalid { field: field.into(), problem: problem.into() }
+        Error::Invalid {
+            field: field.into(),
+            problem: problem.into(),
+        }
     }
 
     /// Shorthand for [`Error::Planning`].
     pub fn planning(stage: &'static str, message: impl Into<String>) -> Self {
-        Error::Planning { stage, message: message.into() }
+        Error::Planning {
+            stage,
+            message: message.into(),
+        }
     }
 
     /// The same error with `prefix.` put before its field (for nested input).
@@ -67,7 +73,10 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// Checks that every entry of `v` is finite.
 pub fn check_finite(field: &str, v: &[f64]) -> Result<()> {
     match v.iter().position(|x| !x.is_finite()) {
-        Some(i) => Err(Error::invalid(format!("{field}[{i}]"), "must be a finite number")),
+        Some(i) => Err(Error::invalid(
+            format!("{field}[{i}]"),
+            "must be a finite number",
+        )),
         None => Ok(()),
     }
 }
@@ -75,7 +84,10 @@ pub fn check_finite(field: &str, v: &[f64]) -> Result<()> {
 /// Checks `v.len() == n`.
 pub fn check_len(field: &str, got: usize, n: usize) -> Result<()> {
     if got != n {
-        Err(Error::invalid(field, format!("has {got} entries, expected {n}")))
+        Err(Error::invalid(
+            field,
+            format!("has {got} entries, expected {n}"),
+        ))
     } else {
         Ok(())
     }

@@ -11,14 +11,18 @@
 //! The control core ([`geometry`], [`kinematics`], [`control`]) does no I/O and does not allocate
 //! per control step.
 #![warn(missing_docs)]
+// Index loops mirror the math (rows, columns, axes) in the numeric kernels.
+#![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is deliberate: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod control;
 pub mod error;
 pub mod geometry;
 pub mod kinematics;
 pub mod regions;
-pub mod scenario;
 pub mod route;
+pub mod scenario;
 pub mod scene;
 pub mod sim;
 pub mod testing;

@@ -1,9 +1,9 @@
 //! Region inflation on random scenes: exact obstacle-freedom (checked by Clarabel as an
 //! independent LP), ellipsoid inside its polytope, seed containment.
 
+use mra_qp::{Problem, reference};
 use nalgebra::SVector;
 use safe_mra::geometry::Polytope;
-use mra_qp::{Problem, reference};
 use safe_mra::regions::{Inflator, IrisSettings, Region};
 use safe_mra::scene::Scene;
 use safe_mra::testing::SplitMix;
@@ -15,7 +15,10 @@ pub fn random_scene<const D: usize>(rng: &mut SplitMix, n: usize) -> Scene<D> {
         let c = SVector::<f64, D>::from_fn(|_, _| rng.range(0.5, 9.5));
         if D == 2 && rng.uniform() < 0.3 {
             let v: Vec<_> = (0..3)
-                .map(|_| (c + SVector::<f64, D>::from_fn(|_, _| rng.range(-0.8, 0.8))).map(|x| x.clamp(0.0, 10.0)))
+                .map(|_| {
+                    (c + SVector::<f64, D>::from_fn(|_, _| rng.range(-0.8, 0.8)))
+                        .map(|x| x.clamp(0.0, 10.0))
+                })
                 .collect();
             let _ = s.add_polytope(v, "o");
         } else {
@@ -64,11 +67,17 @@ fn intersects<const D: usize>(p: &Polytope<D>, o: &Polytope<D>, eps: f64) -> boo
 
 fn check_region<const D: usize>(s: &Scene<D>, r: &Region<D>) {
     for (i, o) in s.obstacles.iter().enumerate() {
-        assert!(!intersects(&r.polytope, &o.polytope, 1e-7), "region intersects obstacle {i}");
+        assert!(
+            !intersects(&r.polytope, &o.polytope, 1e-7),
+            "region intersects obstacle {i}"
+        );
     }
     let (l, d) = &r.shape;
     for (a, b) in r.polytope.normals.iter().zip(&r.polytope.offsets) {
-        assert!((l.transpose() * a).norm() + a.dot(d) <= *b + 1e-12, "ellipsoid pokes out");
+        assert!(
+            (l.transpose() * a).norm() + a.dot(d) <= *b + 1e-12,
+            "ellipsoid pokes out"
+        );
     }
     let c = r.seed.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / r.seed.len() as f64;
     assert!(r.ellipsoid.contains(&c), "seed center not in ellipsoid");
@@ -116,11 +125,17 @@ fn segment_seeds_stay_in_their_polytope() {
         let dir = SVector::<f64, 2>::from_fn(|_, _| rng.range(-1.0, 1.0));
         let q = p + dir.normalize() * 0.5;
         // keep only segments that are themselves free (sampled finely)
-        let free = (0..=50).all(|k| s.point_clearance(&(p + (q - p) * (k as f64 / 50.0)), 0.02).is_ok());
+        let free = (0..=50).all(|k| {
+            s.point_clearance(&(p + (q - p) * (k as f64 / 50.0)), 0.02)
+                .is_ok()
+        });
         if !free {
             continue;
         }
-        let settings = IrisSettings { margin: 0.01, ..Default::default() };
+        let settings = IrisSettings {
+            margin: 0.01,
+            ..Default::default()
+        };
         let r = inf.inflate(&s, &[p, q], &settings).unwrap();
         check_region(&s, &r);
         done += 1;

@@ -27,7 +27,11 @@ struct Table {
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
 }
 
 /// Median time of one control step in microseconds over `steps` steps cycling through
@@ -64,7 +68,9 @@ fn time_clarabel(instances: &[FilterInstance<3>], solves: usize) -> f64 {
     let mut samples = Vec::with_capacity(solves);
     for s in 0..solves {
         let inst = &instances[s % instances.len()];
-        filter.filter(robot, &inst.config, &inst.ellipsoid, &inst.nominal, &params).expect("valid");
+        filter
+            .filter(robot, &inst.config, &inst.ellipsoid, &inst.nominal, &params)
+            .expect("valid");
         let (a, b) = filter.constraints();
         let problem = Problem::new(&inst.nominal, a, b);
         let t0 = Instant::now();
@@ -75,29 +81,57 @@ fn time_clarabel(instances: &[FilterInstance<3>], solves: usize) -> f64 {
     median(&mut samples)
 }
 
-pub fn run(n_ep: Option<Vec<usize>>, json: Option<PathBuf>, steps: usize, scenario: bool) -> CliResult<ExitCode> {
+pub fn run(
+    n_ep: Option<Vec<usize>>,
+    json: Option<PathBuf>,
+    steps: usize,
+    scenario: bool,
+) -> CliResult<ExitCode> {
     let counts = n_ep.unwrap_or_else(|| vec![2, 3, 4, 5, 6]);
     if let Some(bad) = counts.iter().find(|&&n| !(2..=200).contains(&n)) {
-        return Err(crate::io::CliError(format!("--n-ep: {bad} is outside 2..=200")));
+        return Err(crate::io::CliError(format!(
+            "--n-ep: {bad} is outside 2..=200"
+        )));
     }
     if scenario {
         return super::run::bench_scenarios(&counts, json);
     }
     let mut rows = Vec::new();
     println!("MRA CBF-QP, one full control step (FK + Jacobians + constraints + QP), median");
-    println!("{:>5} {:>12} {:>14} {:>8}", "N_ep", "step [us]", "Clarabel [us]", "ratio");
+    println!(
+        "{:>5} {:>12} {:>14} {:>8}",
+        "N_ep", "step [us]", "Clarabel [us]", "ratio"
+    );
     for &n in &counts {
         let mut rng = SplitMix::new(1000 + n as u64);
         let robot = random_mra(&mut rng, n);
         let instances: Vec<_> = (0..64).map(|_| mra_instance(&mut rng, &robot)).collect();
         let step = time_steps(&instances, steps);
         let clar = time_clarabel(&instances, (steps / 20).clamp(200, 2000));
-        println!("{:>5} {:>12.3} {:>14.2} {:>8.1}", n, step, clar, clar / step);
-        rows.push(Row { n_ep: n, step_us: step, clarabel_us: clar, ratio: clar / step });
+        println!(
+            "{:>5} {:>12.3} {:>14.2} {:>8.1}",
+            n,
+            step,
+            clar,
+            clar / step
+        );
+        rows.push(Row {
+            n_ep: n,
+            step_us: step,
+            clarabel_us: clar,
+            ratio: clar / step,
+        });
     }
     println!("(paper, CVXGEN inside MATLAB: 23000 us at N_ep = 2 to 28200 us at N_ep = 6)");
     if let Some(path) = json {
-        write_file(&path, to_json(&Table { source: "random", rows }).as_bytes())?;
+        write_file(
+            &path,
+            to_json(&Table {
+                source: "random",
+                rows,
+            })
+            .as_bytes(),
+        )?;
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -70,30 +70,42 @@ pub fn run(input: &str) -> CliResult<ExitCode> {
             let mut all = Vec::with_capacity(items.len());
             for (i, item) in items.into_iter().enumerate() {
                 all.push(
-                    solve_value(item)
-                        .map_err(|e| CliError(format!("{name}: [{i}].{}", e.0)))?,
+                    solve_value(item).map_err(|e| CliError(format!("{name}: [{i}].{}", e.0)))?,
                 );
             }
             serde_json::to_string(&all)
         }
-        item => serde_json::to_string(&solve_value(item).map_err(|e| CliError(format!("{name}: {}", e.0)))?),
+        item => serde_json::to_string(
+            &solve_value(item).map_err(|e| CliError(format!("{name}: {}", e.0)))?,
+        ),
     };
     println!("{}", out.expect("serializable"));
     Ok(ExitCode::SUCCESS)
 }
 
 fn solve_value(v: serde_json::Value) -> CliResult<Response> {
-    let req: Request = serde_json::from_value(v).map_err(|e| CliError(format!("invalid request: {e}")))?;
+    let req: Request =
+        serde_json::from_value(v).map_err(|e| CliError(format!("invalid request: {e}")))?;
     let dim = req.robot.natural_dimension().unwrap_or(req.base.len());
     Ok(match dim {
         2 => solve::<2>(&req)?,
         3 => solve::<3>(&req)?,
-        d => return Err(Error::invalid("base", format!("a {d}D base; only 2D and 3D are supported")).into()),
+        d => {
+            return Err(Error::invalid(
+                "base",
+                format!("a {d}D base; only 2D and 3D are supported"),
+            )
+            .into());
+        }
     })
 }
 
 /// Parses `center` and `matrix` into an ellipsoid of dimension `D`.
-pub fn parse_ellipsoid<const D: usize>(center: &[f64], matrix: &[Vec<f64>], field: &str) -> Result<Ellipsoid<D>, Error> {
+pub fn parse_ellipsoid<const D: usize>(
+    center: &[f64],
+    matrix: &[Vec<f64>],
+    field: &str,
+) -> Result<Ellipsoid<D>, Error> {
     check_len(&format!("{field}.center"), center.len(), D)?;
     check_finite(&format!("{field}.center"), center)?;
     check_len(&format!("{field}.matrix"), matrix.len(), D)?;
@@ -121,7 +133,11 @@ fn solve<const D: usize>(req: &Request) -> Result<Response, Error> {
     if !(req.alpha > 0.0 && req.alpha.is_finite()) {
         return Err(Error::invalid("alpha", "must be a positive finite number"));
     }
-    for (name, v) in [("weights", &req.weights), ("lower", &req.lower), ("upper", &req.upper)] {
+    for (name, v) in [
+        ("weights", &req.weights),
+        ("lower", &req.lower),
+        ("upper", &req.upper),
+    ] {
         if let Some(v) = v {
             check_len(name, v.len(), m)?;
             if v.iter().any(|x| x.is_nan()) {
@@ -130,7 +146,10 @@ fn solve<const D: usize>(req: &Request) -> Result<Response, Error> {
         }
     }
     let ell = parse_ellipsoid::<D>(&req.ellipsoid.center, &req.ellipsoid.matrix, "ellipsoid")?;
-    let q = Config::new(Vector::<D>::from_column_slice(&req.base), req.angles.clone());
+    let q = Config::new(
+        Vector::<D>::from_column_slice(&req.base),
+        req.angles.clone(),
+    );
     let mut filter = SafetyFilter::new(&robot);
     let params = FilterParams {
         alpha: req.alpha,

@@ -8,7 +8,14 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 fn go<const D: usize>(p: &Problem<D>, json: Option<PathBuf>) -> CliResult<ExitCode> {
-    let plan = plan(&p.scene, &p.robot, &p.start, &p.goal, p.seeds.as_deref(), &p.route)?;
+    let plan = plan(
+        &p.scene,
+        &p.robot,
+        &p.start,
+        &p.goal,
+        p.seeds.as_deref(),
+        &p.route,
+    )?;
     let text = to_json(&regions_json(&plan));
     match json {
         Some(path) => write_file(&path, text.as_bytes())?,
@@ -17,7 +24,11 @@ fn go<const D: usize>(p: &Problem<D>, json: Option<PathBuf>) -> CliResult<ExitCo
     Ok(ExitCode::SUCCESS)
 }
 
-pub fn run(scenario: Option<&str>, json: Option<PathBuf>, n_ep: Option<usize>) -> CliResult<ExitCode> {
+pub fn run(
+    scenario: Option<&str>,
+    json: Option<PathBuf>,
+    n_ep: Option<usize>,
+) -> CliResult<ExitCode> {
     match load(scenario, n_ep)? {
         Scenario::D2(p) => go(&p, json),
         Scenario::D3(p) => go(&p, json),

@@ -20,12 +20,14 @@ pub fn load(scenario: Option<&str>, n_ep: Option<usize>) -> CliResult<Scenario> 
     let name = scenario.unwrap_or("maze2d");
     if let Some(n) = n_ep {
         if name != "mra3d" {
-            return Err(CliError(format!("--n-ep applies to the built-in mra3d only, not to {name}")));
+            return Err(CliError(format!(
+                "--n-ep applies to the built-in mra3d only, not to {name}"
+            )));
         }
         return Ok(mra3d_with(n)?);
     }
     if let Some(s) = builtin(name) {
-        return Ok(s.map_err(|e| CliError(format!("built-in {name}: {e}")))?);
+        return s.map_err(|e| CliError(format!("built-in {name}: {e}")));
     }
     let text = read_input(name)?;
     parse(&text).map_err(|e| CliError(format!("{name}: {e}")))
@@ -153,7 +155,10 @@ fn trajectory_csv<const D: usize>(traj: &Trajectory<D>) -> String {
         for v in &traj.distance[st * n..(st + 1) * n] {
             let _ = write!(s, ",{v:.9}");
         }
-        let act: Vec<String> = (0..n).filter(|&i| traj.active[st * n + i]).map(|i| (i + 1).to_string()).collect();
+        let act: Vec<String> = (0..n)
+            .filter(|&i| traj.active[st * n + i])
+            .map(|i| (i + 1).to_string())
+            .collect();
         let _ = writeln!(s, ",{:.3},{}", traj.qp_us[st], act.join(" "));
     }
     s
@@ -169,22 +174,55 @@ pub struct Outcome<const D: usize> {
     pub sim_time_s: f64,
 }
 
-pub fn execute<const D: usize>(p: &Problem<D>, progress: &mut dyn FnMut(usize, usize)) -> CliResult<Outcome<D>> {
+pub fn execute<const D: usize>(
+    p: &Problem<D>,
+    progress: &mut dyn FnMut(usize, usize),
+) -> CliResult<Outcome<D>> {
     let t0 = Instant::now();
-    let plan = plan(&p.scene, &p.robot, &p.start, &p.goal, p.seeds.as_deref(), &p.route)?;
+    let plan = plan(
+        &p.scene,
+        &p.robot,
+        &p.start,
+        &p.goal,
+        p.seeds.as_deref(),
+        &p.route,
+    )?;
     let plan_time_s = t0.elapsed().as_secs_f64();
-    let ells: Vec<_> = plan.route.iter().map(|&i| plan.regions[i].ellipsoid.clone()).collect();
+    let ells: Vec<_> = plan
+        .route
+        .iter()
+        .map(|&i| plan.regions[i].ellipsoid.clone())
+        .collect();
     let t1 = Instant::now();
     let (traj, report) = simulate(&p.robot, &ells, &plan.waypoints, &p.start, &p.sim, progress);
     let sim_time_s = t1.elapsed().as_secs_f64();
-    let verdict = verify(&p.verify_obstacles, p.radius, (0..traj.len()).map(|s| traj.points_at(s)));
-    Ok(Outcome { plan, traj, report, verdict, plan_time_s, sim_time_s })
+    let verdict = verify(
+        &p.verify_obstacles,
+        p.radius,
+        (0..traj.len()).map(|s| traj.points_at(s)),
+    );
+    Ok(Outcome {
+        plan,
+        traj,
+        report,
+        verdict,
+        plan_time_s,
+        sim_time_s,
+    })
 }
 
-fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) -> CliResult<ExitCode> {
+fn go<const D: usize>(
+    p: &Problem<D>,
+    out: Option<PathBuf>,
+    no_figures: bool,
+) -> CliResult<ExitCode> {
     let t0 = Instant::now();
-    let bar = indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
-    bar.set_style(indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} regions").expect("template"));
+    let bar =
+        indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} regions")
+            .expect("template"),
+    );
     bar.set_message(format!("simulating {}", p.name));
     let mut progress = |k: usize, n: usize| {
         bar.set_length(n as u64);
@@ -193,11 +231,24 @@ fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) ->
     let o = execute(p, &mut progress)?;
     bar.finish_and_clear();
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&p.name));
-    write_file(&dir.join("regions.json"), to_json(&regions_json(&o.plan)).as_bytes())?;
-    write_file(&dir.join("trajectory.csv"), trajectory_csv(&o.traj).as_bytes())?;
+    write_file(
+        &dir.join("regions.json"),
+        to_json(&regions_json(&o.plan)).as_bytes(),
+    )?;
+    write_file(
+        &dir.join("trajectory.csv"),
+        trajectory_csv(&o.traj).as_bytes(),
+    )?;
     if !no_figures {
         let route_regions: Vec<usize> = o.plan.route.clone();
-        figures::write_all(&dir, p, &o.plan.regions, &route_regions, &o.plan.waypoints, &o.traj)?;
+        figures::write_all(
+            &dir,
+            p,
+            &o.plan.regions,
+            &route_regions,
+            &o.plan.waypoints,
+            &o.traj,
+        )?;
     }
     let safe = o.verdict.colliding_steps == 0;
     let summary = Summary {
@@ -210,7 +261,11 @@ fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) ->
         min_barrier: o.report.min_barrier,
         min_clearance: o.verdict.min_clearance,
         collisions: o.verdict.colliding_steps,
-        qp: Qp { median_us: o.report.qp_median_us, max_us: o.report.qp_max_us, infeasible: o.report.qp_infeasible },
+        qp: Qp {
+            median_us: o.report.qp_median_us,
+            max_us: o.report.qp_max_us,
+            infeasible: o.report.qp_infeasible,
+        },
         guard_scaled_steps: o.report.guard_scaled,
         guard_stopped_steps: o.report.guard_stopped,
         stalls: o.report.stalls,
@@ -224,7 +279,11 @@ fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) ->
     println!(
         "{}: {} in {} steps ({:.2} s simulated) through {} regions; min barrier {:.4}, min clearance {:.4} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
         p.name,
-        if o.report.reached_goal { "reached the goal" } else { "did NOT reach the goal" },
+        if o.report.reached_goal {
+            "reached the goal"
+        } else {
+            "did NOT reach the goal"
+        },
         o.report.steps,
         o.report.sim_time_s,
         o.plan.route.len(),
@@ -239,7 +298,10 @@ fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) ->
         Ok(ExitCode::SUCCESS)
     } else {
         if !safe {
-            eprintln!("error: the independent check found {} colliding steps (min clearance {:.4} m)", o.verdict.colliding_steps, o.verdict.min_clearance);
+            eprintln!(
+                "error: the independent check found {} colliding steps (min clearance {:.4} m)",
+                o.verdict.colliding_steps, o.verdict.min_clearance
+            );
         }
         if !o.report.reached_goal {
             eprintln!("error: {}", o.report.message);
@@ -248,7 +310,12 @@ fn go<const D: usize>(p: &Problem<D>, out: Option<PathBuf>, no_figures: bool) ->
     }
 }
 
-pub fn run(scenario: Option<&str>, out: Option<PathBuf>, n_ep: Option<usize>, no_figures: bool) -> CliResult<ExitCode> {
+pub fn run(
+    scenario: Option<&str>,
+    out: Option<PathBuf>,
+    n_ep: Option<usize>,
+    no_figures: bool,
+) -> CliResult<ExitCode> {
     match load(scenario, n_ep)? {
         Scenario::D2(p) => go(&p, out, no_figures),
         Scenario::D3(p) => go(&p, out, no_figures),
@@ -258,16 +325,27 @@ pub fn run(scenario: Option<&str>, out: Option<PathBuf>, n_ep: Option<usize>, no
 /// `bench --scenario`: the per-iteration QP time inside real `mra3d` runs.
 pub fn bench_scenarios(counts: &[usize], json_out: Option<PathBuf>) -> CliResult<ExitCode> {
     println!("MRA CBF-QP inside mra3d runs: per-iteration filter time (FK + constraints + QP)");
-    println!("{:>5} {:>8} {:>12} {:>12} {:>8}", "N_ep", "steps", "median [us]", "max [us]", "goal");
+    println!(
+        "{:>5} {:>8} {:>12} {:>12} {:>8}",
+        "N_ep", "steps", "median [us]", "max [us]", "goal"
+    );
     let mut rows = Vec::new();
     for &n in counts {
-        let Scenario::D3(p) = mra3d_with(n)? else { unreachable!("mra3d is 3D") };
+        let Scenario::D3(p) = mra3d_with(n)? else {
+            unreachable!("mra3d is 3D")
+        };
         let o = execute(&p, &mut |_, _| {})?;
-        println!("{:>5} {:>8} {:>12.3} {:>12.2} {:>8}", n, o.report.steps, o.report.qp_median_us, o.report.qp_max_us, o.report.reached_goal);
+        println!(
+            "{:>5} {:>8} {:>12.3} {:>12.2} {:>8}",
+            n, o.report.steps, o.report.qp_median_us, o.report.qp_max_us, o.report.reached_goal
+        );
         rows.push(json!({"n_ep": n, "steps": o.report.steps, "step_us": o.report.qp_median_us, "max_us": o.report.qp_max_us, "reached_goal": o.report.reached_goal}));
     }
     if let Some(path) = json_out {
-        write_file(&path, to_json(&json!({"source": "mra3d", "rows": rows})).as_bytes())?;
+        write_file(
+            &path,
+            to_json(&json!({"source": "mra3d", "rows": rows})).as_bytes(),
+        )?;
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -30,7 +30,12 @@ pub struct FilterParams<'a> {
 
 impl Default for FilterParams<'_> {
     fn default() -> Self {
-        FilterParams { alpha: 1.0, weights: None, lower: None, upper: None }
+        FilterParams {
+            alpha: 1.0,
+            weights: None,
+            lower: None,
+            upper: None,
+        }
     }
 }
 
@@ -122,7 +127,10 @@ impl<const D: usize> SafetyFilter<D> {
         let n = robot.edge_points();
         let m = robot.inputs();
         if self.kin.points.len() != n || self.kin.inputs() != m {
-            return Err(Error::invalid("robot", "the filter was built for a different robot"));
+            return Err(Error::invalid(
+                "robot",
+                "the filter was built for a different robot",
+            ));
         }
         crate::error::check_len("nominal", nominal.len(), m)?;
         crate::error::check_len("angles", q.angles.len(), n - 1)?;
@@ -148,7 +156,12 @@ impl<const D: usize> SafetyFilter<D> {
                 self.active.push(*i);
             }
         }
-        Ok(FilterOutput { u: &self.u, barrier: &self.h, active: &self.active, status })
+        Ok(FilterOutput {
+            u: &self.u,
+            barrier: &self.h,
+            active: &self.active,
+            status,
+        })
     }
 
     /// Row `i`: `a_i = grad H(x_i)^T J_i`, `b_i = -alpha H(x_i)` (eq. 12).

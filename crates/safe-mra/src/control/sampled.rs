@@ -69,7 +69,14 @@ impl<const D: usize> StepGuard<D> {
     }
 
     /// `eps_i` for every edge point, by the bound in the module docs, into `out`.
-    fn tube_ok(&self, base_axes: &[usize], points: &[Vector<D>], u: &[f64], ell: &Ellipsoid<D>, dt: f64) -> bool {
+    fn tube_ok(
+        &self,
+        base_axes: &[usize],
+        points: &[Vector<D>],
+        u: &[f64],
+        ell: &Ellipsoid<D>,
+        dt: f64,
+    ) -> bool {
         let n1 = base_axes.len();
         let mut rate_sum = 0.0;
         let mut accel = 0.0;
@@ -113,7 +120,11 @@ impl<const D: usize> StepGuard<D> {
             self.next.integrate(axes, u, dt);
             robot.positions(&self.next, &mut self.next_points);
             if self.tube_ok(axes, points, u, ell, dt) {
-                return if halvings == 0 { StepOutcome::Full } else { StepOutcome::Scaled(halvings) };
+                return if halvings == 0 {
+                    StepOutcome::Full
+                } else {
+                    StepOutcome::Scaled(halvings)
+                };
             }
             for v in u.iter_mut() {
                 *v *= 0.5;

@@ -58,7 +58,12 @@ impl<const D: usize> Ellipsoid<D> {
         if eig_vals.iter().any(|l| *l <= 0.0) {
             return Err(Error::invalid("matrix", "matrix is not positive definite"));
         }
-        Ok(Ellipsoid { center, matrix: sym, eig_vals, eig_vecs })
+        Ok(Ellipsoid {
+            center,
+            matrix: sym,
+            eig_vals,
+            eig_vecs,
+        })
     }
 
     /// The ellipsoid `{L w + d : |w| <= 1}` (so `B = (L L^T)^{-1}`), `L` invertible.
@@ -274,7 +279,10 @@ mod tests {
             let d = e.signed_distance(&x);
             let bd = brute_distance(&e, &x);
             assert!((d.abs() - bd).abs() < 2e-2 * bd.max(0.1), "{d} vs {bd}");
-            assert!(d.abs() <= bd + 1e-9, "exact distance {d} exceeds a sampled one {bd}");
+            assert!(
+                d.abs() <= bd + 1e-9,
+                "exact distance {d} exceeds a sampled one {bd}"
+            );
             assert_eq!(d > 0.0, e.contains(&x));
             if d > 0.0 {
                 assert!(e.clearance_lower_bound(&x) <= d + 1e-12);
@@ -305,7 +313,9 @@ mod tests {
     #[test]
     fn rejects_bad_matrices() {
         let c = Vector3::zeros();
-        assert!(Ellipsoid::new(c, Matrix3::new(1.0, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)).is_err());
+        assert!(
+            Ellipsoid::new(c, Matrix3::new(1.0, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)).is_err()
+        );
         assert!(Ellipsoid::new(c, -Matrix3::identity()).is_err());
         assert!(Ellipsoid::new(c, Matrix3::identity() * f64::NAN).is_err());
     }

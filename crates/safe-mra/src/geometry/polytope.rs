@@ -16,7 +16,10 @@ pub struct Polytope<const D: usize> {
 impl<const D: usize> Polytope<D> {
     /// The empty intersection (all of space).
     pub fn new() -> Self {
-        Polytope { normals: Vec::new(), offsets: Vec::new() }
+        Polytope {
+            normals: Vec::new(),
+            offsets: Vec::new(),
+        }
     }
 
     /// Adds `a^T x <= b` (`a` is normalized; a zero `a` is ignored).
@@ -70,7 +73,10 @@ impl<const D: usize> Polytope<D> {
     /// O(V^(D+1)), fine for the tens of vertices an obstacle has.
     pub fn hull(vertices: &[SVector<f64, D>]) -> Result<Self> {
         if !(2..=3).contains(&D) {
-            return Err(Error::invalid("vertices", "only 2D and 3D polytopes are supported"));
+            return Err(Error::invalid(
+                "vertices",
+                "only 2D and 3D polytopes are supported",
+            ));
         }
         if vertices.len() < D + 1 {
             return Err(Error::invalid(
@@ -79,7 +85,10 @@ impl<const D: usize> Polytope<D> {
             ));
         }
         if vertices.len() > 64 {
-            return Err(Error::invalid("vertices", "at most 64 vertices per obstacle"));
+            return Err(Error::invalid(
+                "vertices",
+                "at most 64 vertices per obstacle",
+            ));
         }
         let scale = vertices.iter().map(|v| v.norm()).fold(1.0f64, f64::max);
         let tol = 1e-9 * scale;
@@ -171,7 +180,11 @@ mod tests {
     fn hull_of_cube_has_six_facets() {
         let mut v = Vec::new();
         for i in 0..8 {
-            v.push(Vector3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64));
+            v.push(Vector3::new(
+                (i & 1) as f64,
+                ((i >> 1) & 1) as f64,
+                ((i >> 2) & 1) as f64,
+            ));
         }
         v.push(Vector3::new(0.5, 0.5, 0.5)); // interior point
         let p = Polytope::hull(&v).unwrap();
@@ -182,11 +195,22 @@ mod tests {
 
     #[test]
     fn hull_of_triangle() {
-        let v = [Vector2::new(0.0, 0.0), Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)];
+        let v = [
+            Vector2::new(0.0, 0.0),
+            Vector2::new(1.0, 0.0),
+            Vector2::new(0.0, 1.0),
+        ];
         let p = Polytope::hull(&v).unwrap();
         assert_eq!(p.len(), 3);
         assert!(p.contains(&Vector2::new(0.2, 0.2), 0.0));
         assert!(!p.contains(&Vector2::new(0.6, 0.6), 1e-9));
-        assert!(Polytope::hull(&[Vector2::new(0.0, 0.0), Vector2::new(1.0, 1.0), Vector2::new(2.0, 2.0)]).is_err());
+        assert!(
+            Polytope::hull(&[
+                Vector2::new(0.0, 0.0),
+                Vector2::new(1.0, 1.0),
+                Vector2::new(2.0, 2.0)
+            ])
+            .is_err()
+        );
     }
 }

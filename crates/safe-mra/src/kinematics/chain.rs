@@ -51,7 +51,10 @@ impl Chain {
     /// given joints (axes are normalized; links must be non-zero).
     pub fn new(base_axes: Vec<usize>, joints: Vec<Joint>) -> Result<Self> {
         if joints.is_empty() {
-            return Err(Error::invalid("robot.joints", "needs at least one joint (N_ep >= 2)"));
+            return Err(Error::invalid(
+                "robot.joints",
+                "needs at least one joint (N_ep >= 2)",
+            ));
         }
         for (k, &a) in base_axes.iter().enumerate() {
             if a > 2 {
@@ -75,14 +78,26 @@ impl Chain {
             }
             let n = jt.axis.norm();
             if n < 1e-9 {
-                return Err(Error::invalid(format!("{field}.axis"), "axis must be non-zero"));
+                return Err(Error::invalid(
+                    format!("{field}.axis"),
+                    "axis must be non-zero",
+                ));
             }
             if jt.link.norm() <= 0.0 {
-                return Err(Error::invalid(format!("{field}.link"), "link must be non-zero"));
+                return Err(Error::invalid(
+                    format!("{field}.link"),
+                    "link must be non-zero",
+                ));
             }
-            out.push(Joint { axis: jt.axis / n, link: jt.link });
+            out.push(Joint {
+                axis: jt.axis / n,
+                link: jt.link,
+            });
         }
-        Ok(Chain { base_axes, joints: out })
+        Ok(Chain {
+            base_axes,
+            joints: out,
+        })
     }
 
     /// The joints.
@@ -117,7 +132,8 @@ impl Chain {
         let mut r = Matrix3::identity();
         for (j, jt) in self.joints.iter().enumerate() {
             let w = r * jt.axis;
-            let rot = nalgebra::Rotation3::from_axis_angle(&Unit::new_unchecked(jt.axis), q.angles[j]);
+            let rot =
+                nalgebra::Rotation3::from_axis_angle(&Unit::new_unchecked(jt.axis), q.angles[j]);
             visit(j, &p, &w);
             r *= rot.matrix();
             p += r * jt.link;

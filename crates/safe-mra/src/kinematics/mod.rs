@@ -76,7 +76,11 @@ pub struct KinState<const D: usize> {
 impl<const D: usize> KinState<D> {
     /// Buffers for `n_ep` edge points and `m` inputs.
     pub fn new(n_ep: usize, m: usize) -> Self {
-        KinState { points: vec![Vector::<D>::zeros(); n_ep], jac: vec![0.0; n_ep * D * m], m }
+        KinState {
+            points: vec![Vector::<D>::zeros(); n_ep],
+            jac: vec![0.0; n_ep * D * m],
+            m,
+        }
     }
 
     /// Buffers sized for `robot`.
@@ -215,7 +219,10 @@ impl<const D: usize> Kinematics<D> for Robot {
 
 pub(crate) fn check_links(links: &[f64]) -> Result<()> {
     if links.is_empty() {
-        return Err(Error::invalid("robot.links", "needs at least one link (N_ep >= 2)"));
+        return Err(Error::invalid(
+            "robot.links",
+            "needs at least one link (N_ep >= 2)",
+        ));
     }
     for (i, l) in links.iter().enumerate() {
         if !l.is_finite() || *l <= 0.0 {

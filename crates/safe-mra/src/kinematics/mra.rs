@@ -106,9 +106,17 @@ impl<const D: usize> Kinematics<D> for Mra {
             let (s, c) = phi.sin_cos();
             let b = (k + 1) * blk;
             // derivative with respect to t1 (input column 2)
-            let d1 = if k == 1 { [-s * s1, s * c1, 0.0] } else { [-c * s1, c * c1, 0.0] };
+            let d1 = if k == 1 {
+                [-s * s1, s * c1, 0.0]
+            } else {
+                [-c * s1, c * c1, 0.0]
+            };
             // derivative with respect to each of t2 .. t_{k+1} (columns 3 .. k+2)
-            let dphi = if k == 1 { [c * c1, c * s1, -s] } else { [-s * c1, -s * s1, c] };
+            let dphi = if k == 1 {
+                [c * c1, c * s1, -s]
+            } else {
+                [-s * c1, -s * s1, c]
+            };
             for r in 0..3 {
                 jac[b + r * m + 2] += l * d1[r];
                 for col in 3..=k + 2 {

@@ -20,7 +20,11 @@ fn check_model<const D: usize>(robot: &impl Kinematics<D>, q: &Config<D>, tol: f
     let links = robot.link_lengths();
     for i in 0..n - 1 {
         let d = (st.points[i + 1] - st.points[i]).norm();
-        assert!((d - links[i]).abs() < 1e-9 * links[i].max(1.0), "link {i}: {d} vs {}", links[i]);
+        assert!(
+            (d - links[i]).abs() < 1e-9 * links[i].max(1.0),
+            "link {i}: {d} vs {}",
+            links[i]
+        );
     }
     // Jacobian by central differences along each input direction
     let h = 1e-6;
@@ -71,7 +75,11 @@ fn mra_jacobian_matches_finite_differences_up_to_100_edge_points() {
             let links: Vec<f64> = (0..n_ep - 1).map(|_| rng.gen_range(0.05..1.5)).collect();
             let arm = Mra::new(links).unwrap();
             let q = Config::new(
-                Vector3::new(rng.gen_range(-3.0..3.0), rng.gen_range(-3.0..3.0), rng.gen_range(0.0..1.0)),
+                Vector3::new(
+                    rng.gen_range(-3.0..3.0),
+                    rng.gen_range(-3.0..3.0),
+                    rng.gen_range(0.0..1.0),
+                ),
                 (0..n_ep - 1).map(|_| rng.gen_range(-3.2..3.2)).collect(),
             );
             check_model(&arm, &q, 1e-5);
@@ -86,8 +94,16 @@ fn chain_jacobian_matches_finite_differences_up_to_100_edge_points() {
         for _ in 0..20 {
             let joints: Vec<Joint> = (0..n_ep - 1)
                 .map(|_| Joint {
-                    axis: Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)),
-                    link: Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)),
+                    axis: Vector3::new(
+                        rng.gen_range(-1.0..1.0),
+                        rng.gen_range(-1.0..1.0),
+                        rng.gen_range(-1.0..1.0),
+                    ),
+                    link: Vector3::new(
+                        rng.gen_range(-1.0..1.0),
+                        rng.gen_range(-1.0..1.0),
+                        rng.gen_range(-1.0..1.0),
+                    ),
                 })
                 .collect();
             let axes: Vec<usize> = match rng.gen_range(0..3) {
@@ -97,7 +113,11 @@ fn chain_jacobian_matches_finite_differences_up_to_100_edge_points() {
             };
             let chain = Chain::new(axes, joints).unwrap();
             let q = Config::new(
-                Vector3::new(rng.gen_range(-3.0..3.0), rng.gen_range(-3.0..3.0), rng.gen_range(-3.0..3.0)),
+                Vector3::new(
+                    rng.gen_range(-3.0..3.0),
+                    rng.gen_range(-3.0..3.0),
+                    rng.gen_range(-3.0..3.0),
+                ),
                 (0..n_ep - 1).map(|_| rng.gen_range(-3.2..3.2)).collect(),
             );
             check_model(&chain, &q, 1e-5);
@@ -110,8 +130,14 @@ fn planar_chain_in_2d() {
     let chain = Chain::new(
         vec![0, 1],
         vec![
-            Joint { axis: Vector3::z(), link: Vector3::new(1.0, 0.0, 0.0) },
-            Joint { axis: Vector3::z(), link: Vector3::new(0.5, 0.0, 0.0) },
+            Joint {
+                axis: Vector3::z(),
+                link: Vector3::new(1.0, 0.0, 0.0),
+            },
+            Joint {
+                axis: Vector3::z(),
+                link: Vector3::new(0.5, 0.0, 0.0),
+            },
         ],
     )
     .unwrap();
@@ -123,8 +149,16 @@ fn planar_chain_in_2d() {
 
 #[test]
 fn dimension_checks() {
-    assert!(Robot::Rod(Rod::new(1.0).unwrap()).check_dimension(3).is_err());
-    assert!(Robot::Mra(Mra::new(vec![1.0]).unwrap()).check_dimension(2).is_err());
+    assert!(
+        Robot::Rod(Rod::new(1.0).unwrap())
+            .check_dimension(3)
+            .is_err()
+    );
+    assert!(
+        Robot::Mra(Mra::new(vec![1.0]).unwrap())
+            .check_dimension(2)
+            .is_err()
+    );
     assert!(Mra::new(vec![1.0, -1.0]).is_err());
     assert!(Mra::new(vec![]).is_err());
     assert!(Rod::new(f64::NAN).is_err());
@@ -136,6 +170,9 @@ fn wrap_angle_range() {
     for a in [-10.0, -PI, -1.0, 0.0, 1.0, PI, 3.5, 100.0] {
         let w = wrap_angle(a);
         assert!(w > -PI - 1e-12 && w <= PI + 1e-12);
-        assert!(((a - w) / (2.0 * PI)).fract().abs() < 1e-9 || ((a - w) / (2.0 * PI)).fract().abs() > 1.0 - 1e-9);
+        assert!(
+            ((a - w) / (2.0 * PI)).fract().abs() < 1e-9
+                || ((a - w) / (2.0 * PI)).fract().abs() > 1.0 - 1e-9
+        );
     }
 }

@@ -38,11 +38,21 @@ pub struct IrisSettings {
     pub margin: f64,
     /// The MVIE solver's settings.
     pub mvie: MvieSettings,
+    /// Clip regions to this box instead of the workspace (`None`: the workspace). Route planning
+    /// clips the axes the base cannot drive to where the arm can reach, so that the ellipsoids
+    /// are centered on the arm's actual zone instead of, say, the middle of a tall room.
+    pub bounds: Option<([f64; 3], [f64; 3])>,
 }
 
 impl Default for IrisSettings {
     fn default() -> Self {
-        IrisSettings { growth_tol: 2e-3, max_iterations: 12, margin: 0.0, mvie: MvieSettings::default() }
+        IrisSettings {
+            growth_tol: 2e-3,
+            max_iterations: 12,
+            margin: 0.0,
+            mvie: MvieSettings::default(),
+            bounds: None,
+        }
     }
 }
 
@@ -83,21 +93,34 @@ impl<const D: usize> Default for Inflator<D> {
 impl<const D: usize> Inflator<D> {
     /// Empty buffers.
     pub fn new() -> Self {
-        Inflator { qp: QpWorkspace::new(D + 1, 64), a: Vec::new(), b: Vec::new(), order: Vec::new() }
+        Inflator {
+            qp: QpWorkspace::new(D + 1, 64),
+            a: Vec::new(),
+            b: Vec::new(),
+            order: Vec::new(),
+        }
     }
 
     /// Inflates a region from `seed` (1 point, or 2+ points whose convex hull must stay in the
     /// polytope).
-    pub fn inflate(&mut self, scene: &Scene<D>, seed: &[Vector<D>], settings: &IrisSettings) -> Result<Region<D>> {
+    pub fn inflate(
+        &mut self,
+        scene: &Scene<D>,
+        seed: &[Vector<D>],
+        settings: &IrisSettings,
+    ) -> Result<Region<D>> {
         let t0 = Instant::now();
         if seed.is_empty() {
             return Err(Error::invalid("seed", "needs at least one point"));
         }
         let center = seed.iter().fold(Vector::<D>::zeros(), |s, p| s + p) / seed.len() as f64;
         for p in seed {
-            scene
-                .point_clearance(p, settings.margin)
-                .map_err(|e| Error::planning("regions", format!("seed {:?} is not free: {e}", p.as_slice())))?;
+            scene.point_clearance(p, settings.margin).map_err(|e| {
+                Error::planning(
+                    "regions",
+                    format!("seed {:?} is not free: {e}", p.as_slice()),
+                )
+            })?;
         }
         // a small ball at the seed center to start from
         let r0 = 1e-3 * scene.extent();
@@ -106,7 +129,7 @@ impl<const D: usize> Inflator<D> {
         let mut best: Option<Region<D>> = None;
         let mut prev_logdet = f64::NEG_INFINITY;
         for it in 0..settings.max_iterations {
-            let poly = self.separate(scene, seed, &l, &d, settings.margin)?;
+            let poly = self.separate(scene, seed, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
             let mut sol = mvie(&poly, &interior, Some((&l, &d)), &settings.mvie)?;
             let mut poly = poly;
@@ -149,14 +172,19 @@ impl<const D: usize> Inflator<D> {
         seed: &[Vector<D>],
         l: &Matrix<D>,
         d: &Vector<D>,
-        margin: f64,
+        settings: &IrisSettings,
     ) -> Result<Polytope<D>> {
+        let margin = settings.margin;
         let mut poly = Polytope::new();
         for k in 0..D {
             let mut e = Vector::<D>::zeros();
             e[k] = 1.0;
-            poly.push(e, scene.upper[k] - margin);
-            poly.push(-e, -(scene.lower[k] + margin));
+            let (lo, hi) = match &settings.bounds {
+                Some((lo, hi)) => (lo[k].max(scene.lower[k]), hi[k].min(scene.upper[k])),
+                None => (scene.lower[k], scene.upper[k]),
+            };
+            poly.push(e, hi - margin);
+            poly.push(-e, -(lo + margin));
         }
         let linv_t = lower_inverse(l).transpose();
         self.order.clear();
@@ -177,7 +205,10 @@ impl<const D: usize> Inflator<D> {
                 .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
                 .map_err(|e| Error::planning("regions", format!("closest-point QP: {e}")))?;
             if st != Status::Optimal {
-                return Err(Error::planning("regions", format!("closest-point QP for obstacle {i} failed: {st:?}")));
+                return Err(Error::planning(
+                    "regions",
+                    format!("closest-point QP for obstacle {i} failed: {st:?}"),
+                ));
             }
             let w = Vector::<D>::from_column_slice(&w[..D]);
             self.order.push((w.norm(), i, w));
@@ -188,16 +219,30 @@ impl<const D: usize> Inflator<D> {
             let (dist, i, w) = self.order[oi];
             let ob = &scene.obstacles[i];
             let excluded = poly.normals.iter().zip(&poly.offsets).any(|(a, b)| {
-                ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin >= *b
+                ob.vertices
+                    .iter()
+                    .map(|v| a.dot(v))
+                    .fold(f64::INFINITY, f64::min)
+                    - margin
+                    >= *b
             });
             if excluded {
                 continue;
             }
-            let mut a = if dist > 1e-12 { linv_t * w } else { Vector::<D>::zeros() };
+            let mut a = if dist > 1e-12 {
+                linv_t * w
+            } else {
+                Vector::<D>::zeros()
+            };
             let mut ok = a.norm() > 0.0;
             if ok {
                 a /= a.norm();
-                let b = ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin;
+                let b = ob
+                    .vertices
+                    .iter()
+                    .map(|v| a.dot(v))
+                    .fold(f64::INFINITY, f64::min)
+                    - margin;
                 ok = seed.iter().all(|s| a.dot(s) <= b - 1e-12 * scale);
                 if ok {
                     poly.push(a, b);
@@ -205,9 +250,17 @@ impl<const D: usize> Inflator<D> {
             }
             if !ok {
                 a = self.max_margin_plane(seed, &ob.vertices).ok_or_else(|| {
-                    Error::planning("regions", format!("the seed touches obstacle {i} (inflated by the link radius)"))
+                    Error::planning(
+                        "regions",
+                        format!("the seed touches obstacle {i} (inflated by the link radius)"),
+                    )
                 })?;
-                let b = ob.vertices.iter().map(|v| a.dot(v)).fold(f64::INFINITY, f64::min) - margin;
+                let b = ob
+                    .vertices
+                    .iter()
+                    .map(|v| a.dot(v))
+                    .fold(f64::INFINITY, f64::min)
+                    - margin;
                 if seed.iter().any(|s| a.dot(s) > b) {
                     return Err(Error::planning(
                         "regions",
@@ -246,7 +299,10 @@ impl<const D: usize> Inflator<D> {
         self.qp.reset_warm_start();
         let st = self
             .qp
-            .solve(&Problem::new(&zero[..D + 1], &self.a, &self.b).with_weights(&w[..D + 1]), &mut x[..D + 1])
+            .solve(
+                &Problem::new(&zero[..D + 1], &self.a, &self.b).with_weights(&w[..D + 1]),
+                &mut x[..D + 1],
+            )
             .ok()?;
         if st != Status::Optimal {
             return None;
@@ -265,7 +321,10 @@ impl<const D: usize> Inflator<D> {
         center: &Vector<D>,
         settings: &IrisSettings,
     ) -> Result<(Polytope<D>, super::mvie::Mvie<D>)> {
-        let reach = seed.iter().map(|s| (s - center).abs()).fold(Vector::<D>::zeros(), |m, v| m.sup(&v));
+        let reach = seed
+            .iter()
+            .map(|s| (s - center).abs())
+            .fold(Vector::<D>::zeros(), |m, v| m.sup(&v));
         let mut half = poly
             .normals
             .iter()
@@ -290,7 +349,10 @@ impl<const D: usize> Inflator<D> {
         }
         Err(Error::planning(
             "regions",
-            format!("could not keep the seed {:?} inside its region's ellipsoid", center.as_slice()),
+            format!(
+                "could not keep the seed {:?} inside its region's ellipsoid",
+                center.as_slice()
+            ),
         ))
     }
 }

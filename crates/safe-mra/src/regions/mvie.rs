@@ -93,7 +93,13 @@ impl<const D: usize> Problem<'_, D> {
     }
 
     /// Gradient and Hessian of the barrier at `x` (inside the domain).
-    fn derivatives(&self, x: &[f64; PMAX], t: f64, g: &mut [f64; PMAX], h: &mut [[f64; PMAX]; PMAX]) {
+    fn derivatives(
+        &self,
+        x: &[f64; PMAX],
+        t: f64,
+        g: &mut [f64; PMAX],
+        h: &mut [[f64; PMAX]; PMAX],
+    ) {
         let np = self.nl + D;
         let (l, d) = self.unpack(x);
         *g = [0.0; PMAX];
@@ -136,7 +142,12 @@ impl<const D: usize> Problem<'_, D> {
 }
 
 /// Solves `H dx = -g` by Cholesky (H is positive definite); returns false if it is not.
-fn newton_direction(h: &[[f64; PMAX]; PMAX], g: &[f64; PMAX], np: usize, dx: &mut [f64; PMAX]) -> bool {
+fn newton_direction(
+    h: &[[f64; PMAX]; PMAX],
+    g: &[f64; PMAX],
+    np: usize,
+    dx: &mut [f64; PMAX],
+) -> bool {
     let mut c = [[0.0; PMAX]; PMAX];
     for j in 0..np {
         let mut s = h[j][j];
@@ -186,7 +197,11 @@ pub struct MvieSettings {
 
 impl Default for MvieSettings {
     fn default() -> Self {
-        MvieSettings { gap_tol: 1e-6, mu: 30.0, max_newton: 1000 }
+        MvieSettings {
+            gap_tol: 1e-6,
+            mu: 30.0,
+            max_newton: 1000,
+        }
     }
 }
 
@@ -200,28 +215,35 @@ pub fn mvie<const D: usize>(
     settings: &MvieSettings,
 ) -> Result<Mvie<D>> {
     if !(2..=3).contains(&D) {
-        return Err(Error::invalid("dimension", "the MVIE solver handles 2D and 3D"));
+        return Err(Error::invalid(
+            "dimension",
+            "the MVIE solver handles 2D and 3D",
+        ));
     }
     let (idx, nl) = tri_index::<D>();
     let pb = Problem { poly, idx, nl };
     let np = nl + D;
     let m = poly.len();
     let slack = |d: &Vector<D>| -> f64 {
-        poly.normals.iter().zip(&poly.offsets).map(|(a, b)| b - a.dot(d)).fold(f64::INFINITY, f64::min)
+        poly.normals
+            .iter()
+            .zip(&poly.offsets)
+            .map(|(a, b)| b - a.dot(d))
+            .fold(f64::INFINITY, f64::min)
     };
     let mut start: Option<(Matrix<D>, Vector<D>)> = None;
-    if let Some((l0, d0)) = warm {
-        if slack(d0) > 0.0 {
-            let mut gamma: f64 = 1.0;
-            for (a, b) in poly.normals.iter().zip(&poly.offsets) {
-                let n = (l0.transpose() * a).norm();
-                if n > 0.0 {
-                    gamma = gamma.min(0.9 * (b - a.dot(d0)) / n);
-                }
+    if let Some((l0, d0)) = warm
+        && slack(d0) > 0.0
+    {
+        let mut gamma: f64 = 1.0;
+        for (a, b) in poly.normals.iter().zip(&poly.offsets) {
+            let n = (l0.transpose() * a).norm();
+            if n > 0.0 {
+                gamma = gamma.min(0.9 * (b - a.dot(d0)) / n);
             }
-            if gamma > 1e-6 {
-                start = Some((l0 * gamma, *d0));
-            }
+        }
+        if gamma > 1e-6 {
+            start = Some((l0 * gamma, *d0));
         }
     }
     let (l0, d0) = match start {
@@ -229,7 +251,10 @@ pub fn mvie<const D: usize>(
         None => {
             let s = slack(interior);
             if !(s > 0.0) {
-                return Err(Error::planning("regions", "MVIE: the start point is not strictly inside the polytope"));
+                return Err(Error::planning(
+                    "regions",
+                    "MVIE: the start point is not strictly inside the polytope",
+                ));
             }
             (Matrix::<D>::identity() * (0.5 * s), *interior)
         }
@@ -251,9 +276,15 @@ pub fn mvie<const D: usize>(
             .zip(&poly.offsets)
             .map(|(a, b)| (b - a.dot(&d0), (l0.transpose() * a).norm()))
             .collect();
-        let gmax = c.iter().filter(|x| x.1 > 0.0).map(|x| x.0 / x.1).fold(f64::INFINITY, f64::min);
+        let gmax = c
+            .iter()
+            .filter(|x| x.1 > 0.0)
+            .map(|x| x.0 / x.1)
+            .fold(f64::INFINITY, f64::min);
         if gmax.is_finite() && gmax > 0.0 {
-            let dphi = |g: f64| t * D as f64 / g - c.iter().map(|(ci, ni)| ni / (ci - g * ni)).sum::<f64>();
+            let dphi = |g: f64| {
+                t * D as f64 / g - c.iter().map(|(ci, ni)| ni / (ci - g * ni)).sum::<f64>()
+            };
             let (mut lo, mut hi) = (0.0, gmax);
             for _ in 0..60 {
                 let mid = 0.5 * (lo + hi);
@@ -281,7 +312,12 @@ pub fn mvie<const D: usize>(
                         t = tc;
                         break 'outer;
                     }
-                    _ => return Err(Error::planning("regions", "MVIE: Newton iteration limit reached")),
+                    _ => {
+                        return Err(Error::planning(
+                            "regions",
+                            "MVIE: Newton iteration limit reached",
+                        ));
+                    }
                 }
             }
             steps += 1;
@@ -303,12 +339,12 @@ pub fn mvie<const D: usize>(
                 for p in 0..np {
                     xn[p] += alpha * dx[p];
                 }
-                if let Some(f1) = pb.value(&xn, t) {
-                    if f1 <= f0 - 0.25 * alpha * dec {
-                        x = xn;
-                        moved = true;
-                        break;
-                    }
+                if let Some(f1) = pb.value(&xn, t)
+                    && f1 <= f0 - 0.25 * alpha * dec
+                {
+                    x = xn;
+                    moved = true;
+                    break;
                 }
                 alpha *= 0.5;
             }
@@ -330,7 +366,14 @@ pub fn mvie<const D: usize>(
         .zip(&poly.offsets)
         .map(|(a, b)| 1.0 / (t * (b - a.dot(&d) - (l.transpose() * a).norm())))
         .collect();
-    Ok(Mvie { l, d, log_det, gap: m as f64 / t, newton_steps: steps, multipliers })
+    Ok(Mvie {
+        l,
+        d,
+        log_det,
+        gap: m as f64 / t,
+        newton_steps: steps,
+        multipliers,
+    })
 }
 
 #[cfg(test)]
@@ -349,7 +392,13 @@ mod tests {
     #[test]
     fn box_gives_axis_ellipsoid() {
         let p = Polytope::from_box(&Vector3::new(0.0, 0.0, 0.0), &Vector3::new(4.0, 2.0, 1.0));
-        let r = mvie(&p, &Vector3::new(0.1, 0.1, 0.1), None, &MvieSettings::default()).unwrap();
+        let r = mvie(
+            &p,
+            &Vector3::new(0.1, 0.1, 0.1),
+            None,
+            &MvieSettings::default(),
+        )
+        .unwrap();
         let expect = (2.0f64 * 1.0 * 0.5).ln();
         assert!((r.log_det - expect).abs() < 1e-6);
         let e = r.ellipsoid().unwrap();
@@ -360,7 +409,11 @@ mod tests {
     fn triangle_mvie_matches_closed_form() {
         // the MVIE of a triangle is its Steiner inellipse: area = pi / (3 sqrt 3) * triangle area
         let mut p = Polytope::new();
-        let v = [Vector2::new(0.0, 0.0), Vector2::new(3.0, 0.0), Vector2::new(1.0, 2.0)];
+        let v = [
+            Vector2::new(0.0, 0.0),
+            Vector2::new(3.0, 0.0),
+            Vector2::new(1.0, 2.0),
+        ];
         let hull = Polytope::hull(&v).unwrap();
         for (a, b) in hull.normals.iter().zip(&hull.offsets) {
             p.push(*a, *b);
@@ -369,7 +422,11 @@ mod tests {
         let e = r.ellipsoid().unwrap();
         let tri_area = 3.0;
         let expect = std::f64::consts::PI / (3.0 * 3f64.sqrt()) * tri_area;
-        assert!((e.volume() / expect - 1.0).abs() < 1e-6, "{} vs {expect}", e.volume());
+        assert!(
+            (e.volume() / expect - 1.0).abs() < 1e-6,
+            "{} vs {expect}",
+            e.volume()
+        );
         assert!((r.d - Vector2::new(4.0 / 3.0, 2.0 / 3.0)).norm() < 1e-5);
     }
 }

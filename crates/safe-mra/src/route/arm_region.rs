@@ -35,13 +35,16 @@ pub fn arm_region<const D: usize>(
         return Ok(region);
     }
     let (l, _) = region.shape;
-    let scale = (0..D).map(|k| l[(k, k)].abs()).product::<f64>().powf(1.0 / D as f64);
+    let scale = (0..D)
+        .map(|k| l[(k, k)].abs())
+        .product::<f64>()
+        .powf(1.0 / D as f64);
     let mut best: Option<(f64, Matrix<D>, Vector<D>)> = None;
     for shape in [l, Matrix::<D>::identity() * scale] {
-        if let Some((score, ls, ds)) = containing_ball(&region.polytope, &pts, &shape) {
-            if best.as_ref().is_none_or(|b| score > b.0) {
-                best = Some((score, ls, ds));
-            }
+        if let Some((score, ls, ds)) = containing_ball(&region.polytope, &pts, &shape)
+            && best.as_ref().is_none_or(|b| score > b.0)
+        {
+            best = Some((score, ls, ds));
         }
     }
     let (_, ls, ds) = best.ok_or_else(|| {
@@ -69,7 +72,13 @@ pub fn arm_region<const D: usize>(
         polytope.push(r, 1.0 + rd);
         polytope.push(-r, 1.0 - rd);
     }
-    Ok(Region { polytope, ellipsoid, shape: (ls, ds), mvie_gap: 0.0, ..region })
+    Ok(Region {
+        polytope,
+        ellipsoid,
+        shape: (ls, ds),
+        mvie_gap: 0.0,
+        ..region
+    })
 }
 
 /// In `y = S^{-1} x` coordinates: the best ball center, its radius, as `(score, L, d)` of the
@@ -91,12 +100,21 @@ fn containing_ball<const D: usize>(
             (at / n, b / n)
         })
         .collect();
-    let inscribed = |c: &Vector<D>| faces.iter().map(|(a, b)| b - a.dot(c)).fold(f64::INFINITY, f64::min);
+    let inscribed = |c: &Vector<D>| {
+        faces
+            .iter()
+            .map(|(a, b)| b - a.dot(c))
+            .fold(f64::INFINITY, f64::min)
+    };
     let enclosing = |c: &Vector<D>| ys.iter().map(|y| (y - c).norm()).fold(0.0, f64::max);
     let score = |c: &Vector<D>| inscribed(c) - enclosing(c);
     let mut c = ys.iter().fold(Vector::<D>::zeros(), |a, y| a + y) / ys.len() as f64;
     let mut f = score(&c);
-    let mut h = ys.iter().map(|y| (y - c).norm()).fold(0.0, f64::max).max(1e-3);
+    let mut h = ys
+        .iter()
+        .map(|y| (y - c).norm())
+        .fold(0.0, f64::max)
+        .max(1e-3);
     while h > 1e-10 {
         let mut improved = false;
         for k in 0..D {

@@ -21,19 +21,64 @@ pub struct Grid<const D: usize> {
 }
 
 impl<const D: usize> Grid<D> {
-    /// A grid of about `cells` cells per axis.
-    pub fn new(scene: &Scene<D>, cells: usize) -> Self {
+    /// A grid of about `cells` cells per axis over the axes in `free`; every other axis `k` is
+    /// collapsed to the span `fixed[k] = (lo, hi)`, and a cell's clearance is then that of the
+    /// whole column over the span (sampled, less half the sample spacing, since distance is
+    /// 1-Lipschitz). This is how a robot whose base moves only along some axes plans its path.
+    pub fn new(scene: &Scene<D>, cells: usize, free: &[usize], fixed: &[(f64, f64)]) -> Self {
         let size = scene.upper - scene.lower;
-        let h = size.max() / cells as f64;
+        let h = free.iter().map(|&k| size[k]).fold(0.0, f64::max) / cells as f64;
         let mut dims = [1usize; 3];
-        for k in 0..D {
+        for &k in free {
             dims[k] = ((size[k] / h).round() as usize).max(2);
         }
-        let cell = Vector::<D>::from_fn(|k, _| size[k] / dims[k] as f64);
+        let mut origin = scene.lower;
+        let mut cell = Vector::<D>::from_fn(|k, _| size[k] / dims[k] as f64);
+        // collapsed axes: one cell centered at the middle of the span, sampled along it
+        let mut samples: Vec<Vector<D>> = vec![Vector::<D>::zeros()];
+        let mut slack = 0.0f64;
+        for k in 0..D {
+            if free.contains(&k) {
+                continue;
+            }
+            let (lo, hi) = fixed[k];
+            origin[k] = lo;
+            cell[k] = (hi - lo).max(1e-9);
+            let n = ((hi - lo) / h).ceil().max(1.0) as usize;
+            let step = (hi - lo) / n as f64;
+            slack = slack.max(0.5 * step);
+            let mut next = Vec::new();
+            for s in &samples {
+                for i in 0..=n {
+                    let mut v = *s;
+                    v[k] = lo + i as f64 * step - (lo + 0.5 * (hi - lo));
+                    next.push(v);
+                }
+            }
+            samples = next;
+        }
         let total: usize = dims.iter().product();
-        let mut g = Grid { dims, cell, origin: scene.lower, clearance: vec![0.0; total] };
+        let mut g = Grid {
+            dims,
+            cell,
+            origin,
+            clearance: vec![0.0; total],
+        };
         for idx in 0..total {
-            let p = g.center(idx);
+            let c0 = g.center(idx);
+            let c = samples
+                .iter()
+                .map(|o| g.point_clearance(scene, &(c0 + o)))
+                .fold(f64::INFINITY, f64::min);
+            g.clearance[idx] = c - slack;
+        }
+        g
+    }
+
+    /// Lower bound on the distance from `p` to every obstacle and workspace face.
+    fn point_clearance(&self, scene: &Scene<D>, p: &Vector<D>) -> f64 {
+        {
+            let p = *p;
             let mut c = f64::INFINITY;
             for k in 0..D {
                 c = c.min(p[k] - scene.lower[k]).min(scene.upper[k] - p[k]);
@@ -49,13 +94,16 @@ impl<const D: usize> Grid<D> {
                 }
                 c = c.min(ob.polytope.max_violation(&p).max(bb));
             }
-            g.clearance[idx] = c;
+            c
         }
-        g
     }
 
     fn coords(&self, idx: usize) -> [usize; 3] {
-        [idx % self.dims[0], (idx / self.dims[0]) % self.dims[1], idx / (self.dims[0] * self.dims[1])]
+        [
+            idx % self.dims[0],
+            (idx / self.dims[0]) % self.dims[1],
+            idx / (self.dims[0] * self.dims[1]),
+        ]
     }
 
     /// The center of cell `idx`.
@@ -85,7 +133,10 @@ impl<const D: usize> Grid<D> {
         let mut heap = BinaryHeap::new();
         cost[s] = 0.0;
         let goal = self.center(t);
-        heap.push(Node { f: (self.center(s) - goal).norm(), idx: s });
+        heap.push(Node {
+            f: (self.center(s) - goal).norm(),
+            idx: s,
+        });
         let hmin = self.cell.min();
         while let Some(Node { idx, .. }) = heap.pop() {
             if idx == t {
@@ -93,11 +144,13 @@ impl<const D: usize> Grid<D> {
             }
             let c = self.coords(idx);
             let here = self.center(idx);
-            let steps: i64 = if D == 2 { 1 } else { 1 };
-            let zr = if D == 3 { -steps..=steps } else { 0..=0 };
+            // neighbours: all cells at Chebyshev distance 1 along the grid's real axes
+            let zr = if self.dims[2] > 1 { -1..=1 } else { 0..=0 };
+            let yr = if self.dims[1] > 1 { -1..=1 } else { 0..=0 };
+            let xr = if self.dims[0] > 1 { -1i64..=1 } else { 0..=0 };
             for dz in zr {
-                for dy in -steps..=steps {
-                    for dx in -steps..=steps {
+                for dy in yr.clone() {
+                    for dx in xr.clone() {
                         if dx == 0 && dy == 0 && dz == 0 {
                             continue;
                         }
@@ -105,7 +158,8 @@ impl<const D: usize> Grid<D> {
                         if (0..3).any(|k| nc[k] < 0 || nc[k] >= self.dims[k] as i64) {
                             continue;
                         }
-                        let ni = nc[0] as usize + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize);
+                        let ni = nc[0] as usize
+                            + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize);
                         let clear = self.clearance[ni];
                         if clear < min_clear && ni != t {
                             continue;
@@ -117,7 +171,10 @@ impl<const D: usize> Grid<D> {
                         if nc_cost < cost[ni] {
                             cost[ni] = nc_cost;
                             prev[ni] = idx;
-                            heap.push(Node { f: nc_cost + (there - goal).norm(), idx: ni });
+                            heap.push(Node {
+                                f: nc_cost + (there - goal).norm(),
+                                idx: ni,
+                            });
                         }
                     }
                 }
@@ -135,7 +192,13 @@ impl<const D: usize> Grid<D> {
         }
         cells.reverse();
         let mut pts = vec![*from];
-        pts.extend(cells.iter().skip(1).take(cells.len().saturating_sub(2)).map(|&i| self.center(i)));
+        pts.extend(
+            cells
+                .iter()
+                .skip(1)
+                .take(cells.len().saturating_sub(2))
+                .map(|&i| self.center(i)),
+        );
         pts.push(*to);
         Some(pts)
     }

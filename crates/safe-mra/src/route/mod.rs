@@ -93,7 +93,8 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         self.adj.push(Vec::new());
         for j in 0..idx {
             if let Some(w) = self.connect(j, idx) {
-                let d = (self.regions[j].ellipsoid.center() - self.regions[idx].ellipsoid.center()).norm();
+                let d = (self.regions[j].ellipsoid.center() - self.regions[idx].ellipsoid.center())
+                    .norm();
                 self.adj[j].push((idx, d));
                 self.adj[idx].push((j, d));
                 self.witness.insert((j, idx), w.clone());
@@ -111,32 +112,29 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         if (0..D).any(|k| lo_i[k] > hi_j[k] || lo_j[k] > hi_i[k]) {
             return None;
         }
-        // the deepest point of the intersection on the segment between the centers
-        let (ci, cj) = (*ei.center(), *ej.center());
-        let depth = |t: f64| {
-            let p = ci + (cj - ci) * t;
-            ei.barrier(&p).min(ej.barrier(&p))
-        };
-        let (mut a, mut b) = (0.0, 1.0);
-        for _ in 0..60 {
-            let m1 = a + (b - a) / 3.0;
-            let m2 = b - (b - a) / 3.0;
-            if depth(m1) < depth(m2) { a = m1 } else { b = m2 }
-        }
-        let t = 0.5 * (a + b);
-        if depth(t) <= 0.0 {
-            return None;
-        }
-        let p = ci + (cj - ci) * t;
+        let p = deepest_point(ei, ej)?;
         let ells: [&Ellipsoid<D>; 2] = [ei, ej];
         let axes = self.robot.base_axes().to_vec();
-        for template in [self.start, self.goal] {
+        // shapes to try: the start and goal poses, then the witnesses of edges already found at
+        // either region (poses known to fit one of the two ellipsoids)
+        let mut templates: Vec<Config<D>> = vec![self.start.clone(), self.goal.clone()];
+        for &r in &[i, j] {
+            for &(o, _) in self.adj[r].iter().take(4) {
+                if let Some(w) = self.witness.get(&(r, o)) {
+                    templates.push(w.clone());
+                }
+            }
+        }
+        for template in &templates {
             let mut guess = template.clone();
             let c = centroid(self.robot, template);
             for &ax in &axes {
                 guess.base[ax] += p[ax] - c[ax];
             }
-            if let Ok(q) = self.solver.solve(self.robot, &ells, &guess, &guess, &self.settings.transition) {
+            if let Ok(q) =
+                self.solver
+                    .solve(self.robot, &ells, &guess, &guess, &self.settings.transition)
+            {
                 return Some(q);
             }
         }
@@ -151,7 +149,9 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         let mut done = vec![false; n];
         dist[0] = 0.0;
         for _ in 0..n {
-            let u = (0..n).filter(|&i| !done[i]).min_by(|&a, &b| dist[a].total_cmp(&dist[b]))?;
+            let u = (0..n)
+                .filter(|&i| !done[i])
+                .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))?;
             if !dist[u].is_finite() {
                 return None;
             }
@@ -198,7 +198,13 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         for k in 0..route.len().saturating_sub(1) {
             let (a, b) = (route[k], route[k + 1]);
             let ells: [&Ellipsoid<D>; 2] = [&self.regions[a].ellipsoid, &self.regions[b].ellipsoid];
-            let w = match self.solver.solve(self.robot, &ells, &prev, &prev, &self.settings.transition) {
+            let w = match self.solver.solve(
+                self.robot,
+                &ells,
+                &prev,
+                &prev,
+                &self.settings.transition,
+            ) {
                 Ok(w) => w,
                 Err(_) => {
                     let init = self.witness[&(a, b)].clone();
@@ -216,6 +222,32 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         out.push(self.goal.clone());
         Ok(out)
     }
+}
+
+/// The point of `ei ∩ ej` deepest in both, `argmax min(H_i, H_j)`, or `None` when they do not
+/// intersect. By duality the maximizer lies on the curve `p(l) = argmax l H_i + (1-l) H_j =
+/// (l B_i + (1-l) B_j)^{-1} (l B_i c_i + (1-l) B_j c_j)`, along which `H_i` grows and `H_j`
+/// shrinks with `l`; bisection finds `H_i = H_j` (or an end of the curve).
+pub fn deepest_point<const D: usize>(ei: &Ellipsoid<D>, ej: &Ellipsoid<D>) -> Option<Vector<D>> {
+    let at = |l: f64| -> Option<Vector<D>> {
+        let m = ei.matrix() * l + ej.matrix() * (1.0 - l);
+        let rhs = ei.matrix() * ei.center() * l + ej.matrix() * ej.center() * (1.0 - l);
+        m.try_inverse().map(|mi| mi * rhs)
+    };
+    let gap = |p: &Vector<D>| ei.barrier(p) - ej.barrier(p);
+    let (mut a, mut b) = (0.0, 1.0);
+    let p = if gap(&at(0.0)?) >= 0.0 {
+        at(0.0)?
+    } else if gap(&at(1.0)?) <= 0.0 {
+        at(1.0)?
+    } else {
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if gap(&at(m)?) < 0.0 { a = m } else { b = m }
+        }
+        at(0.5 * (a + b))?
+    };
+    (ei.barrier(&p).min(ej.barrier(&p)) > 0.0).then_some(p)
 }
 
 /// Builds regions, the graph, the route and its transition states for moving `robot` from
@@ -241,7 +273,19 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         witness: Default::default(),
     };
     let margin = settings.transition.margin;
-    let iris: IrisSettings = settings.iris;
+    let mut iris: IrisSettings = settings.iris;
+    // clip the axes the base cannot drive to 1.2 times the arm's reach around the base
+    let reach: f64 = robot.link_lengths().iter().sum();
+    if iris.bounds.is_none() && robot.base_axes().len() < D {
+        let (mut lo, mut hi) = ([f64::NEG_INFINITY; 3], [f64::INFINITY; 3]);
+        for k in 0..D {
+            if !robot.base_axes().contains(&k) {
+                lo[k] = start.base[k].min(goal.base[k]) - 1.2 * reach;
+                hi[k] = start.base[k].max(goal.base[k]) + 1.2 * reach;
+            }
+        }
+        iris.bounds = Some((lo, hi));
+    }
     let r0 = arm_region(&mut b.inflator, scene, robot, start, &iris, margin, "start")?;
     b.add_region(r0);
     let r1 = arm_region(&mut b.inflator, scene, robot, goal, &iris, margin, "goal")?;
@@ -249,7 +293,9 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     if let Some(seeds) = seeds {
         for (i, s) in seeds.iter().enumerate() {
             let r = b.inflator.inflate(scene, s, &iris).map_err(|e| match e {
-                Error::Planning { message, .. } => Error::planning("regions", format!("regions.seeds[{i}]: {message}")),
+                Error::Planning { message, .. } => {
+                    Error::planning("regions", format!("regions.seeds[{i}]: {message}"))
+                }
                 other => other,
             })?;
             b.add_region(r);
@@ -270,11 +316,27 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         return Ok(finish(b, route, waypoints));
     }
     // automatic seeds along a grid path of the arm's centroid
-    let cells = if settings.grid_cells > 0 { settings.grid_cells } else if D == 2 { 120 } else { 40 };
-    let grid = Grid::new(scene, cells);
+    // The seed path runs along the base's driven axes at the start pose's centroid offset; on
+    // the other axes each grid cell is a column from the base to the centroid.
+    let driven = robot.base_axes().to_vec();
     let from = centroid(robot, start);
-    let to = centroid(robot, goal);
-    let reach: f64 = robot.link_lengths().iter().sum();
+    let mut to = centroid(robot, goal);
+    let mut fixed = vec![(0.0, 0.0); D];
+    for k in 0..D {
+        if !driven.contains(&k) {
+            let (a, b) = (start.base[k], from[k]);
+            fixed[k] = (a.min(b), a.max(b));
+            to[k] = from[k];
+        }
+    }
+    let cells = if settings.grid_cells > 0 {
+        settings.grid_cells
+    } else if driven.len() <= 2 {
+        120
+    } else {
+        40
+    };
+    let grid = Grid::new(scene, cells, &driven, &fixed);
     let min_clear = settings.iris.margin;
     // prefer a path with room for the arm; relax the clearance until one exists
     let path = [0.5 * reach, 0.3 * reach, 0.15 * reach, 0.0]
@@ -291,8 +353,18 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
                 ),
             )
         })?;
-    let hcell = grid.cell.max();
-    let spacing = settings.seed_spacing.unwrap_or((0.5 * reach).max(2.0 * hcell));
+    let mut path = path;
+    for p in path.iter_mut() {
+        for k in 0..D {
+            if !driven.contains(&k) {
+                p[k] = from[k];
+            }
+        }
+    }
+    let hcell = driven.iter().map(|&k| grid.cell[k]).fold(0.0, f64::max);
+    let spacing = settings
+        .seed_spacing
+        .unwrap_or((0.5 * reach).max(2.0 * hcell));
     // seeds every `spacing` of arc length
     let mut seeds_pts = vec![path[0]];
     let mut acc = 0.0;
@@ -309,7 +381,16 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     // ordered chain: region 0, seeds..., region 1 (each seed with its region index)
     let mut chain: Vec<(Vector<D>, Option<usize>)> = Vec::new();
     for s in seeds_pts {
-        let idx = b.inflator.inflate(scene, &[s], &iris).ok().map(|r| b.add_region(r));
+        // a seed deep inside an existing region adds nothing: reuse that region
+        let covered = (2..b.regions.len()).find(|&r| b.regions[r].ellipsoid.barrier(&s) >= 0.3);
+        let idx = match covered {
+            Some(r) => Some(r),
+            None => b
+                .inflator
+                .inflate(scene, &[s], &iris)
+                .ok()
+                .map(|r| b.add_region(r)),
+        };
         chain.push((s, idx));
         if let Some(route) = b.shortest() {
             let waypoints = b.waypoints(&route)?;
@@ -339,7 +420,25 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
             }
         }
         let k = gap.unwrap_or(chain.len() - 1);
-        let (p, q) = if k == 0 { (from, chain[0].0) } else { (chain[k - 1].0, chain[k].0) };
+        let (p, q) = if k == 0 {
+            (from, chain[0].0)
+        } else {
+            (chain[k - 1].0, chain[k].0)
+        };
+        if std::env::var("SAFE_MRA_DEBUG").is_ok() {
+            eprintln!("gap at chain {k}: {:?} -> {:?}", p.as_slice(), q.as_slice());
+            for (i, (s, r)) in chain.iter().enumerate() {
+                let info = r.map(|r| {
+                    (
+                        reach[r],
+                        b.regions[r].ellipsoid.center().as_slice().to_vec(),
+                        b.regions[r].ellipsoid.semi_axes().as_slice().to_vec(),
+                        b.adj[r].iter().map(|e| e.0).collect::<Vec<_>>(),
+                    )
+                });
+                eprintln!("  {i} seed {:?} region {:?} {:?}", s.as_slice(), r, info);
+            }
+        }
         if (q - p).norm() < 0.5 * hcell || b.regions.len() >= settings.max_regions {
             return Err(Error::planning(
                 "route",
@@ -353,12 +452,20 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
             ));
         }
         let mid = (p + q) * 0.5;
-        let idx = b.inflator.inflate(scene, &[mid], &iris).ok().map(|r| b.add_region(r));
+        let idx = b
+            .inflator
+            .inflate(scene, &[mid], &iris)
+            .ok()
+            .map(|r| b.add_region(r));
         chain.insert(k, (mid, idx));
     }
 }
 
-fn finish<const D: usize, R: Kinematics<D>>(b: Builder<'_, D, R>, route: Vec<usize>, waypoints: Vec<Config<D>>) -> Plan<D> {
+fn finish<const D: usize, R: Kinematics<D>>(
+    b: Builder<'_, D, R>,
+    route: Vec<usize>,
+    waypoints: Vec<Config<D>>,
+) -> Plan<D> {
     let mut edges = Vec::new();
     for (i, list) in b.adj.iter().enumerate() {
         for &(j, _) in list {
@@ -367,5 +474,10 @@ fn finish<const D: usize, R: Kinematics<D>>(b: Builder<'_, D, R>, route: Vec<usi
             }
         }
     }
-    Plan { regions: b.regions, edges, route, waypoints }
+    Plan {
+        regions: b.regions,
+        edges,
+        route,
+        waypoints,
+    }
 }

@@ -27,14 +27,27 @@ pub fn builtin(name: &str) -> Option<Result<Scenario>> {
 /// angles keep the 5-point pose's first three joints and 0.2 rad for the rest.
 pub fn mra3d_with(n_ep: usize) -> Result<Scenario> {
     if !(2..=8).contains(&n_ep) {
-        return Err(Error::invalid("--n-ep", format!("mra3d takes 2 to 8 edge points, got {n_ep}")));
+        return Err(Error::invalid(
+            "--n-ep",
+            format!("mra3d takes 2 to 8 edge points, got {n_ep}"),
+        ));
     }
     let text = BUILTINS[1].2;
     let mut file: ScenarioFile =
         toml::from_str(text).map_err(|e| Error::invalid("mra3d", e.to_string()))?;
-    let rest = if n_ep > 2 { (1.8 / (n_ep - 2) as f64).min(0.6) } else { 0.0 };
-    file.robot.links = std::iter::once(1.0).chain(std::iter::repeat_n(rest, n_ep - 2)).collect();
-    let angles: Vec<f64> = [0.0, 0.5, 0.6].into_iter().chain(std::iter::repeat(0.2)).take(n_ep - 1).collect();
+    let rest = if n_ep > 2 {
+        (1.8 / (n_ep - 2) as f64).min(0.6)
+    } else {
+        0.0
+    };
+    file.robot.links = std::iter::once(1.0)
+        .chain(std::iter::repeat_n(rest, n_ep - 2))
+        .collect();
+    let angles: Vec<f64> = [0.0, 0.5, 0.6]
+        .into_iter()
+        .chain(std::iter::repeat(0.2))
+        .take(n_ep - 1)
+        .collect();
     file.start.angles = angles.clone();
     file.goal.angles = angles;
     file.name = format!("mra3d_nep{n_ep}");

@@ -209,7 +209,10 @@ pub fn parse(text: &str) -> Result<Scenario> {
             let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
             format!("line {line}")
         });
-        Error::invalid(loc.unwrap_or_else(|| "file".into()), format!("malformed scenario: {msg}"))
+        Error::invalid(
+            loc.unwrap_or_else(|| "file".into()),
+            format!("malformed scenario: {msg}"),
+        )
     })?;
     from_file(file)
 }
@@ -220,19 +223,31 @@ pub fn from_file(file: ScenarioFile) -> Result<Scenario> {
     if file.workspace.max.len() != dim {
         return Err(Error::invalid(
             "workspace.max",
-            format!("has {} entries but workspace.min has {dim}", file.workspace.max.len()),
+            format!(
+                "has {} entries but workspace.min has {dim}",
+                file.workspace.max.len()
+            ),
         ));
     }
     match dim {
         2 => Ok(Scenario::D2(Box::new(build::<2>(file)?))),
         3 => Ok(Scenario::D3(Box::new(build::<3>(file)?))),
-        d => Err(Error::invalid("workspace.min", format!("a {d}D workspace; only 2D and 3D are supported"))),
+        d => Err(Error::invalid(
+            "workspace.min",
+            format!("a {d}D workspace; only 2D and 3D are supported"),
+        )),
     }
 }
 
 fn vector<const D: usize>(v: &[f64], field: &str) -> Result<Vector<D>> {
     if v.len() != D {
-        return Err(Error::invalid(field, format!("has {} entries, expected {D} (the workspace dimension)", v.len())));
+        return Err(Error::invalid(
+            field,
+            format!(
+                "has {} entries, expected {D} (the workspace dimension)",
+                v.len()
+            ),
+        ));
     }
     check_finite(field, v)?;
     Ok(Vector::<D>::from_column_slice(v))
@@ -240,7 +255,10 @@ fn vector<const D: usize>(v: &[f64], field: &str) -> Result<Vector<D>> {
 
 fn positive(v: f64, field: &str) -> Result<f64> {
     if !(v > 0.0 && v.is_finite()) {
-        return Err(Error::invalid(field, format!("must be a positive finite number, got {v}")));
+        return Err(Error::invalid(
+            field,
+            format!("must be a positive finite number, got {v}"),
+        ));
     }
     Ok(v)
 }
@@ -284,7 +302,11 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         if c.angles.len() != n - 1 {
             return Err(Error::invalid(
                 format!("{what}.angles"),
-                format!("has {} entries, expected {} (one per link)", c.angles.len(), n - 1),
+                format!(
+                    "has {} entries, expected {} (one per link)",
+                    c.angles.len(),
+                    n - 1
+                ),
             ));
         }
         check_finite(&format!("{what}.angles"), &c.angles)?;
@@ -294,7 +316,9 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     let goal = config(&file.goal, "goal")?;
     // a base axis the robot cannot drive must agree between start and goal
     for k in 0..D {
-        if !Kinematics::<D>::base_axes(&robot).contains(&k) && (start.base[k] - goal.base[k]).abs() > 1e-12 {
+        if !Kinematics::<D>::base_axes(&robot).contains(&k)
+            && (start.base[k] - goal.base[k]).abs() > 1e-12
+        {
             return Err(Error::invalid(
                 "goal.base",
                 format!("the base cannot move along axis {k}, but start and goal differ there"),
@@ -311,7 +335,10 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     positive(c.goal_tolerance, "controller.goal_tolerance")?;
     positive(c.waypoint_tolerance, "controller.waypoint_tolerance")?;
     if c.max_steps_per_region == 0 {
-        return Err(Error::invalid("controller.max_steps_per_region", "must be at least 1"));
+        return Err(Error::invalid(
+            "controller.max_steps_per_region",
+            "must be at least 1",
+        ));
     }
     if let Some(v) = c.max_base_speed {
         positive(v, "controller.max_base_speed")?;
@@ -320,7 +347,13 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         positive(v, "controller.max_joint_rate")?;
     }
     let r = &file.regions;
-    let mut route = RouteSettings { iris: IrisSettings { margin: radius, ..Default::default() }, ..Default::default() };
+    let mut route = RouteSettings {
+        iris: IrisSettings {
+            margin: radius,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
     if let Some(m) = r.margin {
         if !(m > 0.0 && m < 1.0) {
             return Err(Error::invalid("regions.margin", "must be in (0, 1)"));
@@ -360,7 +393,19 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         max_base_speed: c.max_base_speed,
         max_joint_rate: c.max_joint_rate,
     };
-    Ok(Problem { name: file.name.clone(), scene, verify_obstacles, robot, radius, start, goal, seeds, route, sim, file })
+    Ok(Problem {
+        name: file.name.clone(),
+        scene,
+        verify_obstacles,
+        robot,
+        radius,
+        start,
+        goal,
+        seeds,
+        route,
+        sim,
+        file,
+    })
 }
 
 /// The configuration must lie in the workspace and clear of every obstacle.
@@ -379,7 +424,11 @@ fn check_free<const D: usize>(
             if p[k] - radius < scene.lower[k] || p[k] + radius > scene.upper[k] {
                 return Err(Error::invalid(
                     what,
-                    format!("edge point {} at {:?} is outside the workspace", i + 1, p.as_slice()),
+                    format!(
+                        "edge point {} at {:?} is outside the workspace",
+                        i + 1,
+                        p.as_slice()
+                    ),
                 ));
             }
         }
@@ -390,7 +439,10 @@ fn check_free<const D: usize>(
             if c <= 0.0 {
                 return Err(Error::invalid(
                     what,
-                    format!("the {what} configuration is in collision: link {} hits obstacle {o} (clearance {c:.4})", l + 1),
+                    format!(
+                        "the {what} configuration is in collision: link {} hits obstacle {o} (clearance {c:.4})",
+                        l + 1
+                    ),
                 ));
             }
         }

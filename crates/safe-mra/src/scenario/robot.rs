@@ -58,7 +58,10 @@ impl RobotSpec {
     /// Builds and validates the kinematic model for a `dim`-dimensional workspace.
     pub fn build(&self, dim: usize) -> Result<Robot> {
         if !self.radius.is_finite() || self.radius < 0.0 {
-            return Err(Error::invalid("robot.radius", "must be a finite number >= 0"));
+            return Err(Error::invalid(
+                "robot.radius",
+                "must be a finite number >= 0",
+            ));
         }
         check_finite("robot.links", &self.links)?;
         let robot = match self.model.as_str() {
@@ -90,7 +93,10 @@ impl RobotSpec {
                     .map(|(j, js)| {
                         check_finite(&format!("robot.joints[{j}].axis"), &js.axis)?;
                         check_finite(&format!("robot.joints[{j}].link"), &js.link)?;
-                        Ok(Joint { axis: Vector3::from(js.axis), link: Vector3::from(js.link) })
+                        Ok(Joint {
+                            axis: Vector3::from(js.axis),
+                            link: Vector3::from(js.link),
+                        })
                     })
                     .collect::<Result<Vec<_>>>()?;
                 let axes = self.base_axes.clone().unwrap_or_else(|| vec![0, 1]);
@@ -115,7 +121,10 @@ impl RobotSpec {
 
     fn no_chain_keys(&self) -> Result<()> {
         if self.base_axes.is_some() {
-            return Err(Error::invalid("robot.base_axes", "only a chain has base_axes"));
+            return Err(Error::invalid(
+                "robot.base_axes",
+                "only a chain has base_axes",
+            ));
         }
         if !self.joints.is_empty() {
             return Err(Error::invalid("robot.joints", "only a chain has joints"));

@@ -51,11 +51,18 @@ impl<const D: usize> Scene<D> {
             if lower[k] >= upper[k] {
                 return Err(Error::invalid(
                     format!("workspace.max[{k}]"),
-                    format!("must exceed workspace.min[{k}] ({} >= {})", lower[k], upper[k]),
+                    format!(
+                        "must exceed workspace.min[{k}] ({} >= {})",
+                        lower[k], upper[k]
+                    ),
                 ));
             }
         }
-        Ok(Scene { lower, upper, obstacles: Vec::new() })
+        Ok(Scene {
+            lower,
+            upper,
+            obstacles: Vec::new(),
+        })
     }
 
     /// The workspace as a polytope.
@@ -117,13 +124,22 @@ impl<const D: usize> Scene<D> {
     pub fn add_polytope(&mut self, vertices: Vec<Vector<D>>, field: &str) -> Result<()> {
         for (i, v) in vertices.iter().enumerate() {
             if v.iter().any(|x| !x.is_finite()) {
-                return Err(Error::invalid(format!("{field}.vertices[{i}]"), "must be finite"));
+                return Err(Error::invalid(
+                    format!("{field}.vertices[{i}]"),
+                    "must be finite",
+                ));
             }
         }
         let polytope = Polytope::hull(&vertices).map_err(|e| e.within(field))?;
         let (lo, hi) = aabb(&vertices);
         self.check_inside(&lo, &hi, field)?;
-        self.obstacles.push(Obstacle { vertices, polytope, lower: lo, upper: hi, is_box: false });
+        self.obstacles.push(Obstacle {
+            vertices,
+            polytope,
+            lower: lo,
+            upper: hi,
+            is_box: false,
+        });
         Ok(())
     }
 
@@ -151,14 +167,20 @@ impl<const D: usize> Scene<D> {
     pub fn point_clearance(&self, x: &Vector<D>, radius: f64) -> std::result::Result<(), String> {
         for k in 0..D {
             if x[k] - radius < self.lower[k] || x[k] + radius > self.upper[k] {
-                return Err(format!("{:?} is outside the workspace (or within the robot radius of its boundary)", x.as_slice()));
+                return Err(format!(
+                    "{:?} is outside the workspace (or within the robot radius of its boundary)",
+                    x.as_slice()
+                ));
             }
         }
         let mut qp = QpWorkspace::new(D, 2 * D);
         for i in 0..self.obstacles.len() {
             let d = self.distance_to_obstacle(i, x, &mut qp);
             if d <= radius {
-                return Err(format!("{:?} is inside obstacle {i} (or within the robot radius of it)", x.as_slice()));
+                return Err(format!(
+                    "{:?} is inside obstacle {i} (or within the robot radius of it)",
+                    x.as_slice()
+                ));
             }
         }
         Ok(())

@@ -154,7 +154,11 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
     let (mut lo, mut hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
     let limits = settings.max_base_speed.is_some() || settings.max_joint_rate.is_some();
     for j in 0..m {
-        let lim = if j < n1 { settings.max_base_speed } else { settings.max_joint_rate };
+        let lim = if j < n1 {
+            settings.max_base_speed
+        } else {
+            settings.max_joint_rate
+        };
         if let Some(v) = lim {
             lo[j] = -v;
             hi[j] = v;
@@ -166,8 +170,15 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
         lower: limits.then_some(&lo[..]),
         upper: limits.then_some(&hi[..]),
     };
-    let mut traj = Trajectory::<D> { n_ep: n, m, ..Default::default() };
-    let mut rep = SimReport { min_barrier: f64::INFINITY, ..Default::default() };
+    let mut traj = Trajectory::<D> {
+        n_ep: n,
+        m,
+        ..Default::default()
+    };
+    let mut rep = SimReport {
+        min_barrier: f64::INFINITY,
+        ..Default::default()
+    };
     let targets: Vec<Vec<Vector<D>>> = waypoints
         .iter()
         .map(|w| {
@@ -177,7 +188,10 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
         })
         .collect();
     let far = |pts: &[Vector<D>], tgt: &[Vector<D>]| -> f64 {
-        pts.iter().zip(tgt).map(|(a, b)| (a - b).norm()).fold(0.0, f64::max)
+        pts.iter()
+            .zip(tgt)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max)
     };
     let mut q = start.clone();
     let mut pts = vec![Vector::<D>::zeros(); n];
@@ -185,7 +199,16 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
     let mut u = vec![0.0; m];
     let mut qp_times = Vec::new();
     let nreg = ellipsoids.len();
-    let record = |traj: &mut Trajectory<D>, t: f64, k: usize, q: &Config<D>, pts: &[Vector<D>], u: &[f64], nom: &[f64], ell: &Ellipsoid<D>, qp_us: f64, active: &[usize]| {
+    let record = |traj: &mut Trajectory<D>,
+                  t: f64,
+                  k: usize,
+                  q: &Config<D>,
+                  pts: &[Vector<D>],
+                  u: &[f64],
+                  nom: &[f64],
+                  ell: &Ellipsoid<D>,
+                  qp_us: f64,
+                  active: &[usize]| {
         traj.t.push(t);
         traj.region.push(k);
         traj.base.push(q.base);
@@ -205,10 +228,25 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
         }
     };
     robot.positions(&q, &mut pts);
-    record(&mut traj, 0.0, 0, &q, &pts, &u, &nominal, &ellipsoids[0], 0.0, &[]);
+    record(
+        &mut traj,
+        0.0,
+        0,
+        &q,
+        &pts,
+        &u,
+        &nominal,
+        &ellipsoids[0],
+        0.0,
+        &[],
+    );
     let mut t = 0.0;
     let window = ((1.0 / settings.dt).round() as usize).max(50);
-    let detour_settings = TransitionSettings { margin: 0.01, max_iterations: 6, trust: 0.3 };
+    let detour_settings = TransitionSettings {
+        margin: 0.01,
+        max_iterations: 6,
+        trust: 0.3,
+    };
     'regions: for k in 0..nreg {
         progress(k, nreg);
         rep.regions_visited = k + 1;
@@ -227,7 +265,10 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
                 rep.message = "reached the goal".into();
                 break 'regions;
             }
-            if !last && d_target <= settings.waypoint_tolerance && pts.iter().all(|p| ellipsoids[k + 1].barrier(p) >= 0.0) {
+            if !last
+                && d_target <= settings.waypoint_tolerance
+                && pts.iter().all(|p| ellipsoids[k + 1].barrier(p) >= 0.0)
+            {
                 break;
             }
             if steps_here >= settings.max_steps_per_region {
@@ -266,13 +307,20 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
                 best = f64::INFINITY;
                 let ells = [ell];
                 match detour_solver.solve(robot, &ells, target, &q, &detour_settings) {
-                    Ok(d) if (0..n1).any(|j| (d.base[axes[j]] - q.base[axes[j]]).abs() > 1e-3)
-                        || d.angles.iter().zip(&q.angles).any(|(a, b)| (a - b).abs() > 1e-3) =>
+                    Ok(d)
+                        if (0..n1).any(|j| (d.base[axes[j]] - q.base[axes[j]]).abs() > 1e-3)
+                            || d.angles
+                                .iter()
+                                .zip(&q.angles)
+                                .any(|(a, b)| (a - b).abs() > 1e-3) =>
                     {
                         aim = Some(d);
                     }
                     _ => {
-                        rep.message = format!("deadlock in route region {} of {nreg}: no detour found", k + 1);
+                        rep.message = format!(
+                            "deadlock in route region {} of {nreg}: no detour found",
+                            k + 1
+                        );
                         break 'regions;
                     }
                 }
@@ -280,7 +328,9 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
             let goal_of_step = aim.as_ref().unwrap_or(target);
             proportional(&q, goal_of_step, &axes, settings.gain, &mut nominal);
             let t0 = Instant::now();
-            let out = filter.filter(robot, &q, ell, &nominal, &params).expect("validated inputs");
+            let out = filter
+                .filter(robot, &q, ell, &nominal, &params)
+                .expect("validated inputs");
             let qp_us = t0.elapsed().as_secs_f64() * 1e6;
             qp_times.push(qp_us);
             if out.status == Status::Optimal {
@@ -290,7 +340,14 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
                 u.fill(0.0);
             }
             let active: Vec<usize> = out.active.to_vec();
-            match guard.certify(robot, &q, &filter.kinematics().points, &mut u, ell, settings.dt) {
+            match guard.certify(
+                robot,
+                &q,
+                &filter.kinematics().points,
+                &mut u,
+                ell,
+                settings.dt,
+            ) {
                 StepOutcome::Full => {}
                 StepOutcome::Scaled(_) => rep.guard_scaled += 1,
                 StepOutcome::Stopped => rep.guard_stopped += 1,

@@ -34,7 +34,11 @@ pub struct TransitionSettings {
 
 impl Default for TransitionSettings {
     fn default() -> Self {
-        TransitionSettings { margin: 0.02, max_iterations: 300, trust: 0.3 }
+        TransitionSettings {
+            margin: 0.02,
+            max_iterations: 300,
+            trust: 0.3,
+        }
     }
 }
 
@@ -80,7 +84,12 @@ impl<const D: usize> TransitionSolver<D> {
     }
 
     /// The smallest barrier value over every edge point and ellipsoid at `q`.
-    pub fn min_barrier(&mut self, robot: &impl Kinematics<D>, q: &Config<D>, ells: &[&Ellipsoid<D>]) -> f64 {
+    pub fn min_barrier(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        ells: &[&Ellipsoid<D>],
+    ) -> f64 {
         robot.positions(q, &mut self.pts);
         let mut h = f64::INFINITY;
         for e in ells {
@@ -93,7 +102,14 @@ impl<const D: usize> TransitionSolver<D> {
 
     /// Linearized constraints `H + grad H^T J delta >= rhs_shift (+ tau)` into `a`, `b`
     /// (with an extra column for tau when `with_tau`).
-    fn linearize(&mut self, robot: &impl Kinematics<D>, q: &Config<D>, ells: &[&Ellipsoid<D>], shift: f64, with_tau: bool) {
+    fn linearize(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        ells: &[&Ellipsoid<D>],
+        shift: f64,
+        with_tau: bool,
+    ) {
         robot.forward(q, &mut self.kin);
         let m = self.kin.inputs();
         let cols = if with_tau { m + 1 } else { m };
@@ -200,7 +216,8 @@ impl<const D: usize> TransitionSolver<D> {
                 self.lo[j] = -trust;
                 self.hi[j] = trust;
             }
-            let p = Problem::new(&self.target[..m], &self.a, &self.b).with_bounds(&self.lo[..m], &self.hi[..m]);
+            let p = Problem::new(&self.target[..m], &self.a, &self.b)
+                .with_bounds(&self.lo[..m], &self.hi[..m]);
             self.qp.reset_warm_start();
             match self.qp.solve(&p, &mut self.step[..m]) {
                 Ok(Status::Optimal) => {}
@@ -241,7 +258,11 @@ pub fn check_inside<const D: usize>(
         if h < margin {
             return Err(Error::planning(
                 "transition",
-                format!("{what}: edge point {} at {:?} is outside its region (H = {h:.4})", i + 1, p.as_slice()),
+                format!(
+                    "{what}: edge point {} at {:?} is outside its region (H = {h:.4})",
+                    i + 1,
+                    p.as_slice()
+                ),
             ));
         }
     }

@@ -41,7 +41,12 @@ impl<const D: usize> VerifyObstacle<D> {
             hi = hi.sup(v);
         }
         let facets = facets(&vertices);
-        VerifyObstacle { vertices, lo, hi, facets }
+        VerifyObstacle {
+            vertices,
+            lo,
+            hi,
+            facets,
+        }
     }
 
     /// The box `[lo, hi]`.
@@ -64,11 +69,26 @@ fn facets<const D: usize>(v: &[SVector<f64, D>]) -> Vec<(SVector<f64, D>, f64)> 
         }
         let nrm = nrm / len;
         let off = nrm.dot(p0);
-        let max = v.iter().map(|p| nrm.dot(p) - off).fold(f64::NEG_INFINITY, f64::max);
-        let min = v.iter().map(|p| nrm.dot(p) - off).fold(f64::INFINITY, f64::min);
+        let max = v
+            .iter()
+            .map(|p| nrm.dot(p) - off)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let min = v
+            .iter()
+            .map(|p| nrm.dot(p) - off)
+            .fold(f64::INFINITY, f64::min);
         let tol = 1e-9 * scale;
-        let plane = if max <= tol { (nrm, off) } else if min >= -tol { (-nrm, -off) } else { return };
-        if !out.iter().any(|(a, b)| (a - plane.0).norm() < 1e-9 && (b - plane.1).abs() < tol) {
+        let plane = if max <= tol {
+            (nrm, off)
+        } else if min >= -tol {
+            (-nrm, -off)
+        } else {
+            return;
+        };
+        if !out
+            .iter()
+            .any(|(a, b)| (a - plane.0).norm() < 1e-9 && (b - plane.1).abs() < tol)
+        {
             out.push(plane);
         }
     };
@@ -98,7 +118,9 @@ fn facets<const D: usize>(v: &[SVector<f64, D>]) -> Vec<(SVector<f64, D>, f64)> 
 /// Solves the small dense system `m x = r` (n <= 6) by Gaussian elimination with pivoting.
 fn solve_small(m: &mut [[f64; 6]; 6], r: &mut [f64; 6], n: usize) -> bool {
     for c in 0..n {
-        let p = (c..n).max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs())).unwrap();
+        let p = (c..n)
+            .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+            .unwrap();
         if m[p][c].abs() < 1e-300 {
             return false;
         }
@@ -124,14 +146,29 @@ fn solve_small(m: &mut [[f64; 6]; 6], r: &mut [f64; 6], n: usize) -> bool {
 
 /// Minimum-norm point of `conv(points)` (Wolfe's algorithm); returns its norm.
 pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
-    let scale = points.iter().map(|p| p.norm_squared()).fold(0.0, f64::max).max(1e-300);
-    let first = (0..points.len()).min_by(|&a, &b| points[a].norm_squared().total_cmp(&points[b].norm_squared())).unwrap();
+    let scale = points
+        .iter()
+        .map(|p| p.norm_squared())
+        .fold(0.0, f64::max)
+        .max(1e-300);
+    let first = (0..points.len())
+        .min_by(|&a, &b| {
+            points[a]
+                .norm_squared()
+                .total_cmp(&points[b].norm_squared())
+        })
+        .unwrap();
     let mut set: Vec<usize> = vec![first];
     let mut lam: Vec<f64> = vec![1.0];
     let mut x = points[first];
     for _ in 0..200 {
-        let j = (0..points.len()).min_by(|&a, &b| points[a].dot(&x).total_cmp(&points[b].dot(&x))).unwrap();
-        if x.norm_squared() - x.dot(&points[j]) <= 1e-14 * scale || set.contains(&j) || set.len() > D {
+        let j = (0..points.len())
+            .min_by(|&a, &b| points[a].dot(&x).total_cmp(&points[b].dot(&x)))
+            .unwrap();
+        if x.norm_squared() - x.dot(&points[j]) <= 1e-14 * scale
+            || set.contains(&j)
+            || set.len() > D
+        {
             break;
         }
         set.push(j);
@@ -189,13 +226,23 @@ pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
                 break;
             }
         }
-        x = set.iter().zip(&lam).fold(SVector::<f64, D>::zeros(), |acc, (&i, &l)| acc + points[i] * l);
+        x = set
+            .iter()
+            .zip(&lam)
+            .fold(SVector::<f64, D>::zeros(), |acc, (&i, &l)| {
+                acc + points[i] * l
+            });
     }
     x.norm()
 }
 
 /// Exact clearance between segment `[p, q]` with radius `r` and an obstacle.
-pub fn segment_clearance<const D: usize>(p: &SVector<f64, D>, q: &SVector<f64, D>, r: f64, ob: &VerifyObstacle<D>) -> f64 {
+pub fn segment_clearance<const D: usize>(
+    p: &SVector<f64, D>,
+    q: &SVector<f64, D>,
+    r: f64,
+    ob: &VerifyObstacle<D>,
+) -> f64 {
     let mut diff = Vec::with_capacity(2 * ob.vertices.len());
     for v in &ob.vertices {
         diff.push(p - v);
@@ -208,19 +255,34 @@ pub fn segment_clearance<const D: usize>(p: &SVector<f64, D>, q: &SVector<f64, D
     // penetration: the deepest segment point below the facets (concave in t: ternary search)
     let depth = |t: f64| {
         let x = p + (q - p) * t;
-        ob.facets.iter().map(|(a, b)| b - a.dot(&x)).fold(f64::INFINITY, f64::min)
+        ob.facets
+            .iter()
+            .map(|(a, b)| b - a.dot(&x))
+            .fold(f64::INFINITY, f64::min)
     };
     let (mut a, mut b) = (0.0, 1.0);
     for _ in 0..100 {
         let m1 = a + (b - a) / 3.0;
         let m2 = b - (b - a) / 3.0;
-        if depth(m1) < depth(m2) { a = m1 } else { b = m2 }
+        if depth(m1) < depth(m2) {
+            a = m1
+        } else {
+            b = m2
+        }
     }
-    -depth(0.5 * (a + b)).max(depth(0.0)).max(depth(1.0)).max(0.0) - r
+    -depth(0.5 * (a + b))
+        .max(depth(0.0))
+        .max(depth(1.0))
+        .max(0.0)
+        - r
 }
 
 /// A lower bound on the clearance from the bounding boxes (cheap broad phase).
-fn aabb_gap<const D: usize>(p: &SVector<f64, D>, q: &SVector<f64, D>, ob: &VerifyObstacle<D>) -> f64 {
+fn aabb_gap<const D: usize>(
+    p: &SVector<f64, D>,
+    q: &SVector<f64, D>,
+    ob: &VerifyObstacle<D>,
+) -> f64 {
     let lo = p.inf(q);
     let hi = p.sup(q);
     let mut g2 = 0.0;
@@ -237,7 +299,11 @@ pub fn verify<'a, const D: usize>(
     radius: f64,
     steps: impl IntoIterator<Item = &'a [SVector<f64, D>]>,
 ) -> Verdict {
-    let mut v = Verdict { min_clearance: f64::INFINITY, colliding_steps: 0, worst: None };
+    let mut v = Verdict {
+        min_clearance: f64::INFINITY,
+        colliding_steps: 0,
+        worst: None,
+    };
     for (s, pts) in steps.into_iter().enumerate() {
         let mut collides = false;
         for l in 0..pts.len().saturating_sub(1) {
@@ -270,7 +336,11 @@ mod tests {
     fn segment_box_distances() {
         let ob = VerifyObstacle::from_box(Vector2::new(0.0, 0.0), Vector2::new(1.0, 1.0));
         // parallel above the box
-        assert!((segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.0, &ob) - 1.0).abs() < 1e-12);
+        assert!(
+            (segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.0, &ob) - 1.0)
+                .abs()
+                < 1e-12
+        );
         // diagonal off the corner
         let d = segment_clearance(&Vector2::new(2.0, 1.0), &Vector2::new(1.0, 2.0), 0.0, &ob);
         assert!((d - 0.5f64.sqrt()).abs() < 1e-12, "{d}");
@@ -278,7 +348,12 @@ mod tests {
         let d = segment_clearance(&Vector2::new(-1.0, 0.5), &Vector2::new(2.0, 0.5), 0.0, &ob);
         assert!((d + 0.5).abs() < 1e-9, "{d}");
         // capsule radius
-        assert!((segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.25, &ob) - 0.75).abs() < 1e-12);
+        assert!(
+            (segment_clearance(&Vector2::new(-1.0, 2.0), &Vector2::new(2.0, 2.0), 0.25, &ob)
+                - 0.75)
+                .abs()
+                < 1e-12
+        );
     }
 
     #[test]
@@ -290,9 +365,19 @@ mod tests {
             Vector3::new(0.0, 0.0, 1.0),
         ]);
         // the segment from (1,1,1) to (2,2,2): nearest to the face x+y+z=1 at distance (3-1)/sqrt 3
-        let d = segment_clearance(&Vector3::new(1.0, 1.0, 1.0), &Vector3::new(2.0, 2.0, 2.0), 0.0, &ob);
+        let d = segment_clearance(
+            &Vector3::new(1.0, 1.0, 1.0),
+            &Vector3::new(2.0, 2.0, 2.0),
+            0.0,
+            &ob,
+        );
         assert!((d - 2.0 / 3f64.sqrt()).abs() < 1e-12, "{d}");
-        let d = segment_clearance(&Vector3::new(-1.0, -1.0, 0.5), &Vector3::new(-1.0, 2.0, 0.5), 0.0, &ob);
+        let d = segment_clearance(
+            &Vector3::new(-1.0, -1.0, 0.5),
+            &Vector3::new(-1.0, 2.0, 0.5),
+            0.0,
+            &ob,
+        );
         assert!((d - 1.0).abs() < 1e-12, "{d}");
     }
 }

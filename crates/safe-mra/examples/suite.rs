@@ -1,0 +1,85 @@
+//! The generated scene suite: random 2D mazes with a rod and random 3D box fields with an MRA of
+//! 2 to 6 edge points, each planned, simulated (Algorithm 1) and verified independently.
+//!
+//! `cargo run --release -p safe-mra --example suite [-- COUNT]`
+
+use safe_mra::route::plan;
+use safe_mra::scenario::{Problem, Scenario, from_file};
+use safe_mra::sim::simulate;
+use safe_mra::testing::{random_field_3d, random_maze_2d};
+use safe_mra::verify::verify;
+
+fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize), String> {
+    let plan = plan(
+        &p.scene,
+        &p.robot,
+        &p.start,
+        &p.goal,
+        p.seeds.as_deref(),
+        &p.route,
+    )
+    .map_err(|e| e.to_string())?;
+    let ells: Vec<_> = plan
+        .route
+        .iter()
+        .map(|&i| plan.regions[i].ellipsoid.clone())
+        .collect();
+    let (traj, rep) = simulate(
+        &p.robot,
+        &ells,
+        &plan.waypoints,
+        &p.start,
+        &p.sim,
+        &mut |_, _| {},
+    );
+    let v = verify(
+        &p.verify_obstacles,
+        p.radius,
+        (0..traj.len()).map(|s| traj.points_at(s)),
+    );
+    if !rep.reached_goal {
+        return Err(rep.message);
+    }
+    Ok((
+        rep.reached_goal,
+        v.colliding_steps,
+        v.min_clearance,
+        rep.steps,
+    ))
+}
+
+fn main() {
+    let count: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(50);
+    let (mut ok, mut failed) = (0, 0);
+    for i in 0..count {
+        let file = if i % 2 == 0 {
+            random_maze_2d(100 + i as u64, 5)
+        } else {
+            random_field_3d(200 + i as u64, 2 + (i / 2) % 5, 18)
+        };
+        let name = file.name.clone();
+        let res = match from_file(file) {
+            Err(e) => Err(format!("invalid scene: {e}")),
+            Ok(Scenario::D2(p)) => run(&p),
+            Ok(Scenario::D3(p)) => run(&p),
+        };
+        match res {
+            Ok((true, 0, c, steps)) => {
+                ok += 1;
+                println!("{name:24} ok      {steps:6} steps, min clearance {c:.4} m");
+            }
+            Ok((_, col, c, _)) => {
+                failed += 1;
+                println!("{name:24} UNSAFE  {col} colliding steps, min clearance {c:.4}");
+            }
+            Err(e) => {
+                failed += 1;
+                println!("{name:24} FAILED  {e}");
+            }
+        }
+    }
+    println!("{ok} passed, {failed} failed");
+}
