@@ -125,6 +125,15 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
                 }
             }
         }
+        // and a few seeded random poses, so phase 1 is not stuck with one basin
+        let mut rng = crate::testing::SplitMix::new((i * 7919 + j) as u64);
+        for _ in 0..4 {
+            let mut t = self.start.clone();
+            for a in t.angles.iter_mut() {
+                *a = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
+            }
+            templates.push(t);
+        }
         for template in &templates {
             let mut guess = template.clone();
             let c = centroid(self.robot, template);
@@ -316,16 +325,16 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         return Ok(finish(b, route, waypoints));
     }
     // automatic seeds along a grid path of the arm's centroid
-    // The seed path runs along the base's driven axes at the start pose's centroid offset; on
-    // the other axes each grid cell is a column from the base to the centroid.
+    // The seed path is planned for the base (the one edge point whose motion is fixed: it moves
+    // along the driven axes only), in the slice through the base's fixed coordinates; seeds are
+    // then lifted to the height of the start pose's centroid (or as high towards it as is free).
     let driven = robot.base_axes().to_vec();
     let from = centroid(robot, start);
     let mut to = centroid(robot, goal);
     let mut fixed = vec![(0.0, 0.0); D];
     for k in 0..D {
         if !driven.contains(&k) {
-            let (a, b) = (start.base[k], from[k]);
-            fixed[k] = (a.min(b), a.max(b));
+            fixed[k] = (start.base[k], start.base[k]);
             to[k] = from[k];
         }
     }
@@ -355,9 +364,18 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         })?;
     let mut path = path;
     for p in path.iter_mut() {
-        for k in 0..D {
-            if !driven.contains(&k) {
-                p[k] = from[k];
+        // lift from the base's slice towards the centroid's height while the point stays free
+        let base_pt = *p;
+        for frac in [1.0, 0.75, 0.5, 0.25, 0.0] {
+            let mut q = base_pt;
+            for k in 0..D {
+                if !driven.contains(&k) {
+                    q[k] = start.base[k] + frac * (from[k] - start.base[k]);
+                }
+            }
+            if scene.point_clearance(&q, min_clear).is_ok() || frac == 0.0 {
+                *p = q;
+                break;
             }
         }
     }

@@ -1,0 +1,78 @@
+//! Algorithm 1 end to end on the built-in scenarios: plan, simulate, verify independently.
+
+use safe_mra::route::plan;
+use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with};
+use safe_mra::sim::simulate;
+use safe_mra::verify::verify;
+
+fn check<const D: usize>(p: &Problem<D>) {
+    let plan = plan(
+        &p.scene,
+        &p.robot,
+        &p.start,
+        &p.goal,
+        p.seeds.as_deref(),
+        &p.route,
+    )
+    .unwrap();
+    // every ellipsoid on the route lies in its polytope and the polytopes are obstacle-free
+    for &r in &plan.route {
+        let reg = &plan.regions[r];
+        let (l, d) = &reg.shape;
+        for (a, b) in reg.polytope.normals.iter().zip(&reg.polytope.offsets) {
+            assert!((l.transpose() * a).norm() + a.dot(d) <= b + 1e-9);
+        }
+        assert!(reg.mvie_gap <= 1e-3);
+    }
+    assert_eq!(plan.waypoints.len(), plan.route.len());
+    let ells: Vec<_> = plan
+        .route
+        .iter()
+        .map(|&i| plan.regions[i].ellipsoid.clone())
+        .collect();
+    let (traj, rep) = simulate(
+        &p.robot,
+        &ells,
+        &plan.waypoints,
+        &p.start,
+        &p.sim,
+        &mut |_, _| {},
+    );
+    assert!(rep.reached_goal, "{}: {}", p.name, rep.message);
+    assert!(
+        rep.min_barrier >= 0.0,
+        "{}: min barrier {}",
+        p.name,
+        rep.min_barrier
+    );
+    assert_eq!(rep.qp_infeasible, 0);
+    let v = verify(
+        &p.verify_obstacles,
+        p.radius,
+        (0..traj.len()).map(|s| traj.points_at(s)),
+    );
+    assert_eq!(
+        v.colliding_steps, 0,
+        "{}: min clearance {}",
+        p.name, v.min_clearance
+    );
+    assert!(v.min_clearance > 0.0);
+}
+
+#[test]
+fn maze2d_reaches_the_goal_safely() {
+    let Some(Ok(Scenario::D2(p))) = builtin("maze2d") else {
+        panic!("maze2d is 2D")
+    };
+    check(&p);
+}
+
+#[test]
+fn mra3d_reaches_the_goal_safely_for_2_to_8_edge_points() {
+    for n in 2..=8 {
+        let Ok(Scenario::D3(p)) = mra3d_with(n) else {
+            panic!("mra3d is 3D")
+        };
+        check(&p);
+    }
+}
