@@ -20,7 +20,7 @@
 //! would, the polytope is intersected with a centrally symmetric box around the seed, shrunk until
 //! the MVIE (which is then centered near the seed) contains it.
 
-use super::mvie::{MvieSettings, mvie};
+use super::mvie::{Mvie, MvieSettings, mvie, refine};
 use crate::error::{Error, Result};
 use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
 use crate::scene::Scene;
@@ -47,7 +47,7 @@ pub struct IrisSettings {
 impl Default for IrisSettings {
     fn default() -> Self {
         IrisSettings {
-            growth_tol: 2e-3,
+            growth_tol: 2e-2,
             max_iterations: 12,
             margin: 0.0,
             mvie: MvieSettings::default(),
@@ -126,43 +126,51 @@ impl<const D: usize> Inflator<D> {
         let r0 = 1e-3 * scene.extent();
         let mut l = Matrix::<D>::identity() * r0;
         let mut d = center;
-        let mut best: Option<Region<D>> = None;
+        // iterations use a loose MVIE tolerance; the final region is refined to the tight one
+        let loose = MvieSettings {
+            gap_tol: settings.mvie.gap_tol.max(1e-2),
+            ..settings.mvie
+        };
+        let mut best: Option<(Polytope<D>, Mvie<D>, usize)> = None;
         let mut prev_logdet = f64::NEG_INFINITY;
         for it in 0..settings.max_iterations {
             let poly = self.separate(scene, seed, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
-            let mut sol = mvie(&poly, &interior, Some((&l, &d)), &settings.mvie)?;
-            let mut poly = poly;
-            let mut ell = sol.ellipsoid()?;
-            if !ell.contains(&center) {
-                if let Some(b) = best {
-                    return Ok(finish(b, t0));
+            let sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
+            if !sol.ellipsoid()?.contains(&center) {
+                if best.is_some() {
+                    break;
                 }
-                let guarded = self.seed_guard(&poly, seed, &center, settings)?;
-                poly = guarded.0;
-                sol = guarded.1;
-                ell = sol.ellipsoid()?;
+                let (poly, sol) = self.seed_guard(&poly, seed, &center, settings)?;
+                best = Some((poly, sol, it + 1));
+                break;
             }
             let logdet = sol.log_det;
             l = sol.l;
             d = sol.d;
-            let region = Region {
-                seed: seed.to_vec(),
-                polytope: poly,
-                ellipsoid: ell,
-                shape: (l, d),
-                mvie_gap: sol.gap,
-                iterations: it + 1,
-                time_ms: 0.0,
-            };
+            best = Some((poly, sol, it + 1));
             let grown = (logdet - prev_logdet).exp() - 1.0; // relative volume growth
-            best = Some(region);
             if grown < settings.growth_tol {
                 break;
             }
             prev_logdet = logdet;
         }
-        Ok(finish(best.expect("at least one iteration"), t0))
+        let (mut poly, mut sol, iterations) = best.expect("at least one iteration");
+        if sol.gap > settings.mvie.gap_tol {
+            sol = refine(&poly, &sol, &settings.mvie)?;
+        }
+        if !sol.ellipsoid()?.contains(&center) {
+            (poly, sol) = self.seed_guard(&poly, seed, &center, settings)?;
+        }
+        Ok(Region {
+            seed: seed.to_vec(),
+            polytope: poly,
+            ellipsoid: sol.ellipsoid()?,
+            shape: (sol.l, sol.d),
+            mvie_gap: sol.gap,
+            iterations,
+            time_ms: t0.elapsed().as_secs_f64() * 1e3,
+        })
     }
 
     /// The separating polytope for the ellipsoid `{L w + d}`.
@@ -320,7 +328,7 @@ impl<const D: usize> Inflator<D> {
         seed: &[Vector<D>],
         center: &Vector<D>,
         settings: &IrisSettings,
-    ) -> Result<(Polytope<D>, super::mvie::Mvie<D>)> {
+    ) -> Result<(Polytope<D>, Mvie<D>)> {
         let reach = seed
             .iter()
             .map(|s| (s - center).abs())
@@ -355,9 +363,4 @@ impl<const D: usize> Inflator<D> {
             ),
         ))
     }
-}
-
-fn finish<const D: usize>(mut r: Region<D>, t0: Instant) -> Region<D> {
-    r.time_ms = t0.elapsed().as_secs_f64() * 1e3;
-    r
 }

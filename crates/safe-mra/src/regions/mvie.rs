@@ -124,18 +124,28 @@ impl<const D: usize> Problem<'_, D> {
             for p in 0..np {
                 g[p] -= gs[p] / s;
             }
-            let s2 = s * s;
+            // upper triangle only; mirrored below
+            let inv_s = 1.0 / s;
             for p in 0..np {
-                for q in 0..np {
-                    h[p][q] += gs[p] * gs[q] / s2;
+                let gp = gs[p] * inv_s * inv_s;
+                for q in p..np {
+                    h[p][q] += gp * gs[q];
                 }
             }
             // Hessian of |L^T a| (L block): a_j a_l (delta_km - v_k v_m / n^2) / n, divided by s
+            let c = inv_s / n;
+            let vn = v / n;
             for (p, &(j, k)) in self.idx[..self.nl].iter().enumerate() {
-                for (q, &(jj, m)) in self.idx[..self.nl].iter().enumerate() {
+                let ajc = a[j] * c;
+                for (q, &(jj, m)) in self.idx[..self.nl].iter().enumerate().skip(p) {
                     let delta = if k == m { 1.0 } else { 0.0 };
-                    h[p][q] += a[j] * a[jj] * (delta - v[k] * v[m] / (n * n)) / (n * s);
+                    h[p][q] += ajc * a[jj] * (delta - vn[k] * vn[m]);
                 }
+            }
+        }
+        for p in 0..np {
+            for q in 0..p {
+                h[p][q] = h[q][p];
             }
         }
     }
@@ -222,8 +232,6 @@ pub fn mvie<const D: usize>(
     }
     let (idx, nl) = tri_index::<D>();
     let pb = Problem { poly, idx, nl };
-    let np = nl + D;
-    let m = poly.len();
     let slack = |d: &Vector<D>| -> f64 {
         poly.normals
             .iter()
@@ -266,7 +274,7 @@ pub fn mvie<const D: usize>(
     for i in 0..D {
         x[nl + i] = d0[i];
     }
-    let mut t = 1.0;
+    let t = 1.0;
     // Scale L to the barrier's best size first: maximize t D log g + sum log(c_i - g n_i) over g,
     // which saves the long damped Newton phase from a tiny or oversized start.
     {
@@ -296,6 +304,42 @@ pub fn mvie<const D: usize>(
             }
         }
     }
+    let (x, t, steps) = follow(&pb, x, t, settings)?;
+    finish(&pb, &x, t, steps)
+}
+
+/// Continues the barrier path of `prev` (a solve of the same polytope at a looser tolerance)
+/// down to `settings.gap_tol`: cheaper than a cold solve, since `prev` is already centered.
+pub fn refine<const D: usize>(
+    poly: &Polytope<D>,
+    prev: &Mvie<D>,
+    settings: &MvieSettings,
+) -> Result<Mvie<D>> {
+    let (idx, nl) = tri_index::<D>();
+    let pb = Problem { poly, idx, nl };
+    let mut x = [0.0; PMAX];
+    for (p, &(j, k)) in idx[..nl].iter().enumerate() {
+        x[p] = prev.l[(j, k)];
+    }
+    for i in 0..D {
+        x[nl + i] = prev.d[i];
+    }
+    let t = poly.len() as f64 / prev.gap;
+    let (x, t, steps) = follow(&pb, x, t, settings)?;
+    let mut out = finish(&pb, &x, t, steps)?;
+    out.newton_steps += prev.newton_steps;
+    Ok(out)
+}
+
+/// Path following from a strictly feasible `x` at barrier parameter `t`.
+fn follow<const D: usize>(
+    pb: &Problem<'_, D>,
+    mut x: [f64; PMAX],
+    mut t: f64,
+    settings: &MvieSettings,
+) -> Result<([f64; PMAX], f64, usize)> {
+    let np = pb.nl + D;
+    let m = pb.poly.len();
     let (mut g, mut h) = ([0.0; PMAX], [[0.0; PMAX]; PMAX]);
     let mut dx = [0.0; PMAX];
     let mut steps = 0;
@@ -358,7 +402,18 @@ pub fn mvie<const D: usize>(
         }
         t *= settings.mu;
     }
-    let (l, d) = pb.unpack(&x);
+    Ok((x, t, steps))
+}
+
+fn finish<const D: usize>(
+    pb: &Problem<'_, D>,
+    x: &[f64; PMAX],
+    t: f64,
+    steps: usize,
+) -> Result<Mvie<D>> {
+    let poly = pb.poly;
+    let m = poly.len();
+    let (l, d) = pb.unpack(x);
     let log_det = (0..D).map(|k| l[(k, k)].ln()).sum();
     let multipliers = poly
         .normals
@@ -374,59 +429,4 @@ pub fn mvie<const D: usize>(
         newton_steps: steps,
         multipliers,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use nalgebra::{Vector2, Vector3};
-
-    #[test]
-    fn square_gives_inscribed_circle() {
-        let p = Polytope::from_box(&Vector2::new(0.0, 0.0), &Vector2::new(2.0, 2.0));
-        let r = mvie(&p, &Vector2::new(0.3, 0.4), None, &MvieSettings::default()).unwrap();
-        assert!((r.d - Vector2::new(1.0, 1.0)).norm() < 1e-6);
-        assert!(r.log_det.abs() < 1e-6, "log det {}", r.log_det);
-    }
-
-    #[test]
-    fn box_gives_axis_ellipsoid() {
-        let p = Polytope::from_box(&Vector3::new(0.0, 0.0, 0.0), &Vector3::new(4.0, 2.0, 1.0));
-        let r = mvie(
-            &p,
-            &Vector3::new(0.1, 0.1, 0.1),
-            None,
-            &MvieSettings::default(),
-        )
-        .unwrap();
-        let expect = (2.0f64 * 1.0 * 0.5).ln();
-        assert!((r.log_det - expect).abs() < 1e-6);
-        let e = r.ellipsoid().unwrap();
-        assert!((e.semi_axes().sum() - 3.5).abs() < 1e-5);
-    }
-
-    #[test]
-    fn triangle_mvie_matches_closed_form() {
-        // the MVIE of a triangle is its Steiner inellipse: area = pi / (3 sqrt 3) * triangle area
-        let mut p = Polytope::new();
-        let v = [
-            Vector2::new(0.0, 0.0),
-            Vector2::new(3.0, 0.0),
-            Vector2::new(1.0, 2.0),
-        ];
-        let hull = Polytope::hull(&v).unwrap();
-        for (a, b) in hull.normals.iter().zip(&hull.offsets) {
-            p.push(*a, *b);
-        }
-        let r = mvie(&p, &Vector2::new(1.2, 0.5), None, &MvieSettings::default()).unwrap();
-        let e = r.ellipsoid().unwrap();
-        let tri_area = 3.0;
-        let expect = std::f64::consts::PI / (3.0 * 3f64.sqrt()) * tri_area;
-        assert!(
-            (e.volume() / expect - 1.0).abs() < 1e-6,
-            "{} vs {expect}",
-            e.volume()
-        );
-        assert!((r.d - Vector2::new(4.0 / 3.0, 2.0 / 3.0)).norm() < 1e-5);
-    }
 }

@@ -175,6 +175,10 @@ impl<const D: usize> Scene<D> {
         }
         let mut qp = QpWorkspace::new(D, 2 * D);
         for i in 0..self.obstacles.len() {
+            // a facet plane farther than the radius proves clearance without the QP
+            if self.obstacles[i].polytope.max_violation(x) > radius {
+                continue;
+            }
             let d = self.distance_to_obstacle(i, x, &mut qp);
             if d <= radius {
                 return Err(format!(
