@@ -1,7 +1,8 @@
 //! The generated scene suite: random 2D mazes with a rod and random 3D box fields with an MRA of
 //! 2 to 6 edge points, each planned, simulated (Algorithm 1) and verified independently.
 //!
-//! `cargo run --release -p safe-mra --example suite [-- COUNT]`
+//! `cargo run --release -p safe-mra --example suite [-- COUNT [BOXES]]` (default 50 scenes, 18
+//! boxes per 3D field).
 
 use safe_mra::route::plan;
 use safe_mra::scenario::{Problem, Scenario, from_file};
@@ -9,7 +10,7 @@ use safe_mra::sim::simulate;
 use safe_mra::testing::{random_field_3d, random_maze_2d};
 use safe_mra::verify::verify;
 
-fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize), String> {
+fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize, usize, usize), String> {
     let plan = plan(
         &p.scene,
         &p.robot,
@@ -45,6 +46,8 @@ fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize), Stri
         v.colliding_steps,
         v.min_clearance,
         rep.steps,
+        rep.stalls,
+        rep.recoveries,
     ))
 }
 
@@ -53,12 +56,16 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(50);
-    let (mut ok, mut failed) = (0, 0);
+    let boxes: usize = std::env::args()
+        .nth(2)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(18);
+    let (mut ok, mut failed, mut stalls, mut recoveries) = (0, 0, 0, 0);
     for i in 0..count {
         let file = if i % 2 == 0 {
             random_maze_2d(100 + i as u64, 5)
         } else {
-            random_field_3d(200 + i as u64, 2 + (i / 2) % 5, 18)
+            random_field_3d(200 + i as u64, 2 + (i / 2) % 5, boxes)
         };
         let name = file.name.clone();
         let res = match from_file(file) {
@@ -67,11 +74,13 @@ fn main() {
             Ok(Scenario::D3(p)) => run(&p),
         };
         match res {
-            Ok((true, 0, c, steps)) => {
+            Ok((true, 0, c, steps, st, rc)) => {
                 ok += 1;
+                stalls += st;
+                recoveries += rc;
                 println!("{name:24} ok      {steps:6} steps, min clearance {c:.4} m");
             }
-            Ok((_, col, c, _)) => {
+            Ok((_, col, c, ..)) => {
                 failed += 1;
                 println!("{name:24} UNSAFE  {col} colliding steps, min clearance {c:.4}");
             }
@@ -81,5 +90,6 @@ fn main() {
             }
         }
     }
+    println!("stalls {stalls}, recoveries {recoveries}");
     println!("{ok} passed, {failed} failed");
 }

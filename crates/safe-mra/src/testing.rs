@@ -235,14 +235,28 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         a.extend((1..n_ep - 1).map(|_| rng.range(-0.8, 0.8)));
         a
     };
-    let start = ConfigSpec {
-        base: vec![1.5, rng.range(1.5, 4.5), 0.2],
-        angles: angles(&mut rng),
+    // poses whose edge points all lie inside the workspace (10 cm from its faces)
+    let robot = Robot::Mra(Mra::new(links.clone()).expect("positive links"));
+    let pose = |x: f64, rng: &mut SplitMix| -> ConfigSpec {
+        loop {
+            let c = ConfigSpec {
+                base: vec![x, rng.range(1.5, 4.5), 0.2],
+                angles: angles(rng),
+            };
+            let q = Config::new(Vector::<3>::from_column_slice(&c.base), c.angles.clone());
+            let mut pts = vec![Vector::<3>::zeros(); n_ep];
+            robot.positions(&q, &mut pts);
+            let hi = [10.0, 6.0, 4.0];
+            if pts
+                .iter()
+                .all(|p| (0..3).all(|k| p[k] >= 0.1 && p[k] <= hi[k] - 0.1))
+            {
+                return c;
+            }
+        }
     };
-    let goal = ConfigSpec {
-        base: vec![8.5, rng.range(1.5, 4.5), 0.2],
-        angles: angles(&mut rng),
-    };
+    let start = pose(1.5, &mut rng);
+    let goal = pose(8.5, &mut rng);
     let reach: f64 = links.iter().sum::<f64>() + 0.3;
     let mut obstacles = Vec::new();
     let mut tries = 0;

@@ -48,7 +48,7 @@ impl Default for RouteSettings {
         RouteSettings {
             iris: IrisSettings::default(),
             transition: TransitionSettings::default(),
-            max_regions: 80,
+            max_regions: 120,
             seed_spacing: None,
             grid_cells: 0,
         }
@@ -69,6 +69,7 @@ pub struct Plan<const D: usize> {
 }
 
 struct Builder<'a, const D: usize, R: Kinematics<D>> {
+    scene: &'a Scene<D>,
     robot: &'a R,
     start: &'a Config<D>,
     goal: &'a Config<D>,
@@ -271,6 +272,7 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     settings: &RouteSettings,
 ) -> Result<Plan<D>> {
     let mut b = Builder {
+        scene,
         robot,
         start,
         goal,
@@ -347,24 +349,56 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     };
     let grid = Grid::new(scene, cells, &driven, &fixed);
     let min_clear = settings.iris.margin;
-    // prefer a path with room for the arm; relax the clearance until one exists
-    let path = [0.5 * reach, 0.3 * reach, 0.15 * reach, 0.0]
-        .iter()
-        .find_map(|c| grid.path(&from, &to, min_clear + c + 1e-9))
-        .ok_or_else(|| {
-            Error::planning(
-                "route",
-                format!(
-                    "the goal is unreachable: no collision-free path from {:?} to {:?} exists on a {}-cell grid",
-                    from.as_slice(),
-                    to.as_slice(),
-                    cells
-                ),
-            )
-        })?;
-    let mut path = path;
+    let hcell = driven.iter().map(|&k| grid.cell[k]).fold(0.0, f64::max);
+    let spacing = settings
+        .seed_spacing
+        .unwrap_or((0.5 * reach).max(2.0 * hcell));
+    // Paths with room for the arm first; when the chain along one cannot be completed, the next
+    // (tighter) path adds its regions to the same graph.
+    let mut last_err = None;
+    let mut any_path = false;
+    for clearance in [0.5 * reach, 0.3 * reach, 0.15 * reach, 0.0] {
+        let Some(path) = grid.path(&from, &to, min_clear + clearance + 1e-9) else {
+            continue;
+        };
+        any_path = true;
+        let path = lift(scene, &driven, start, &from, min_clear, path);
+        match follow_path(&mut b, &path, spacing, hcell, &from, &iris, settings) {
+            Ok(route) => {
+                let waypoints = b.waypoints(&route)?;
+                return Ok(finish(b, route, waypoints));
+            }
+            Err(e) => last_err = Some(e),
+        }
+        if b.regions.len() >= settings.max_regions {
+            break;
+        }
+    }
+    if !any_path {
+        return Err(Error::planning(
+            "route",
+            format!(
+                "the goal is unreachable: no collision-free path from {:?} to {:?} exists on a {}-cell grid",
+                from.as_slice(),
+                to.as_slice(),
+                cells
+            ),
+        ));
+    }
+    Err(last_err.expect("a path was tried"))
+}
+
+/// Lifts path points from the base's slice towards the start pose's centroid height, as high
+/// as stays free.
+fn lift<const D: usize>(
+    scene: &Scene<D>,
+    driven: &[usize],
+    start: &Config<D>,
+    from: &Vector<D>,
+    min_clear: f64,
+    mut path: Vec<Vector<D>>,
+) -> Vec<Vector<D>> {
     for p in path.iter_mut() {
-        // lift from the base's slice towards the centroid's height while the point stays free
         let base_pt = *p;
         for frac in [1.0, 0.75, 0.5, 0.25, 0.0] {
             let mut q = base_pt;
@@ -379,10 +413,22 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
             }
         }
     }
-    let hcell = driven.iter().map(|&k| grid.cell[k]).fold(0.0, f64::max);
-    let spacing = settings
-        .seed_spacing
-        .unwrap_or((0.5 * reach).max(2.0 * hcell));
+    path
+}
+
+/// Seeds along `path`, refined where the chain breaks; the route once one exists.
+fn follow_path<const D: usize, R: Kinematics<D>>(
+    b: &mut Builder<'_, D, R>,
+    path: &[Vector<D>],
+    spacing: f64,
+    hcell: f64,
+    from: &Vector<D>,
+    iris: &IrisSettings,
+    settings: &RouteSettings,
+) -> Result<Vec<usize>> {
+    let scene = b.scene;
+    let margin = settings.transition.margin;
+    let from = *from;
     // seeds every `spacing` of arc length
     let mut seeds_pts = vec![path[0]];
     let mut acc = 0.0;
@@ -405,20 +451,18 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
             Some(r) => Some(r),
             None => b
                 .inflator
-                .inflate(scene, &[s], &iris)
+                .inflate(scene, &[s], iris)
                 .ok()
                 .map(|r| b.add_region(r)),
         };
         chain.push((s, idx));
         if let Some(route) = b.shortest() {
-            let waypoints = b.waypoints(&route)?;
-            return Ok(finish(b, route, waypoints));
+            return Ok(route);
         }
     }
     loop {
         if let Some(route) = b.shortest() {
-            let waypoints = b.waypoints(&route)?;
-            return Ok(finish(b, route, waypoints));
+            return Ok(route);
         }
         let reach = b.reachable();
         // the first place along the chain where reachability is lost
@@ -443,20 +487,6 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         } else {
             (chain[k - 1].0, chain[k].0)
         };
-        if std::env::var("SAFE_MRA_DEBUG").is_ok() {
-            eprintln!("gap at chain {k}: {:?} -> {:?}", p.as_slice(), q.as_slice());
-            for (i, (s, r)) in chain.iter().enumerate() {
-                let info = r.map(|r| {
-                    (
-                        reach[r],
-                        b.regions[r].ellipsoid.center().as_slice().to_vec(),
-                        b.regions[r].ellipsoid.semi_axes().as_slice().to_vec(),
-                        b.adj[r].iter().map(|e| e.0).collect::<Vec<_>>(),
-                    )
-                });
-                eprintln!("  {i} seed {:?} region {:?} {:?}", s.as_slice(), r, info);
-            }
-        }
         if (q - p).norm() < 0.5 * hcell || b.regions.len() >= settings.max_regions {
             return Err(Error::planning(
                 "route",
@@ -472,7 +502,7 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         let mid = (p + q) * 0.5;
         let idx = b
             .inflator
-            .inflate(scene, &[mid], &iris)
+            .inflate(scene, &[mid], iris)
             .ok()
             .map(|r| b.add_region(r));
         chain.insert(k, (mid, idx));
