@@ -80,8 +80,12 @@ impl<const D: usize> Grid<D> {
         {
             let p = *p;
             let mut c = f64::INFINITY;
+            // workspace faces across the axes the path moves along (a collapsed axis is the
+            // base's fixed coordinate: its distance to the floor is not room to move in)
             for k in 0..D {
-                c = c.min(p[k] - scene.lower[k]).min(scene.upper[k] - p[k]);
+                if self.dims[k] > 1 {
+                    c = c.min(p[k] - scene.lower[k]).min(scene.upper[k] - p[k]);
+                }
             }
             for ob in &scene.obstacles {
                 // quick bound from the bounding box first
