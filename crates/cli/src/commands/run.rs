@@ -230,7 +230,24 @@ fn go<const D: usize>(
     };
     let o = execute(p, &mut progress)?;
     bar.finish_and_clear();
-    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&p.name));
+    // the scenario's name becomes one directory name, never a path
+    let safe_name: String = p
+        .name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let safe_name = if safe_name.is_empty() || safe_name.chars().all(|c| c == '.') {
+        "scenario".to_string()
+    } else {
+        safe_name
+    };
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(safe_name));
     write_file(
         &dir.join("regions.json"),
         to_json(&regions_json(&o.plan)).as_bytes(),

@@ -328,9 +328,13 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
             let goal_of_step = aim.as_ref().unwrap_or(target);
             proportional(&q, goal_of_step, &axes, settings.gain, &mut nominal);
             let t0 = Instant::now();
-            let out = filter
-                .filter(robot, &q, ell, &nominal, &params)
-                .expect("validated inputs");
+            let out = match filter.filter(robot, &q, ell, &nominal, &params) {
+                Ok(out) => out,
+                Err(e) => {
+                    rep.message = format!("stopped: the safety filter rejected its input ({e})");
+                    break 'regions;
+                }
+            };
             let qp_us = t0.elapsed().as_secs_f64() * 1e6;
             qp_times.push(qp_us);
             if out.status == Status::Optimal {
