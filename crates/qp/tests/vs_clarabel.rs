@@ -257,6 +257,10 @@ fn agrees_with_clarabel_on_10000_instances() {
             ),
         }
     }
+    eprintln!(
+        "optimal {}, infeasible {}, with active constraints {}, Clarabel inconclusive {inconclusive}",
+        counts[0], counts[1], counts[2]
+    );
     assert!(
         inconclusive <= 50,
         "Clarabel failed on {inconclusive} instances"
