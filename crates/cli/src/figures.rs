@@ -106,6 +106,46 @@ impl<const D: usize> View<D> {
     }
 }
 
+/// Vertices of `{x : a x <= b}` (every D faces whose planes meet in a point inside all faces).
+fn polytope_vertices<const D: usize>(p: &safe_mra::geometry::Polytope<D>) -> Vec<Vector<D>> {
+    let m = p.len();
+    let mut out = Vec::new();
+    let mut idx = [0usize; 3];
+    fn rec<const D: usize>(
+        p: &safe_mra::geometry::Polytope<D>,
+        start: usize,
+        depth: usize,
+        idx: &mut [usize; 3],
+        out: &mut Vec<Vector<D>>,
+    ) {
+        if depth == D {
+            let mut a = Matrix::<D>::zeros();
+            let mut b = Vector::<D>::zeros();
+            for r in 0..D {
+                for c in 0..D {
+                    a[(r, c)] = p.normals[idx[r]][c];
+                }
+                b[r] = p.offsets[idx[r]];
+            }
+            if let Some(inv) = a.try_inverse() {
+                let x = inv * b;
+                if x.iter().all(|v| v.is_finite()) && p.max_violation(&x) <= 1e-7 {
+                    out.push(x);
+                }
+            }
+            return;
+        }
+        for i in start..p.len() {
+            idx[depth] = i;
+            rec(p, i + 1, depth + 1, idx, out);
+        }
+    }
+    if m >= D {
+        rec(p, 0, 0, &mut idx, &mut out);
+    }
+    out
+}
+
 /// Convex hull (monotone chain) of 2D points, counter-clockwise.
 fn hull2(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
@@ -297,13 +337,14 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     regions: &[Region<D>],
     route: &[usize],
     waypoints: &[Config<D>],
+    polytopes: bool,
 ) -> Result<(), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let ((x0, x1), (y0, y1)) = s.bounds;
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!(
-                "{}: obstacle-free ellipsoids and transition states",
+                "{}: obstacle-free regions and transition states",
                 s.problem.name
             ),
             ("sans-serif", 22),
@@ -322,6 +363,38 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
         .draw()
         .map_err(chart_err)?;
     s.draw_scene(&mut chart)?;
+    if polytopes {
+        // the safe sets in force are the route's polytopes
+        for (k, &i) in route.iter().enumerate() {
+            let poly = hull2(
+                polytope_vertices(&regions[i].polytope)
+                    .iter()
+                    .map(|v| s.view.proj(v))
+                    .collect(),
+            );
+            let col = RGBColor(220, 60, 160);
+            let series = chart
+                .draw_series(std::iter::once(Polygon::new(
+                    poly.clone(),
+                    col.mix(0.08).filled(),
+                )))
+                .map_err(chart_err)?;
+            if k == 0 {
+                series
+                    .label("safe polytope on the route")
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 15, y + 5)], col.mix(0.3).filled())
+                    });
+            }
+            let mut outline = poly;
+            if let Some(f) = outline.first().copied() {
+                outline.push(f);
+            }
+            chart
+                .draw_series(std::iter::once(PathElement::new(outline, col.mix(0.6))))
+                .map_err(chart_err)?;
+        }
+    }
     for (i, r) in regions.iter().enumerate() {
         let on_route = route.contains(&i);
         let col = if on_route {
@@ -503,6 +576,7 @@ pub fn write_all<const D: usize>(
     route: &[usize],
     waypoints: &[Config<D>],
     traj: &Trajectory<D>,
+    polytopes: bool,
 ) -> CliResult<Vec<String>> {
     register_font();
     let s = Scene2::new(problem);
@@ -522,6 +596,7 @@ pub fn write_all<const D: usize>(
                     regions,
                     route,
                     waypoints,
+                    polytopes,
                 ),
                 &f1.display().to_string(),
             )?;
@@ -545,6 +620,7 @@ pub fn write_all<const D: usize>(
                     regions,
                     route,
                     waypoints,
+                    polytopes,
                 ),
                 &f1.display().to_string(),
             )?;

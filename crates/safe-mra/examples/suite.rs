@@ -6,7 +6,7 @@
 
 use safe_mra::route::plan;
 use safe_mra::scenario::{Problem, Scenario, from_file};
-use safe_mra::sim::simulate;
+use safe_mra::sim::simulate_plan;
 use safe_mra::testing::{random_field_3d, random_maze_2d};
 use safe_mra::verify::verify;
 
@@ -20,19 +20,7 @@ fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize, usize
         &p.route,
     )
     .map_err(|e| e.to_string())?;
-    let ells: Vec<_> = plan
-        .route
-        .iter()
-        .map(|&i| plan.regions[i].ellipsoid.clone())
-        .collect();
-    let (traj, rep) = simulate(
-        &p.robot,
-        &ells,
-        &plan.waypoints,
-        &p.start,
-        &p.sim,
-        &mut |_, _| {},
-    );
+    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
     let v = verify(
         &p.verify_obstacles,
         p.radius,

@@ -2,7 +2,7 @@
 
 use safe_mra::route::plan;
 use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with};
-use safe_mra::sim::simulate;
+use safe_mra::sim::simulate_plan;
 use safe_mra::verify::verify;
 
 fn check<const D: usize>(p: &Problem<D>) {
@@ -25,19 +25,7 @@ fn check<const D: usize>(p: &Problem<D>) {
         assert!(reg.mvie_gap <= 1e-3);
     }
     assert_eq!(plan.waypoints.len(), plan.route.len());
-    let ells: Vec<_> = plan
-        .route
-        .iter()
-        .map(|&i| plan.regions[i].ellipsoid.clone())
-        .collect();
-    let (traj, rep) = simulate(
-        &p.robot,
-        &ells,
-        &plan.waypoints,
-        &p.start,
-        &p.sim,
-        &mut |_, _| {},
-    );
+    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
     assert!(rep.reached_goal, "{}: {}", p.name, rep.message);
     assert!(
         rep.min_barrier >= 0.0,

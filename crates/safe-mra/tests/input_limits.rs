@@ -3,7 +3,7 @@
 
 use safe_mra::route::plan;
 use safe_mra::scenario::{Scenario, ScenarioFile, builtin, from_file};
-use safe_mra::sim::simulate;
+use safe_mra::sim::simulate_plan;
 use safe_mra::verify::verify;
 
 #[test]
@@ -17,19 +17,7 @@ fn limited_inputs_are_respected() {
         panic!("mra3d is 3D")
     };
     let plan = plan(&p.scene, &p.robot, &p.start, &p.goal, None, &p.route).unwrap();
-    let ells: Vec<_> = plan
-        .route
-        .iter()
-        .map(|&i| plan.regions[i].ellipsoid.clone())
-        .collect();
-    let (traj, rep) = simulate(
-        &p.robot,
-        &ells,
-        &plan.waypoints,
-        &p.start,
-        &p.sim,
-        &mut |_, _| {},
-    );
+    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
     assert!(rep.reached_goal, "{}", rep.message);
     assert!(rep.min_barrier >= 0.0);
     let m = traj.m;
@@ -53,13 +41,6 @@ fn limited_inputs_are_respected() {
     let Some(Ok(Scenario::D3(free))) = builtin("mra3d") else {
         panic!()
     };
-    let (_, rep_free) = simulate(
-        &free.robot,
-        &ells,
-        &plan.waypoints,
-        &free.start,
-        &free.sim,
-        &mut |_, _| {},
-    );
+    let (_, rep_free) = simulate_plan(&free.robot, &plan, &free.start, &free.sim, &mut |_, _| {});
     assert!(rep.steps > rep_free.steps);
 }

@@ -6,7 +6,7 @@ use safe_mra::geometry::Vector;
 use safe_mra::kinematics::Config;
 use safe_mra::route::{Plan, plan};
 use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with, parse};
-use safe_mra::sim::{SimReport, Trajectory, simulate};
+use safe_mra::sim::{SimReport, Trajectory, simulate_plan};
 use safe_mra::verify::{Verdict, verify};
 use serde::Serialize;
 use serde_json::{Value, json};
@@ -66,6 +66,10 @@ pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
         .collect();
     json!({
         "dim": D,
+        "safe_set": match plan.safe_set {
+            safe_mra::route::SafeSetKind::Polytope => "polytope",
+            _ => "ellipsoid",
+        },
         "regions": regions,
         "edges": plan.edges,
         "route": plan.route,
@@ -83,6 +87,7 @@ struct Qp {
 #[derive(Serialize)]
 struct Summary {
     scenario: String,
+    safe_set: &'static str,
     reached_goal: bool,
     steps: usize,
     sim_time_s: f64,
@@ -188,13 +193,8 @@ pub fn execute<const D: usize>(
         &p.route,
     )?;
     let plan_time_s = t0.elapsed().as_secs_f64();
-    let ells: Vec<_> = plan
-        .route
-        .iter()
-        .map(|&i| plan.regions[i].ellipsoid.clone())
-        .collect();
     let t1 = Instant::now();
-    let (traj, report) = simulate(&p.robot, &ells, &plan.waypoints, &p.start, &p.sim, progress);
+    let (traj, report) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, progress);
     let sim_time_s = t1.elapsed().as_secs_f64();
     let verdict = verify(
         &p.verify_obstacles,
@@ -265,11 +265,16 @@ fn go<const D: usize>(
             &route_regions,
             &o.plan.waypoints,
             &o.traj,
+            o.plan.safe_set == safe_mra::route::SafeSetKind::Polytope,
         )?;
     }
     let safe = o.verdict.colliding_steps == 0;
     let summary = Summary {
         scenario: p.name.clone(),
+        safe_set: match o.plan.safe_set {
+            safe_mra::route::SafeSetKind::Polytope => "polytope",
+            _ => "ellipsoid",
+        },
         reached_goal: o.report.reached_goal,
         steps: o.report.steps,
         sim_time_s: o.report.sim_time_s,
@@ -294,7 +299,7 @@ fn go<const D: usize>(
     };
     write_file(&dir.join("summary.json"), to_json(&summary).as_bytes())?;
     println!(
-        "{}: {} in {} steps ({:.2} s simulated) through {} regions; min barrier {:.4}, min clearance {:.4} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
+        "{}: {} in {} steps ({:.2} s simulated) through {} {} regions; min barrier {:.4}, min clearance {:.4} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
         p.name,
         if o.report.reached_goal {
             "reached the goal"
@@ -304,6 +309,7 @@ fn go<const D: usize>(
         o.report.steps,
         o.report.sim_time_s,
         o.plan.route.len(),
+        summary.safe_set,
         o.report.min_barrier,
         o.verdict.min_clearance,
         o.verdict.colliding_steps,

@@ -11,7 +11,7 @@
 //! single edge-point CBF-QP (EP CBF-QP) is the `N_ep = 1` special case of the same code.
 
 use crate::error::{Error, Result};
-use crate::geometry::Ellipsoid;
+use crate::geometry::SafeSet;
 use crate::kinematics::{Config, KinState, Kinematics};
 use mra_qp::{Constraint, Problem, QpWorkspace, Status};
 
@@ -45,7 +45,7 @@ pub struct FilterOutput<'a> {
     /// The safe input `u*` (length m). On an infeasible QP it is the last iterate and must not
     /// be applied as is; see [`status`](Self::status).
     pub u: &'a [f64],
-    /// `H_k(x_i)` at every edge point.
+    /// `H_k(x_i)` at every edge point (the smallest over the set's barriers).
     pub barrier: &'a [f64],
     /// Indices of the edge points whose CBF constraint is active at `u*`.
     pub active: &'a [usize],
@@ -113,14 +113,15 @@ impl<const D: usize> SafetyFilter<D> {
         &self.qp
     }
 
-    /// Solves the MRA CBF-QP at configuration `q` against ellipsoid `ell` with nominal input
+    /// Solves the MRA CBF-QP at configuration `q` against the safe set `ell` (an ellipsoid as in
+    /// the paper, or any [`SafeSet`]: one constraint per edge point and barrier) with nominal input
     /// `nominal` (length m). Bad input (wrong lengths, non-finite numbers, alpha <= 0) is an
     /// error; an infeasible QP is a status.
     pub fn filter(
         &mut self,
         robot: &impl Kinematics<D>,
         q: &Config<D>,
-        ell: &Ellipsoid<D>,
+        ell: &impl SafeSet<D>,
         nominal: &[f64],
         params: &FilterParams<'_>,
     ) -> Result<FilterOutput<'_>> {
@@ -151,9 +152,13 @@ impl<const D: usize> SafetyFilter<D> {
             .solve(&problem, &mut self.u)
             .map_err(|e| Error::invalid("qp", e.to_string()))?;
         self.active.clear();
+        let per_point = ell.barriers();
         for c in self.qp.active() {
-            if let Constraint::Row(i) = c {
-                self.active.push(*i);
+            if let Constraint::Row(r) = c {
+                let i = r / per_point;
+                if !self.active.contains(&i) {
+                    self.active.push(i);
+                }
             }
         }
         Ok(FilterOutput {
@@ -164,27 +169,40 @@ impl<const D: usize> SafetyFilter<D> {
         })
     }
 
-    /// Row `i`: `a_i = grad H(x_i)^T J_i`, `b_i = -alpha H(x_i)` (eq. 12).
-    fn assemble(&mut self, ell: &Ellipsoid<D>, alpha: f64) {
+    /// Row `(i, j)`: `a = grad H_j(x_i)^T J_i`, `b = -alpha H_j(x_i)` (eq. 12), for every edge
+    /// point `i` and barrier `j` of the safe set. Buffers grow only when a set has more barriers
+    /// than any before.
+    fn assemble(&mut self, ell: &impl SafeSet<D>, alpha: f64) {
         let m = self.kin.inputs();
-        for i in 0..self.kin.points.len() {
-            let x = &self.kin.points[i];
-            let g = ell.gradient(x);
-            let h = ell.barrier(x);
-            self.h[i] = h;
-            self.b[i] = -alpha * h;
-            let row = &mut self.a[i * m..(i + 1) * m];
-            row.fill(0.0);
-            for r in 0..D {
-                let gr = g[r];
-                if gr == 0.0 {
-                    continue;
-                }
-                let jr = self.kin.jac_row(i, r);
-                for j in 0..m {
-                    row[j] += gr * jr[j];
+        let n = self.kin.points.len();
+        let k = ell.barriers();
+        if self.b.len() != n * k {
+            self.a.resize(n * k * m, 0.0);
+            self.b.resize(n * k, 0.0);
+        }
+        for i in 0..n {
+            let x = self.kin.points[i];
+            let mut hmin = f64::INFINITY;
+            for j in 0..k {
+                let g = ell.gradient_at(j, &x);
+                let h = ell.barrier_at(j, &x);
+                hmin = hmin.min(h);
+                let r = i * k + j;
+                self.b[r] = -alpha * h;
+                let row = &mut self.a[r * m..(r + 1) * m];
+                row.fill(0.0);
+                for ax in 0..D {
+                    let gr = g[ax];
+                    if gr == 0.0 {
+                        continue;
+                    }
+                    let jr = self.kin.jac_row(i, ax);
+                    for c in 0..m {
+                        row[c] += gr * jr[c];
+                    }
                 }
             }
+            self.h[i] = hmin;
         }
     }
 }

@@ -22,7 +22,7 @@
 //! `H >= 0`) and within any input box that contains 0; it shrinks the chord and divides `eps_i` by
 //! four. After `max_halvings` the guard stops the arm (`u = 0`), which is always safe.
 
-use crate::geometry::{Ellipsoid, Vector};
+use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, Kinematics};
 
 /// How a step was certified.
@@ -74,7 +74,7 @@ impl<const D: usize> StepGuard<D> {
         base_axes: &[usize],
         points: &[Vector<D>],
         u: &[f64],
-        ell: &Ellipsoid<D>,
+        ell: &impl SafeSet<D>,
         dt: f64,
     ) -> bool {
         let n1 = base_axes.len();
@@ -87,13 +87,13 @@ impl<const D: usize> StepGuard<D> {
                 accel += self.links[i - 1] * rate_sum * rate_sum;
             }
             let x1 = &self.next_points[i];
-            if ell.barrier(x1) < 0.0 {
+            if ell.min_barrier(x1) < 0.0 {
                 return false;
             }
             let eps = accel * dt * dt / 8.0;
             if eps > 0.0 {
-                let c0 = ell.clearance_lower_bound(&points[i]);
-                let c1 = ell.clearance_lower_bound(x1);
+                let c0 = ell.clearance_bound(&points[i]);
+                let c1 = ell.clearance_bound(x1);
                 if c0.min(c1) < eps {
                     return false;
                 }
@@ -111,7 +111,7 @@ impl<const D: usize> StepGuard<D> {
         q: &Config<D>,
         points: &[Vector<D>],
         u: &mut [f64],
-        ell: &Ellipsoid<D>,
+        ell: &impl SafeSet<D>,
         dt: f64,
     ) -> StepOutcome {
         let axes = robot.base_axes();

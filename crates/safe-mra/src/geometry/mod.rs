@@ -5,9 +5,11 @@
 mod ellipsoid;
 pub mod linalg;
 mod polytope;
+mod safe_set;
 
 pub use ellipsoid::Ellipsoid;
 pub use polytope::Polytope;
+pub use safe_set::SafeSet;
 
 /// A point or vector in `D` dimensions.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;

@@ -18,19 +18,25 @@ use crate::regions::{Inflator, IrisSettings, Region};
 use crate::scene::Scene;
 
 /// Inflates a region around configuration `q` whose ellipsoid holds every edge point with
-/// `H >= margin`.
+/// `H >= margin` (with `margin = None`, only its polytope must hold the arm, which it does by
+/// construction).
 pub fn arm_region<const D: usize>(
     inflator: &mut Inflator<D>,
     scene: &Scene<D>,
     robot: &impl Kinematics<D>,
     q: &Config<D>,
     iris: &IrisSettings,
-    margin: f64,
+    margin: Option<f64>,
     what: &str,
 ) -> Result<Region<D>> {
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
     let region = inflator.inflate(scene, &pts, iris)?;
+    // with polytope safe sets (no margin asked of the ellipsoid) the seed's hull is inside by
+    // construction
+    let Some(margin) = margin else {
+        return Ok(region);
+    };
     if pts.iter().all(|p| region.ellipsoid.barrier(p) >= margin) {
         return Ok(region);
     }

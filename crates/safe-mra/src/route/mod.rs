@@ -21,7 +21,7 @@ pub use arm_region::arm_region;
 pub use grid::Grid;
 
 use crate::error::{Error, Result};
-use crate::geometry::{Ellipsoid, Vector};
+use crate::geometry::{Ellipsoid, SafeSet, Vector};
 use crate::kinematics::{Config, Kinematics};
 use crate::regions::{Inflator, IrisSettings, Region};
 use crate::scene::Scene;
@@ -41,6 +41,20 @@ pub struct RouteSettings {
     pub seed_spacing: Option<f64>,
     /// Grid cells along the longest workspace axis for the seed path.
     pub grid_cells: usize,
+    /// Which safe sets the CBF keeps the edge points in.
+    pub safe_set: SafeSetKind,
+}
+
+/// The safe sets of the CBF.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SafeSetKind {
+    /// The paper's ellipsoids `H = 1 - (x-c)^T B (x-c)` (the MVIE of each region).
+    Ellipsoid,
+    /// The regions' polytopes, one linear barrier per face (`H_f = b_f - a_f x`, metres): larger
+    /// sets that overlap more, at the price of more constraints per step.
+    Polytope,
+    /// Ellipsoids; if no route exists with them, polytopes.
+    Auto,
 }
 
 impl Default for RouteSettings {
@@ -51,6 +65,7 @@ impl Default for RouteSettings {
             max_regions: 120,
             seed_spacing: None,
             grid_cells: 0,
+            safe_set: SafeSetKind::Auto,
         }
     }
 }
@@ -66,9 +81,12 @@ pub struct Plan<const D: usize> {
     pub route: Vec<usize>,
     /// Transition states between consecutive route regions, then the goal.
     pub waypoints: Vec<Config<D>>,
+    /// The safe sets the route was planned for (never `Auto`).
+    pub safe_set: SafeSetKind,
 }
 
 struct Builder<'a, const D: usize, R: Kinematics<D>> {
+    kind: SafeSetKind,
     scene: &'a Scene<D>,
     robot: &'a R,
     start: &'a Config<D>,
@@ -108,16 +126,31 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
     /// A transition state between regions `i` and `j`, if one is found.
     fn connect(&mut self, i: usize, j: usize) -> Option<Config<D>> {
         let (ei, ej) = (&self.regions[i].ellipsoid, &self.regions[j].ellipsoid);
-        let (lo_i, hi_i) = ei.bounding_box();
-        let (lo_j, hi_j) = ej.bounding_box();
-        if (0..D).any(|k| lo_i[k] > hi_j[k] || lo_j[k] > hi_i[k]) {
-            return None;
-        }
-        let p = deepest_point(ei, ej)?;
-        let ells: [&Ellipsoid<D>; 2] = [ei, ej];
+        let p = match self.kind {
+            SafeSetKind::Polytope => {
+                let mid = (ei.center() + ej.center()) * 0.5;
+                let (p, depth) = deepest_polytope_point(
+                    &self.regions[i].polytope,
+                    &self.regions[j].polytope,
+                    &mid,
+                )?;
+                if depth <= self.settings.transition.margin {
+                    return None;
+                }
+                p
+            }
+            _ => {
+                let (lo_i, hi_i) = ei.bounding_box();
+                let (lo_j, hi_j) = ej.bounding_box();
+                if (0..D).any(|k| lo_i[k] > hi_j[k] || lo_j[k] > hi_i[k]) {
+                    return None;
+                }
+                deepest_point(ei, ej)?
+            }
+        };
         let axes = self.robot.base_axes().to_vec();
         // shapes to try: the start and goal poses, then the witnesses of edges already found at
-        // either region (poses known to fit one of the two ellipsoids)
+        // either region (poses known to fit one of the two sets)
         let mut templates: Vec<Config<D>> = vec![self.start.clone(), self.goal.clone()];
         for &r in &[i, j] {
             for &(o, _) in self.adj[r].iter().take(4) {
@@ -141,14 +174,36 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
             for &ax in &axes {
                 guess.base[ax] += p[ax] - c[ax];
             }
-            if let Ok(q) =
-                self.solver
-                    .solve(self.robot, &ells, &guess, &guess, &self.settings.transition)
-            {
+            if let Some(q) = self.transition(i, j, &guess, &guess) {
                 return Some(q);
             }
         }
         None
+    }
+
+    /// A transition state between regions `i` and `j` in the safe sets in force.
+    fn transition(
+        &mut self,
+        i: usize,
+        j: usize,
+        reference: &Config<D>,
+        init: &Config<D>,
+    ) -> Option<Config<D>> {
+        let t = self.settings.transition;
+        match self.kind {
+            SafeSetKind::Polytope => {
+                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
+                self.solver
+                    .solve(self.robot, &sets, reference, init, &t)
+                    .ok()
+            }
+            _ => {
+                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
+                self.solver
+                    .solve(self.robot, &sets, reference, init, &t)
+                    .ok()
+            }
+        }
     }
 
     /// Dijkstra from region 0 to region 1.
@@ -207,21 +262,14 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         let mut prev = self.start.clone();
         for k in 0..route.len().saturating_sub(1) {
             let (a, b) = (route[k], route[k + 1]);
-            let ells: [&Ellipsoid<D>; 2] = [&self.regions[a].ellipsoid, &self.regions[b].ellipsoid];
-            let w = match self.solver.solve(
-                self.robot,
-                &ells,
-                &prev,
-                &prev,
-                &self.settings.transition,
-            ) {
-                Ok(w) => w,
-                Err(_) => {
+            let w = match self.transition(a, b, &prev.clone(), &prev.clone()) {
+                Some(w) => w,
+                None => {
                     let init = self.witness[&(a, b)].clone();
-                    self.solver.solve(self.robot, &ells, &prev, &init, &self.settings.transition).map_err(|e| {
+                    self.transition(a, b, &prev.clone(), &init).ok_or_else(|| {
                         Error::planning(
                             "transition",
-                            format!("no transition state between regions {a} and {b} (best barrier {:.4})", e.best_barrier),
+                            format!("no transition state between regions {a} and {b}"),
                         )
                     })?
                 }
@@ -232,6 +280,45 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
         out.push(self.goal.clone());
         Ok(out)
     }
+}
+
+/// The point of `pi ∩ pj` farthest inside both (the largest `t` with `a x + t <= b` for every
+/// face, a Chebyshev centre, regularized towards `near`), and that depth; `None` if they do not
+/// overlap.
+pub fn deepest_polytope_point<const D: usize>(
+    pi: &crate::geometry::Polytope<D>,
+    pj: &crate::geometry::Polytope<D>,
+    near: &Vector<D>,
+) -> Option<(Vector<D>, f64)> {
+    use mra_qp::{Problem, QpWorkspace, Status};
+    let mut a = Vec::with_capacity((pi.len() + pj.len()) * (D + 1));
+    let mut b = Vec::with_capacity(pi.len() + pj.len());
+    for p in [pi, pj] {
+        for (n, off) in p.normals.iter().zip(&p.offsets) {
+            // off - n.(near + y) - t >= 0
+            a.extend(n.iter().map(|v| -v));
+            a.push(-1.0);
+            b.push(n.dot(near) - off);
+        }
+    }
+    let mut target = [0.0; 4];
+    target[D] = 1e3;
+    let mut w = [1e-6; 4];
+    w[D] = 1.0;
+    let mut x = [0.0; 4];
+    let mut qp = QpWorkspace::new(D + 1, b.len());
+    let st = qp
+        .solve(
+            &Problem::new(&target[..D + 1], &a, &b).with_weights(&w[..D + 1]),
+            &mut x[..D + 1],
+        )
+        .ok()?;
+    if st != Status::Optimal {
+        return None;
+    }
+    let p = near + Vector::<D>::from_column_slice(&x[..D]);
+    let depth = pi.min_barrier(&p).min(pj.min_barrier(&p));
+    (depth > 0.0).then_some((p, depth))
 }
 
 /// The point of `ei ∩ ej` deepest in both, `argmax min(H_i, H_j)`, or `None` when they do not
@@ -271,7 +358,54 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     seeds: Option<&[Vec<Vector<D>>]>,
     settings: &RouteSettings,
 ) -> Result<Plan<D>> {
+    match settings.safe_set {
+        SafeSetKind::Auto => {
+            match plan_with(
+                scene,
+                robot,
+                start,
+                goal,
+                seeds,
+                settings,
+                SafeSetKind::Ellipsoid,
+            ) {
+                Ok(p) => Ok(p),
+                Err(Error::Planning { message, .. }) => plan_with(
+                    scene,
+                    robot,
+                    start,
+                    goal,
+                    seeds,
+                    settings,
+                    SafeSetKind::Polytope,
+                )
+                .map_err(|e| match e {
+                    Error::Planning { stage, message: m2 } => Error::planning(
+                        stage,
+                        format!(
+                            "with ellipsoid safe sets: {message}; with polytope safe sets: {m2}"
+                        ),
+                    ),
+                    other => other,
+                }),
+                Err(e) => Err(e),
+            }
+        }
+        kind => plan_with(scene, robot, start, goal, seeds, settings, kind),
+    }
+}
+
+fn plan_with<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    seeds: Option<&[Vec<Vector<D>>]>,
+    settings: &RouteSettings,
+    kind: SafeSetKind,
+) -> Result<Plan<D>> {
     let mut b = Builder {
+        kind,
         scene,
         robot,
         start,
@@ -297,9 +431,26 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         }
         iris.bounds = Some((lo, hi));
     }
-    let r0 = arm_region(&mut b.inflator, scene, robot, start, &iris, margin, "start")?;
+    let polytopes = kind == SafeSetKind::Polytope;
+    let r0 = arm_region(
+        &mut b.inflator,
+        scene,
+        robot,
+        start,
+        &iris,
+        (!polytopes).then_some(margin),
+        "start",
+    )?;
     b.add_region(r0);
-    let r1 = arm_region(&mut b.inflator, scene, robot, goal, &iris, margin, "goal")?;
+    let r1 = arm_region(
+        &mut b.inflator,
+        scene,
+        robot,
+        goal,
+        &iris,
+        (!polytopes).then_some(margin),
+        "goal",
+    )?;
     b.add_region(r1);
     if let Some(seeds) = seeds {
         for (i, s) in seeds.iter().enumerate() {
@@ -523,6 +674,7 @@ fn finish<const D: usize, R: Kinematics<D>>(
         }
     }
     Plan {
+        safe_set: b.kind,
         regions: b.regions,
         edges,
         route,

@@ -153,6 +153,9 @@ pub struct RegionsSpec {
     pub max_regions: Option<usize>,
     /// Distance between automatic seeds (m; default half the arm's length).
     pub seed_spacing: Option<f64>,
+    /// Safe sets of the CBF: `"auto"` (default: the paper's ellipsoids, and the regions'
+    /// polytopes if no route exists with ellipsoids), `"ellipsoid"` or `"polytope"`.
+    pub safe_set: Option<String>,
 }
 
 /// A validated scenario in `D` dimensions.
@@ -368,6 +371,21 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     }
     if let Some(s) = r.seed_spacing {
         route.seed_spacing = Some(positive(s, "regions.seed_spacing")?);
+    }
+    if let Some(k) = &r.safe_set {
+        route.safe_set = match k.as_str() {
+            "auto" => crate::route::SafeSetKind::Auto,
+            "ellipsoid" => crate::route::SafeSetKind::Ellipsoid,
+            "polytope" => crate::route::SafeSetKind::Polytope,
+            other => {
+                return Err(Error::invalid(
+                    "regions.safe_set",
+                    format!(
+                        "unknown safe set \"{other}\" (expected \"auto\", \"ellipsoid\" or \"polytope\")"
+                    ),
+                ));
+            }
+        };
     }
     let seeds = match &r.seeds {
         None => None,

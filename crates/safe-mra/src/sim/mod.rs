@@ -12,7 +12,7 @@
 //! towards the waypoint (solved like eq. 8 with `C_k` alone); each stall and recovery is counted.
 
 use crate::control::{FilterParams, SafetyFilter, StepGuard, StepOutcome, proportional};
-use crate::geometry::{Ellipsoid, Vector};
+use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, Kinematics};
 use crate::transition::{TransitionSettings, TransitionSolver};
 use mra_qp::Status;
@@ -136,9 +136,9 @@ pub struct SimReport {
 /// Runs Algorithm 1 for `robot` from `start` along `ellipsoids` (the route's safe sets, in
 /// order) and `waypoints` (transition states, then the goal; as many as ellipsoids).
 /// `progress(k, n)` is called on entering route region `k` of `n`.
-pub fn simulate<const D: usize, R: Kinematics<D>>(
+pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     robot: &R,
-    ellipsoids: &[Ellipsoid<D>],
+    ellipsoids: &[S],
     waypoints: &[Config<D>],
     start: &Config<D>,
     settings: &SimSettings,
@@ -206,7 +206,7 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
                   pts: &[Vector<D>],
                   u: &[f64],
                   nom: &[f64],
-                  ell: &Ellipsoid<D>,
+                  ell: &S,
                   qp_us: f64,
                   active: &[usize]| {
         traj.t.push(t);
@@ -217,8 +217,8 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
         traj.u.extend_from_slice(u);
         traj.nominal.extend_from_slice(nom);
         for p in pts {
-            traj.barrier.push(ell.barrier(p));
-            traj.distance.push(ell.signed_distance(p));
+            traj.barrier.push(ell.min_barrier(p));
+            traj.distance.push(ell.boundary_distance(p));
         }
         traj.qp_us.push(qp_us);
         let base = traj.active.len();
@@ -267,7 +267,7 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
             }
             if !last
                 && d_target <= settings.waypoint_tolerance
-                && pts.iter().all(|p| ellipsoids[k + 1].barrier(p) >= 0.0)
+                && pts.iter().all(|p| ellipsoids[k + 1].min_barrier(p) >= 0.0)
             {
                 break;
             }
@@ -372,4 +372,34 @@ pub fn simulate<const D: usize, R: Kinematics<D>>(
         rep.qp_median_us = qp_times[qp_times.len() / 2];
     }
     (traj, rep)
+}
+
+/// Runs Algorithm 1 along a planned route, in the safe sets it was planned for (the regions'
+/// ellipsoids, or their polytopes).
+pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
+    robot: &R,
+    plan: &crate::route::Plan<D>,
+    start: &Config<D>,
+    settings: &SimSettings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> (Trajectory<D>, SimReport) {
+    use crate::route::SafeSetKind;
+    match plan.safe_set {
+        SafeSetKind::Polytope => {
+            let sets: Vec<_> = plan
+                .route
+                .iter()
+                .map(|&i| plan.regions[i].polytope.clone())
+                .collect();
+            simulate(robot, &sets, &plan.waypoints, start, settings, progress)
+        }
+        _ => {
+            let sets: Vec<_> = plan
+                .route
+                .iter()
+                .map(|&i| plan.regions[i].ellipsoid.clone())
+                .collect();
+            simulate(robot, &sets, &plan.waypoints, start, settings, progress)
+        }
+    }
 }

@@ -17,7 +17,7 @@
 //! best barrier value reached, never hidden.
 
 use crate::error::{Error, Result};
-use crate::geometry::Ellipsoid;
+use crate::geometry::{Ellipsoid, SafeSet};
 use crate::kinematics::{Config, KinState, Kinematics, wrap_angle};
 use mra_qp::{Problem, QpWorkspace, Status};
 
@@ -84,17 +84,17 @@ impl<const D: usize> TransitionSolver<D> {
     }
 
     /// The smallest barrier value over every edge point and ellipsoid at `q`.
-    pub fn min_barrier(
+    pub fn min_barrier<S: SafeSet<D>>(
         &mut self,
         robot: &impl Kinematics<D>,
         q: &Config<D>,
-        ells: &[&Ellipsoid<D>],
+        ells: &[&S],
     ) -> f64 {
         robot.positions(q, &mut self.pts);
         let mut h = f64::INFINITY;
         for e in ells {
             for p in &self.pts {
-                h = h.min(e.barrier(p));
+                h = h.min(e.min_barrier(p));
             }
         }
         h
@@ -102,11 +102,11 @@ impl<const D: usize> TransitionSolver<D> {
 
     /// Linearized constraints `H + grad H^T J delta >= rhs_shift (+ tau)` into `a`, `b`
     /// (with an extra column for tau when `with_tau`).
-    fn linearize(
+    fn linearize<S: SafeSet<D>>(
         &mut self,
         robot: &impl Kinematics<D>,
         q: &Config<D>,
-        ells: &[&Ellipsoid<D>],
+        ells: &[&S],
         shift: f64,
         with_tau: bool,
     ) {
@@ -118,18 +118,20 @@ impl<const D: usize> TransitionSolver<D> {
         for e in ells {
             for i in 0..self.kin.points.len() {
                 let x = self.kin.points[i];
-                let g = e.gradient(&x);
-                for j in 0..m {
-                    let mut v = 0.0;
-                    for r in 0..D {
-                        v += g[r] * self.kin.jac(i, r, j);
+                for k in 0..e.barriers() {
+                    let g = e.gradient_at(k, &x);
+                    for j in 0..m {
+                        let mut v = 0.0;
+                        for r in 0..D {
+                            v += g[r] * self.kin.jac(i, r, j);
+                        }
+                        self.a.push(v);
                     }
-                    self.a.push(v);
+                    if with_tau {
+                        self.a.push(-1.0);
+                    }
+                    self.b.push(shift - e.barrier_at(k, &x));
                 }
-                if with_tau {
-                    self.a.push(-1.0);
-                }
-                self.b.push(shift - e.barrier(&x));
             }
         }
         debug_assert_eq!(self.a.len(), cols * self.b.len());
@@ -137,10 +139,10 @@ impl<const D: usize> TransitionSolver<D> {
 
     /// Finds a configuration with every edge point inside all `ells` by `margin`, as close as the
     /// SQP can get to `reference`, starting from `init`.
-    pub fn solve(
+    pub fn solve<S: SafeSet<D>>(
         &mut self,
         robot: &impl Kinematics<D>,
-        ells: &[&Ellipsoid<D>],
+        ells: &[&S],
         reference: &Config<D>,
         init: &Config<D>,
         settings: &TransitionSettings,

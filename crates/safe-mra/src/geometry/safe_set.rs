@@ -1,0 +1,73 @@
+//! The safe sets a CBF can keep edge points in: the paper's ellipsoids (one barrier
+//! `H = 1 - (x-c)^T B (x-c)`) and, as an extension, the obstacle-free polytopes themselves (one
+//! linear barrier `H_f = b_f - a_f x` per face, in metres). Both are convex, so a link whose edge
+//! points are inside is inside too.
+
+use super::{Ellipsoid, Polytope, Vector};
+
+/// A convex safe set described by one or more barrier functions, all `>= 0` inside.
+pub trait SafeSet<const D: usize> {
+    /// Number of barrier functions.
+    fn barriers(&self) -> usize;
+    /// Barrier `j` at `x`.
+    fn barrier_at(&self, j: usize, x: &Vector<D>) -> f64;
+    /// Gradient of barrier `j` at `x`.
+    fn gradient_at(&self, j: usize, x: &Vector<D>) -> Vector<D>;
+    /// The smallest barrier value at `x` (`>= 0` exactly when `x` is in the set).
+    fn min_barrier(&self, x: &Vector<D>) -> f64 {
+        (0..self.barriers())
+            .map(|j| self.barrier_at(j, x))
+            .fold(f64::INFINITY, f64::min)
+    }
+    /// A lower bound on the distance from `x` to the boundary, concave in `x`, negative outside.
+    fn clearance_bound(&self, x: &Vector<D>) -> f64;
+    /// Signed distance to the boundary (positive inside), for records and figures.
+    fn boundary_distance(&self, x: &Vector<D>) -> f64;
+}
+
+impl<const D: usize> SafeSet<D> for Ellipsoid<D> {
+    fn barriers(&self) -> usize {
+        1
+    }
+    #[inline]
+    fn barrier_at(&self, _j: usize, x: &Vector<D>) -> f64 {
+        self.barrier(x)
+    }
+    #[inline]
+    fn gradient_at(&self, _j: usize, x: &Vector<D>) -> Vector<D> {
+        self.gradient(x)
+    }
+    #[inline]
+    fn min_barrier(&self, x: &Vector<D>) -> f64 {
+        self.barrier(x)
+    }
+    fn clearance_bound(&self, x: &Vector<D>) -> f64 {
+        self.clearance_lower_bound(x)
+    }
+    fn boundary_distance(&self, x: &Vector<D>) -> f64 {
+        self.signed_distance(x)
+    }
+}
+
+/// Faces have unit normals, so `H_f` is the distance to face `f`'s plane; inside, the smallest
+/// `H_f` is exactly the distance to the boundary (and concave).
+impl<const D: usize> SafeSet<D> for Polytope<D> {
+    fn barriers(&self) -> usize {
+        self.len()
+    }
+    #[inline]
+    fn barrier_at(&self, j: usize, x: &Vector<D>) -> f64 {
+        self.offsets[j] - self.normals[j].dot(x)
+    }
+    #[inline]
+    fn gradient_at(&self, j: usize, _x: &Vector<D>) -> Vector<D> {
+        -self.normals[j]
+    }
+    fn clearance_bound(&self, x: &Vector<D>) -> f64 {
+        self.min_barrier(x)
+    }
+    /// Exact inside; outside, minus the largest face violation (a lower bound on the distance).
+    fn boundary_distance(&self, x: &Vector<D>) -> f64 {
+        self.min_barrier(x)
+    }
+}
