@@ -1,8 +1,8 @@
 //! The generated scene suite: random 2D mazes with a rod and random 3D box fields with an MRA of
 //! 2 to 6 edge points, each planned, simulated (Algorithm 1) and verified independently.
 //!
-//! `cargo run --release -p safe-mra --example suite [-- COUNT [BOXES]]` (default 50 scenes, 18
-//! boxes per 3D field).
+//! `cargo run --release -p safe-mra --example suite [-- COUNT [BOXES [SAFE_SET]]]` (default 50
+//! scenes, 18 boxes per 3D field, safe sets `auto`; or `ellipsoid`, `polytope`).
 
 use safe_mra::route::plan;
 use safe_mra::scenario::{Problem, Scenario, from_file};
@@ -55,6 +55,8 @@ fn main() {
         } else {
             random_field_3d(200 + i as u64, 2 + (i / 2) % 5, boxes)
         };
+        let mut file = file;
+        file.regions.safe_set = std::env::args().nth(3);
         let name = file.name.clone();
         let res = match from_file(file) {
             Err(e) => Err(format!("invalid scene: {e}")),

@@ -11,7 +11,8 @@
 //! over the step then stays within `eps_i = A_i dt^2 / 8` of the chord from `x_i(0)` to
 //! `x_i(dt)` (linear interpolation error). The function
 //! `c(x) = (1 - |B^{1/2}(x - c)|) / sqrt(lambda_max(B))` is concave and a lower bound on the
-//! distance from `x` to the ellipsoid's boundary, so every chord point has clearance at least
+//! distance from `x` to the ellipsoid's boundary (for a polytope safe set: the smallest face
+//! distance, exact inside and also concave), so every chord point has clearance at least
 //! `min(c(x_i(0)), c(x_i(dt)))`. The step is certified when, for every edge point,
 //!
 //! ```text
@@ -68,7 +69,7 @@ impl<const D: usize> StepGuard<D> {
         &self.next_points
     }
 
-    /// `eps_i` for every edge point, by the bound in the module docs, into `out`.
+    /// Whether the step to `next_points` is certified (the bound in the module docs).
     fn tube_ok(
         &self,
         base_axes: &[usize],
