@@ -225,6 +225,33 @@ impl<'a, const D: usize> Scene2<'a, D> {
         }
     }
 
+    /// A white canvas with the title, labelled axes, the workspace and the obstacles.
+    fn chart<'b, DB: DrawingBackend>(
+        &self,
+        root: &'b DrawingArea<DB, Shift>,
+        title: &str,
+    ) -> Result<Chart<'b, DB>, String> {
+        root.fill(&WHITE).map_err(chart_err)?;
+        let ((x0, x1), (y0, y1)) = self.bounds;
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(chart_err)?;
+        let (xl, yl) = self.axis_labels();
+        chart
+            .configure_mesh()
+            .x_desc(xl)
+            .y_desc(yl)
+            .disable_mesh()
+            .draw()
+            .map_err(chart_err)?;
+        self.draw_scene(&mut chart)?;
+        Ok(chart)
+    }
+
     /// Obstacles (grey) and the workspace outline.
     fn draw_scene<DB: DrawingBackend>(
         &self,
@@ -321,6 +348,26 @@ impl<'a, const D: usize> Scene2<'a, D> {
     }
 }
 
+type Chart<'b, DB> = ChartContext<
+    'b,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The legend box, in the same style on every figure.
+fn legend<'b, DB: DrawingBackend + 'b>(
+    chart: &mut Chart<'b, DB>,
+    pos: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(pos)
+        .draw()
+        .map_err(chart_err)
+}
+
 fn chart_err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
@@ -339,30 +386,13 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     waypoints: &[Config<D>],
     polytopes: bool,
 ) -> Result<(), String> {
-    root.fill(&WHITE).map_err(chart_err)?;
-    let ((x0, x1), (y0, y1)) = s.bounds;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{}: obstacle-free regions and transition states",
-                s.problem.name
-            ),
-            ("sans-serif", 22),
-        )
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(chart_err)?;
-    let (xl, yl) = s.axis_labels();
-    chart
-        .configure_mesh()
-        .x_desc(xl)
-        .y_desc(yl)
-        .disable_mesh()
-        .draw()
-        .map_err(chart_err)?;
-    s.draw_scene(&mut chart)?;
+    let mut chart = s.chart(
+        &root,
+        &format!(
+            "{}: obstacle-free regions and transition states",
+            s.problem.name
+        ),
+    )?;
     if polytopes {
         // the safe sets in force are the route's polytopes
         for (k, &i) in route.iter().enumerate() {
@@ -439,13 +469,7 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
             .label(format!("edge point {}", i + 1))
             .legend(move |(x, y)| Circle::new((x + 7, y), 4, c.filled()));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(chart_err)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
     root.present().map_err(chart_err)
 }
 
@@ -454,27 +478,10 @@ fn motion<DB: DrawingBackend, const D: usize>(
     s: &Scene2<'_, D>,
     traj: &Trajectory<D>,
 ) -> Result<(), String> {
-    root.fill(&WHITE).map_err(chart_err)?;
-    let ((x0, x1), (y0, y1)) = s.bounds;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{}: safe motion and edge-point paths", s.problem.name),
-            ("sans-serif", 22),
-        )
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(chart_err)?;
-    let (xl, yl) = s.axis_labels();
-    chart
-        .configure_mesh()
-        .x_desc(xl)
-        .y_desc(yl)
-        .disable_mesh()
-        .draw()
-        .map_err(chart_err)?;
-    s.draw_scene(&mut chart)?;
+    let mut chart = s.chart(
+        &root,
+        &format!("{}: safe motion and edge-point paths", s.problem.name),
+    )?;
     let n = traj.n_ep;
     let steps = traj.len();
     let snaps = 24.min(steps.max(1));
@@ -500,13 +507,7 @@ fn motion<DB: DrawingBackend, const D: usize>(
     if steps > 0 {
         s.draw_arm(&mut chart, traj.points_at(steps - 1), 1.0, 5)?;
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(chart_err)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
     root.present().map_err(chart_err)
 }
 
@@ -558,13 +559,7 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
             .label(format!("edge point {}", i + 1))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(chart_err)?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     root.present().map_err(chart_err)
 }
 
@@ -588,58 +583,38 @@ pub fn write_all<const D: usize>(
         let f1 = dir.join(format!("scene_regions.{ext}"));
         let f2 = dir.join(format!("motion.{ext}"));
         let f3 = dir.join(format!("barrier_distance.{ext}"));
+        // the same three drawings on either backend
+        macro_rules! draw_all {
+            ($backend:ident) => {{
+                wrap(
+                    scene_regions(
+                        $backend::new(&f1, (w, h)).into_drawing_area(),
+                        &s,
+                        regions,
+                        route,
+                        waypoints,
+                        polytopes,
+                    ),
+                    &f1.display().to_string(),
+                )?;
+                wrap(
+                    motion($backend::new(&f2, (w, h)).into_drawing_area(), &s, traj),
+                    &f2.display().to_string(),
+                )?;
+                wrap(
+                    barrier_distance(
+                        $backend::new(&f3, (1000, 500)).into_drawing_area(),
+                        &problem.name,
+                        traj,
+                    ),
+                    &f3.display().to_string(),
+                )?;
+            }};
+        }
         if ext == "svg" {
-            wrap(
-                scene_regions(
-                    SVGBackend::new(&f1, (w, h)).into_drawing_area(),
-                    &s,
-                    regions,
-                    route,
-                    waypoints,
-                    polytopes,
-                ),
-                &f1.display().to_string(),
-            )?;
-            wrap(
-                motion(SVGBackend::new(&f2, (w, h)).into_drawing_area(), &s, traj),
-                &f2.display().to_string(),
-            )?;
-            wrap(
-                barrier_distance(
-                    SVGBackend::new(&f3, (1000, 500)).into_drawing_area(),
-                    &problem.name,
-                    traj,
-                ),
-                &f3.display().to_string(),
-            )?;
+            draw_all!(SVGBackend);
         } else {
-            wrap(
-                scene_regions(
-                    BitMapBackend::new(&f1, (w, h)).into_drawing_area(),
-                    &s,
-                    regions,
-                    route,
-                    waypoints,
-                    polytopes,
-                ),
-                &f1.display().to_string(),
-            )?;
-            wrap(
-                motion(
-                    BitMapBackend::new(&f2, (w, h)).into_drawing_area(),
-                    &s,
-                    traj,
-                ),
-                &f2.display().to_string(),
-            )?;
-            wrap(
-                barrier_distance(
-                    BitMapBackend::new(&f3, (1000, 500)).into_drawing_area(),
-                    &problem.name,
-                    traj,
-                ),
-                &f3.display().to_string(),
-            )?;
+            draw_all!(BitMapBackend);
         }
         for f in [f1, f2, f3] {
             written.push(f.display().to_string());

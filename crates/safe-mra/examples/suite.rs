@@ -4,28 +4,13 @@
 //! `cargo run --release -p safe-mra --example suite [-- COUNT [BOXES [SAFE_SET]]]` (default 50
 //! scenes, 18 boxes per 3D field, safe sets `auto`; or `ellipsoid`, `polytope`).
 
-use safe_mra::route::plan;
+use safe_mra::pipeline::execute;
 use safe_mra::scenario::{Problem, Scenario, from_file};
-use safe_mra::sim::simulate_plan;
 use safe_mra::testing::{random_field_3d, random_maze_2d};
-use safe_mra::verify::verify;
 
 fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize, usize, usize), String> {
-    let plan = plan(
-        &p.scene,
-        &p.robot,
-        &p.start,
-        &p.goal,
-        p.seeds.as_deref(),
-        &p.route,
-    )
-    .map_err(|e| e.to_string())?;
-    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
-    let v = verify(
-        &p.verify_obstacles,
-        p.radius,
-        (0..traj.len()).map(|s| traj.points_at(s)),
-    );
+    let o = execute(p, &mut |_, _| {}).map_err(|e| e.to_string())?;
+    let (rep, v) = (o.report, o.verdict);
     if !rep.reached_goal {
         return Err(rep.message);
     }

@@ -20,6 +20,7 @@ pub mod control;
 pub mod error;
 pub mod geometry;
 pub mod kinematics;
+pub mod pipeline;
 pub mod regions;
 pub mod route;
 pub mod scenario;

@@ -109,7 +109,7 @@ pub fn mra_instance(rng: &mut SplitMix, robot: &Robot) -> FilterInstance<3> {
 }
 
 use crate::scenario::{
-    ConfigSpec, ControllerSpec, ObstacleSpec, RegionsSpec, RobotSpec, ScenarioFile, WorkspaceSpec,
+    ConfigSpec, ObstacleSpec, RegionsSpec, RobotSpec, ScenarioFile, WorkspaceSpec,
 };
 
 /// A random perfect maze (randomized depth-first search) of `cells x cells` cells of 2 m with
@@ -217,7 +217,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             base: base(center(n - 1), a1),
             angles: vec![a1],
         },
-        controller: ControllerSpec::default(),
+        controller: crate::sim::SimSettings::default(),
         regions: RegionsSpec::default(),
     }
 }
@@ -293,7 +293,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         },
         start,
         goal,
-        controller: ControllerSpec::default(),
+        controller: crate::sim::SimSettings::default(),
         regions: RegionsSpec::default(),
     }
 }

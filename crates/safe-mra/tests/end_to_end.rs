@@ -1,20 +1,11 @@
 //! Algorithm 1 end to end on the built-in scenarios: plan, simulate, verify independently.
 
-use safe_mra::route::plan;
+use safe_mra::pipeline::execute;
 use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with};
-use safe_mra::sim::simulate_plan;
-use safe_mra::verify::verify;
 
 fn check<const D: usize>(p: &Problem<D>) {
-    let plan = plan(
-        &p.scene,
-        &p.robot,
-        &p.start,
-        &p.goal,
-        p.seeds.as_deref(),
-        &p.route,
-    )
-    .unwrap();
+    let o = execute(p, &mut |_, _| {}).unwrap();
+    let (plan, traj, rep, v) = (&o.plan, &o.trajectory, &o.report, &o.verdict);
     // every ellipsoid on the route lies in its polytope and the polytopes are obstacle-free
     for &r in &plan.route {
         let reg = &plan.regions[r];
@@ -25,7 +16,6 @@ fn check<const D: usize>(p: &Problem<D>) {
         assert!(reg.mvie_gap <= 1e-3);
     }
     assert_eq!(plan.waypoints.len(), plan.route.len());
-    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
     assert!(rep.reached_goal, "{}: {}", p.name, rep.message);
     assert!(
         rep.min_barrier >= 0.0,
@@ -34,11 +24,6 @@ fn check<const D: usize>(p: &Problem<D>) {
         rep.min_barrier
     );
     assert_eq!(rep.qp_infeasible, 0);
-    let v = verify(
-        &p.verify_obstacles,
-        p.radius,
-        (0..traj.len()).map(|s| traj.points_at(s)),
-    );
     assert_eq!(
         v.colliding_steps, 0,
         "{}: min clearance {}",

@@ -4,10 +4,10 @@ use crate::figures;
 use crate::io::{CliError, CliResult, read_input, to_json, write_file};
 use safe_mra::geometry::Vector;
 use safe_mra::kinematics::Config;
-use safe_mra::route::{Plan, plan};
+use safe_mra::pipeline::execute;
+use safe_mra::route::Plan;
 use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with, parse};
-use safe_mra::sim::{SimReport, Trajectory, simulate_plan};
-use safe_mra::verify::{Verdict, verify};
+use safe_mra::sim::Trajectory;
 use serde::Serialize;
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -169,48 +169,6 @@ fn trajectory_csv<const D: usize>(traj: &Trajectory<D>) -> String {
     s
 }
 
-/// Plans, simulates and verifies `p`; returns everything.
-pub struct Outcome<const D: usize> {
-    pub plan: Plan<D>,
-    pub traj: Trajectory<D>,
-    pub report: SimReport,
-    pub verdict: Verdict,
-    pub plan_time_s: f64,
-    pub sim_time_s: f64,
-}
-
-pub fn execute<const D: usize>(
-    p: &Problem<D>,
-    progress: &mut dyn FnMut(usize, usize),
-) -> CliResult<Outcome<D>> {
-    let t0 = Instant::now();
-    let plan = plan(
-        &p.scene,
-        &p.robot,
-        &p.start,
-        &p.goal,
-        p.seeds.as_deref(),
-        &p.route,
-    )?;
-    let plan_time_s = t0.elapsed().as_secs_f64();
-    let t1 = Instant::now();
-    let (traj, report) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, progress);
-    let sim_time_s = t1.elapsed().as_secs_f64();
-    let verdict = verify(
-        &p.verify_obstacles,
-        p.radius,
-        (0..traj.len()).map(|s| traj.points_at(s)),
-    );
-    Ok(Outcome {
-        plan,
-        traj,
-        report,
-        verdict,
-        plan_time_s,
-        sim_time_s,
-    })
-}
-
 fn go<const D: usize>(
     p: &Problem<D>,
     out: Option<PathBuf>,
@@ -229,6 +187,7 @@ fn go<const D: usize>(
         bar.set_position(k as u64);
     };
     let o = execute(p, &mut progress)?;
+    let traj = &o.trajectory;
     bar.finish_and_clear();
     // the scenario's name becomes one directory name, never a path
     let safe_name: String = p
@@ -252,10 +211,7 @@ fn go<const D: usize>(
         &dir.join("regions.json"),
         to_json(&regions_json(&o.plan)).as_bytes(),
     )?;
-    write_file(
-        &dir.join("trajectory.csv"),
-        trajectory_csv(&o.traj).as_bytes(),
-    )?;
+    write_file(&dir.join("trajectory.csv"), trajectory_csv(traj).as_bytes())?;
     if !no_figures {
         let route_regions: Vec<usize> = o.plan.route.clone();
         figures::write_all(
@@ -264,7 +220,7 @@ fn go<const D: usize>(
             &o.plan.regions,
             &route_regions,
             &o.plan.waypoints,
-            &o.traj,
+            traj,
             o.plan.safe_set == safe_mra::route::SafeSetKind::Polytope,
         )?;
     }

@@ -245,12 +245,7 @@ impl<const D: usize> Inflator<D> {
             let mut ok = a.norm() > 0.0;
             if ok {
                 a /= a.norm();
-                let b = ob
-                    .vertices
-                    .iter()
-                    .map(|v| a.dot(v))
-                    .fold(f64::INFINITY, f64::min)
-                    - margin;
+                let b = support_offset(&a, &ob.vertices, margin);
                 ok = seed.iter().all(|s| a.dot(s) <= b - 1e-12 * scale);
                 if ok {
                     poly.push(a, b);
@@ -263,12 +258,7 @@ impl<const D: usize> Inflator<D> {
                         format!("the seed touches obstacle {i} (inflated by the link radius)"),
                     )
                 })?;
-                let b = ob
-                    .vertices
-                    .iter()
-                    .map(|v| a.dot(v))
-                    .fold(f64::INFINITY, f64::min)
-                    - margin;
+                let b = support_offset(&a, &ob.vertices, margin);
                 if seed.iter().any(|s| a.dot(s) > b) {
                     return Err(Error::planning(
                         "regions",
@@ -363,4 +353,14 @@ impl<const D: usize> Inflator<D> {
             ),
         ))
     }
+}
+
+/// `min over the obstacle's vertices of a.v - margin`: the plane `a x = b` then has the whole
+/// obstacle, inflated by the margin, on its far side (exactly, from the vertices).
+fn support_offset<const D: usize>(a: &Vector<D>, vertices: &[Vector<D>], margin: f64) -> f64 {
+    vertices
+        .iter()
+        .map(|v| a.dot(v))
+        .fold(f64::INFINITY, f64::min)
+        - margin
 }

@@ -57,9 +57,9 @@ pub struct ScenarioFile {
     pub start: ConfigSpec,
     /// Goal configuration.
     pub goal: ConfigSpec,
-    /// Controller options.
+    /// Controller options (`[controller]`, every key optional; see [`SimSettings`]).
     #[serde(default)]
-    pub controller: ControllerSpec,
+    pub controller: SimSettings,
     /// Region options.
     #[serde(default)]
     pub regions: RegionsSpec,
@@ -102,43 +102,6 @@ pub struct ConfigSpec {
     pub base: Vec<f64>,
     /// `theta_1 .. theta_{N_ep-1}` in radians.
     pub angles: Vec<f64>,
-}
-
-/// `[controller]`; every key optional.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ControllerSpec {
-    /// Nominal `K = gain * (waypoint - q)` (default 1).
-    pub gain: f64,
-    /// `alpha(h) = alpha * h` (default 1, as in the paper).
-    pub alpha: f64,
-    /// Sample time in seconds (default 0.01).
-    pub dt: f64,
-    /// delta_1: stop when every edge point is within this of the goal (m, default 0.01).
-    pub goal_tolerance: f64,
-    /// delta_2: switch regions within this of the waypoint (m, default 0.01).
-    pub waypoint_tolerance: f64,
-    /// I: steps at most in one region (default 5000).
-    pub max_steps_per_region: usize,
-    /// Bound on each base velocity component (m/s; default none).
-    pub max_base_speed: Option<f64>,
-    /// Bound on each joint rate (rad/s; default none).
-    pub max_joint_rate: Option<f64>,
-}
-
-impl Default for ControllerSpec {
-    fn default() -> Self {
-        ControllerSpec {
-            gain: 1.0,
-            alpha: 1.0,
-            dt: 0.01,
-            goal_tolerance: 0.01,
-            waypoint_tolerance: 0.01,
-            max_steps_per_region: 5000,
-            max_base_speed: None,
-            max_joint_rate: None,
-        }
-    }
 }
 
 /// `[regions]`; every key optional.
@@ -401,16 +364,7 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
             Some(out)
         }
     };
-    let sim = SimSettings {
-        gain: c.gain,
-        alpha: c.alpha,
-        dt: c.dt,
-        goal_tolerance: c.goal_tolerance,
-        waypoint_tolerance: c.waypoint_tolerance,
-        max_steps_per_region: c.max_steps_per_region,
-        max_base_speed: c.max_base_speed,
-        max_joint_rate: c.max_joint_rate,
-    };
+    let sim = file.controller;
     Ok(Problem {
         name: file.name.clone(),
         scene,

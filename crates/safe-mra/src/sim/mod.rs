@@ -18,8 +18,10 @@ use crate::transition::{TransitionSettings, TransitionSolver};
 use mra_qp::Status;
 use std::time::Instant;
 
-/// Settings of Algorithm 1 (the scenario's `[controller]`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Settings of Algorithm 1: the scenario's `[controller]` table (every key optional, unknown keys
+/// are errors).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct SimSettings {
     /// Proportional gain of the nominal controller.
     pub gain: f64,
@@ -34,8 +36,10 @@ pub struct SimSettings {
     /// I: steps at most in one region.
     pub max_steps_per_region: usize,
     /// Bound on each base velocity component (m/s).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub max_base_speed: Option<f64>,
     /// Bound on each joint rate (rad/s).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub max_joint_rate: Option<f64>,
 }
 
