@@ -202,6 +202,9 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     let mut nominal = vec![0.0; m];
     let mut u = vec![0.0; m];
     let mut qp_times = Vec::new();
+    // per-step scratch, allocated once
+    let mut aim_pts = vec![Vector::<D>::zeros(); n];
+    let mut active: Vec<usize> = Vec::with_capacity(n);
     let nreg = ellipsoids.len();
     let record = |traj: &mut Trajectory<D>,
                   t: f64,
@@ -287,9 +290,8 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
             // deadlock detection and recovery
             let d_aim = match &aim {
                 Some(a) => {
-                    let mut ap = vec![Vector::<D>::zeros(); n];
-                    robot.positions(a, &mut ap);
-                    far(&pts, &ap)
+                    robot.positions(a, &mut aim_pts);
+                    far(&pts, &aim_pts)
                 }
                 None => d_target,
             };
@@ -347,7 +349,8 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
                 rep.qp_infeasible += 1;
                 u.fill(0.0);
             }
-            let active: Vec<usize> = out.active.to_vec();
+            active.clear();
+            active.extend_from_slice(out.active);
             match guard.certify(
                 robot,
                 &q,

@@ -1,0 +1,80 @@
+//! The control core does not allocate per step: after the first call, forward kinematics,
+//! constraint assembly, the QP and the step guard run with zero heap allocations (counted by a
+//! wrapping global allocator).
+
+use safe_mra::control::{FilterParams, SafetyFilter, StepGuard};
+use safe_mra::testing::{SplitMix, mra_instance, random_mra};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn a_control_step_does_not_allocate() {
+    let mut rng = SplitMix::new(3);
+    for n_ep in [2usize, 5, 20] {
+        let robot = random_mra(&mut rng, n_ep);
+        let inst: Vec<_> = (0..32).map(|_| mra_instance(&mut rng, &robot)).collect();
+        let mut filter = SafetyFilter::new(&robot);
+        let mut guard = StepGuard::new(&robot);
+        let params = FilterParams::default();
+        let mut u = vec![0.0; inst[0].nominal.len()];
+        // warm-up: the first calls may size buffers
+        for i in &inst {
+            let out = filter
+                .filter(&robot, &i.config, &i.ellipsoid, &i.nominal, &params)
+                .unwrap();
+            u.copy_from_slice(out.u);
+            guard.certify(
+                &robot,
+                &i.config,
+                &filter.kinematics().points,
+                &mut u,
+                &i.ellipsoid,
+                0.01,
+            );
+        }
+        let before = ALLOCS.load(Ordering::Relaxed);
+        for _ in 0..10 {
+            for i in &inst {
+                let out = filter
+                    .filter(&robot, &i.config, &i.ellipsoid, &i.nominal, &params)
+                    .unwrap();
+                u.copy_from_slice(out.u);
+                guard.certify(
+                    &robot,
+                    &i.config,
+                    &filter.kinematics().points,
+                    &mut u,
+                    &i.ellipsoid,
+                    0.01,
+                );
+            }
+        }
+        let after = ALLOCS.load(Ordering::Relaxed);
+        assert_eq!(
+            after - before,
+            0,
+            "N_ep = {n_ep}: {} allocations in 320 steps",
+            after - before
+        );
+    }
+}
