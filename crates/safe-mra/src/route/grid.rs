@@ -126,8 +126,9 @@ impl<const D: usize> Grid<D> {
         c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
     }
 
-    /// A* from `from` to `to` through cells with clearance >= `min_clear`; the path runs from
-    /// `from` through cell centers to `to`.
+    /// A* from `from` to `to` through cells with clearance >= `min_clear` plus half the step, so
+    /// that every step of the path is itself clear; the path runs from `from` through cell
+    /// centers to `to`.
     pub fn path(&self, from: &Vector<D>, to: &Vector<D>, min_clear: f64) -> Option<Vec<Vector<D>>> {
         let s = self.cell_of(from);
         let t = self.cell_of(to);
@@ -165,11 +166,15 @@ impl<const D: usize> Grid<D> {
                         let ni = nc[0] as usize
                             + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize);
                         let clear = self.clearance[ni];
-                        if clear < min_clear && ni != t {
-                            continue;
-                        }
                         let there = self.center(ni);
                         let len = (there - here).norm();
+                        // both ends with clearance >= len/2 make the whole step free (every
+                        // point of it is within len/2 of an end), so the path never cuts a
+                        // corner between touching obstacles
+                        let need = min_clear + 0.5 * len;
+                        if ni != t && (clear < need || (idx != s && self.clearance[idx] < need)) {
+                            continue;
+                        }
                         let step = len * (1.0 + hmin / clear.max(0.1 * hmin));
                         let nc_cost = cost[idx] + step;
                         if nc_cost < cost[ni] {
