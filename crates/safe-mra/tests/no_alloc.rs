@@ -5,21 +5,35 @@
 use safe_mra::control::{FilterParams, SafetyFilter, StepGuard};
 use safe_mra::testing::{SplitMix, mra_instance, random_mra};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
+/// Counts allocations made by this thread while counting is on (the test harness's own threads
+/// allocate concurrently and must not count).
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static ON: Cell<bool> = const { Cell::new(false) };
+    static COUNT: Cell<usize> = const { Cell::new(0) };
+}
+
+fn note() {
+    let _ = ON.try_with(|on| {
+        if on.get() {
+            let _ = COUNT.try_with(|c| c.set(c.get() + 1));
+        }
+    });
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        note();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        note();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -52,7 +66,8 @@ fn a_control_step_does_not_allocate() {
                 0.01,
             );
         }
-        let before = ALLOCS.load(Ordering::Relaxed);
+        COUNT.with(|c| c.set(0));
+        ON.with(|on| on.set(true));
         for _ in 0..10 {
             for i in &inst {
                 let out = filter
