@@ -5,7 +5,7 @@ use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with};
 
 fn check<const D: usize>(p: &Problem<D>) {
     let o = execute(p, &mut |_, _| {}).unwrap();
-    let (plan, traj, rep, v) = (&o.plan, &o.trajectory, &o.report, &o.verdict);
+    let (plan, rep, v) = (&o.plan, &o.report, &o.verdict);
     // every ellipsoid on the route lies in its polytope and the polytopes are obstacle-free
     for &r in &plan.route {
         let reg = &plan.regions[r];

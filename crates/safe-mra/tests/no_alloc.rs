@@ -84,12 +84,8 @@ fn a_control_step_does_not_allocate() {
                 );
             }
         }
-        let after = ALLOCS.load(Ordering::Relaxed);
-        assert_eq!(
-            after - before,
-            0,
-            "N_ep = {n_ep}: {} allocations in 320 steps",
-            after - before
-        );
+        ON.with(|on| on.set(false));
+        let count = COUNT.with(|c| c.get());
+        assert_eq!(count, 0, "N_ep = {n_ep}: {count} allocations in 320 steps");
     }
 }
