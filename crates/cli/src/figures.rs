@@ -253,17 +253,7 @@ impl<'a, const D: usize> Scene2<'a, D> {
     }
 
     /// Obstacles (grey) and the workspace outline.
-    fn draw_scene<DB: DrawingBackend>(
-        &self,
-        chart: &mut ChartContext<
-            '_,
-            DB,
-            Cartesian2d<
-                plotters::coord::types::RangedCoordf64,
-                plotters::coord::types::RangedCoordf64,
-            >,
-        >,
-    ) -> Result<(), String> {
+    fn draw_scene<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>) -> Result<(), String> {
         let (lo, hi) = (self.problem.scene.lower, self.problem.scene.upper);
         // workspace wireframe (all box edges)
         for mask in 0..(1usize << D) {
@@ -318,14 +308,7 @@ impl<'a, const D: usize> Scene2<'a, D> {
 
     fn draw_arm<DB: DrawingBackend>(
         &self,
-        chart: &mut ChartContext<
-            '_,
-            DB,
-            Cartesian2d<
-                plotters::coord::types::RangedCoordf64,
-                plotters::coord::types::RangedCoordf64,
-            >,
-        >,
+        chart: &mut Chart<'_, DB>,
         pts: &[Vector<D>],
         alpha: f64,
         size: u32,

@@ -51,24 +51,8 @@ fn a_control_step_does_not_allocate() {
         let mut guard = StepGuard::new(&robot);
         let params = FilterParams::default();
         let mut u = vec![0.0; inst[0].nominal.len()];
-        // warm-up: the first calls may size buffers
-        for i in &inst {
-            let out = filter
-                .filter(&robot, &i.config, &i.ellipsoid, &i.nominal, &params)
-                .unwrap();
-            u.copy_from_slice(out.u);
-            guard.certify(
-                &robot,
-                &i.config,
-                &filter.kinematics().points,
-                &mut u,
-                &i.ellipsoid,
-                0.01,
-            );
-        }
-        COUNT.with(|c| c.set(0));
-        ON.with(|on| on.set(true));
-        for _ in 0..10 {
+        // one full control step (filter + guard) per instance
+        let mut steps = |u: &mut Vec<f64>| {
             for i in &inst {
                 let out = filter
                     .filter(&robot, &i.config, &i.ellipsoid, &i.nominal, &params)
@@ -78,11 +62,18 @@ fn a_control_step_does_not_allocate() {
                     &robot,
                     &i.config,
                     &filter.kinematics().points,
-                    &mut u,
+                    u,
                     &i.ellipsoid,
                     0.01,
                 );
             }
+        };
+        // warm-up: the first calls may size buffers
+        steps(&mut u);
+        COUNT.with(|c| c.set(0));
+        ON.with(|on| on.set(true));
+        for _ in 0..10 {
+            steps(&mut u);
         }
         ON.with(|on| on.set(false));
         let count = COUNT.with(|c| c.get());
