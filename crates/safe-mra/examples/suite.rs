@@ -8,7 +8,9 @@ use safe_mra::pipeline::execute;
 use safe_mra::scenario::{Problem, Scenario, from_file};
 use safe_mra::testing::{random_field_3d, random_maze_2d};
 
-fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize, usize, usize), String> {
+fn run<const D: usize>(
+    p: &Problem<D>,
+) -> Result<(bool, usize, f64, usize, usize, usize, f64), String> {
     let o = execute(p, &mut |_, _| {}).map_err(|e| e.to_string())?;
     let (rep, v) = (o.report, o.verdict);
     if !rep.reached_goal {
@@ -21,6 +23,7 @@ fn run<const D: usize>(p: &Problem<D>) -> Result<(bool, usize, f64, usize, usize
         rep.steps,
         rep.stalls,
         rep.recoveries,
+        o.plan_time_s,
     ))
 }
 
@@ -49,11 +52,13 @@ fn main() {
             Ok(Scenario::D3(p)) => run(&p),
         };
         match res {
-            Ok((true, 0, c, steps, st, rc)) => {
+            Ok((true, 0, c, steps, st, rc, plan_s)) => {
                 ok += 1;
                 stalls += st;
                 recoveries += rc;
-                println!("{name:24} ok      {steps:6} steps, min clearance {c:.4} m");
+                println!(
+                    "{name:24} ok      {steps:6} steps, min clearance {c:.4} m, planned in {plan_s:.3} s"
+                );
             }
             Ok((_, col, c, ..)) => {
                 failed += 1;

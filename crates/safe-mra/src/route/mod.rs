@@ -8,11 +8,13 @@
 //! goal configuration; its transition states are then solved in order by eq. 8, each closest to
 //! the previous one, and the goal configuration closes the list.
 //!
-//! Seeds are explicit, or automatic: along an A* grid path of the arm's centroid from start to
-//! goal, one every `seed_spacing`; while no route exists, a seed is added halfway between the
-//! last seed whose region the start reaches and the next one, until a route exists, the two seeds
-//! are closer than a grid cell (the gap cannot be bridged: the error says where), or
-//! `max_regions` is spent.
+//! Seeds are explicit, or automatic: along an A* grid path of the base from start to goal (lifted
+//! to the arm's centroid height), one every `seed_spacing`; while no route exists, a seed is added
+//! halfway between the last seed whose region the start reaches and the next one, until a route
+//! exists or the two seeds are closer than a grid cell. Paths with more clearance are tried first
+//! and tighter ones add to the same graph; as a last resort, seeds sampled over the free space
+//! the arm can occupy are added until a route exists or `max_regions` is spent. The error then
+//! names the gap that could not be bridged.
 
 mod arm_region;
 mod grid;
@@ -535,6 +537,33 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
                 cells
             ),
         ));
+    }
+    // Last resort: seeds sampled over the free space the arm can occupy (seeded, so runs are
+    // reproducible), until a route exists or the region budget is spent.
+    let mut rng = crate::testing::SplitMix::new(0x005e_ed0f_5eed);
+    let (mut lo, mut hi) = (scene.lower, scene.upper);
+    for k in 0..D {
+        if !driven.contains(&k) {
+            lo[k] = lo[k].max(start.base[k].min(goal.base[k]));
+            hi[k] = hi[k].min(start.base[k].max(goal.base[k]) + reach);
+        }
+    }
+    let mut tries = 0;
+    while b.regions.len() < settings.max_regions && tries < 20 * settings.max_regions {
+        tries += 1;
+        let s = Vector::<D>::from_fn(|k, _| rng.range(lo[k], hi[k]));
+        if scene.point_clearance(&s, min_clear).is_err()
+            || (0..b.regions.len()).any(|r| b.regions[r].ellipsoid.barrier(&s) >= 0.3)
+        {
+            continue;
+        }
+        if let Ok(r) = b.inflator.inflate(scene, &[s], &iris) {
+            b.add_region(r);
+            if let Some(route) = b.shortest() {
+                let waypoints = b.waypoints(&route)?;
+                return Ok(finish(b, route, waypoints));
+            }
+        }
     }
     Err(last_err.expect("a path was tried"))
 }
