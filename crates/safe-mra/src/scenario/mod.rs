@@ -112,7 +112,7 @@ pub struct RegionsSpec {
     pub seeds: Option<Vec<Vec<f64>>>,
     /// Barrier margin of transition states (default 0.02).
     pub margin: Option<f64>,
-    /// Regions at most with automatic seeding (default 80).
+    /// Regions at most with automatic seeding (default 120).
     pub max_regions: Option<usize>,
     /// Distance between automatic seeds (m; default half the arm's length).
     pub seed_spacing: Option<f64>,
