@@ -34,20 +34,25 @@ pub struct Outcome<const D: usize> {
     pub sim_time_s: f64,
 }
 
-/// Plans, simulates and verifies `p`; `progress(k, n)` is called on entering route region `k`.
-pub fn execute<const D: usize>(
-    p: &Problem<D>,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<Outcome<D>> {
-    let t0 = Instant::now();
-    let plan = plan(
+/// Regions, route and transition states for `p` (the planning half of [`execute`]).
+pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
+    plan(
         &p.scene,
         &p.robot,
         &p.start,
         &p.goal,
         p.seeds.as_deref(),
         &p.route,
-    )?;
+    )
+}
+
+/// Plans, simulates and verifies `p`; `progress(k, n)` is called on entering route region `k`.
+pub fn execute<const D: usize>(
+    p: &Problem<D>,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Outcome<D>> {
+    let t0 = Instant::now();
+    let plan = plan_problem(p)?;
     let plan_time_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let (trajectory, report) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, progress);

@@ -2,20 +2,13 @@
 
 use super::run::{load, regions_json};
 use crate::io::{CliResult, to_json, write_file};
-use safe_mra::route::plan;
+use safe_mra::pipeline::plan_problem;
 use safe_mra::scenario::{Problem, Scenario};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 fn go<const D: usize>(p: &Problem<D>, json: Option<PathBuf>) -> CliResult<ExitCode> {
-    let plan = plan(
-        &p.scene,
-        &p.robot,
-        &p.start,
-        &p.goal,
-        p.seeds.as_deref(),
-        &p.route,
-    )?;
+    let plan = plan_problem(p)?;
     let text = to_json(&regions_json(&plan));
     match json {
         Some(path) => write_file(&path, text.as_bytes())?,

@@ -360,28 +360,11 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     seeds: Option<&[Vec<Vector<D>>]>,
     settings: &RouteSettings,
 ) -> Result<Plan<D>> {
+    let with = |kind| plan_with(scene, robot, start, goal, seeds, settings, kind);
     match settings.safe_set {
-        SafeSetKind::Auto => {
-            match plan_with(
-                scene,
-                robot,
-                start,
-                goal,
-                seeds,
-                settings,
-                SafeSetKind::Ellipsoid,
-            ) {
-                Ok(p) => Ok(p),
-                Err(Error::Planning { message, .. }) => plan_with(
-                    scene,
-                    robot,
-                    start,
-                    goal,
-                    seeds,
-                    settings,
-                    SafeSetKind::Polytope,
-                )
-                .map_err(|e| match e {
+        SafeSetKind::Auto => match with(SafeSetKind::Ellipsoid) {
+            Err(Error::Planning { message, .. }) => {
+                with(SafeSetKind::Polytope).map_err(|e| match e {
                     Error::Planning { stage, message: m2 } => Error::planning(
                         stage,
                         format!(
@@ -389,11 +372,11 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
                         ),
                     ),
                     other => other,
-                }),
-                Err(e) => Err(e),
+                })
             }
-        }
-        kind => plan_with(scene, robot, start, goal, seeds, settings, kind),
+            done => done,
+        },
+        kind => with(kind),
     }
 }
 
