@@ -43,8 +43,11 @@ enum Command {
     /// Solve the MRA CBF-QP for JSON input (one object or an array; `-` reads stdin).
     Filter {
         /// Input file or `-`.
-        #[arg(long)]
+        #[arg(long, default_value = "-")]
         input: String,
+        /// One JSON request per line, one JSON answer per line (flushed), warm started.
+        #[arg(long)]
+        stream: bool,
     },
     /// Compute free-space regions, the route and transition states of a scenario.
     Regions {
@@ -86,7 +89,7 @@ fn main() -> ExitCode {
             n_ep,
             no_figures,
         }) => commands::run::run(scenario.as_deref(), out, n_ep, no_figures),
-        Some(Command::Filter { input }) => commands::filter::run(&input),
+        Some(Command::Filter { input, stream }) => commands::filter::run(&input, stream),
         Some(Command::Regions {
             scenario,
             json,

@@ -33,16 +33,25 @@ fn run_filter(input: &str) -> (i32, String, String) {
 
 /// Constraint rows by central differences of `positions`, solved by Clarabel.
 fn independent<const D: usize>(
-    robot: &Robot,
+    robot: &Robot<D>,
     q: &Config<D>,
     c: &Vector<D>,
     b: &[Vec<f64>],
     k: &[f64],
     alpha: f64,
 ) -> Vec<f64> {
-    let n = Kinematics::<D>::edge_points(robot);
-    let m = Kinematics::<D>::inputs(robot);
-    let axes = Kinematics::<D>::base_axes(robot).to_vec();
+    let n = robot.edge_points();
+    let m = robot.inputs();
+    let axes = robot.base_axes().to_vec();
+    // the input moves the configuration linearly: base axes, then joint rates
+    let step = |q: &mut Config<D>, u: &[f64], h: f64| {
+        for (k, &ax) in axes.iter().enumerate() {
+            q.base[ax] += u[k] * h;
+        }
+        for (j, v) in q.joints.iter_mut().enumerate() {
+            *v += u[axes.len() + j] * h;
+        }
+    };
     let mut x0 = vec![Vector::<D>::zeros(); n];
     robot.positions(q, &mut x0);
     let h = 1e-6;
@@ -59,8 +68,8 @@ fn independent<const D: usize>(
         let mut u = vec![0.0; m];
         u[j] = 1.0;
         let (mut qp, mut qm) = (q.clone(), q.clone());
-        qp.integrate(&axes, &u, h);
-        qm.integrate(&axes, &u, -h);
+        step(&mut qp, &u, h);
+        step(&mut qm, &u, -h);
         let (mut pp, mut pm) = (vec![Vector::<D>::zeros(); n], vec![Vector::<D>::zeros(); n]);
         robot.positions(&qp, &mut pp);
         robot.positions(&qm, &mut pm);
@@ -85,7 +94,7 @@ fn filter_agrees_with_an_independent_qp_solution() {
         let alpha = rng.range(0.5, 3.0);
         if case % 3 == 0 {
             let l = rng.range(0.3, 2.0);
-            let robot = Robot::Rod(Rod::new(l).unwrap());
+            let robot = Robot::<2>::rod(Rod::new(l).unwrap());
             let q = Config::new(
                 Vector::<2>::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)),
                 vec![rng.range(-3.0, 3.0)],
@@ -98,11 +107,11 @@ fn filter_agrees_with_an_independent_qp_solution() {
                 .map(|r| (0..2).map(|s| e.matrix()[(r, s)]).collect())
                 .collect();
             expected.push(independent::<2>(&robot, &q, e.center(), &b, &k, alpha));
-            requests.push(json!({"robot": {"model": "rod", "links": [l]}, "base": q.base.as_slice(), "angles": q.angles,
+            requests.push(json!({"robot": {"model": "rod", "links": [l]}, "base": q.base.as_slice(), "angles": q.joints,
                 "ellipsoid": {"center": e.center().as_slice(), "matrix": b}, "nominal": k, "alpha": alpha}));
         } else {
             let links: Vec<f64> = (0..n_ep - 1).map(|_| rng.range(0.2, 1.0)).collect();
-            let robot = Robot::Mra(Mra::new(links.clone()).unwrap());
+            let robot = Robot::<3>::mra(Mra::new(links.clone()).unwrap());
             let q = Config::new(
                 Vector::<3>::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), 0.2),
                 (0..n_ep - 1).map(|_| rng.range(-1.5, 1.5)).collect(),
@@ -115,7 +124,7 @@ fn filter_agrees_with_an_independent_qp_solution() {
                 .map(|r| (0..3).map(|s| e.matrix()[(r, s)]).collect())
                 .collect();
             expected.push(independent::<3>(&robot, &q, e.center(), &b, &k, alpha));
-            requests.push(json!({"robot": {"model": "mra", "links": links}, "base": q.base.as_slice(), "angles": q.angles,
+            requests.push(json!({"robot": {"model": "mra", "links": links}, "base": q.base.as_slice(), "angles": q.joints,
                 "ellipsoid": {"center": e.center().as_slice(), "matrix": b}, "nominal": k, "alpha": alpha}));
         }
     }
@@ -179,13 +188,19 @@ fn bad_filter_input_is_named() {
         &OK.replace("[0, 0, 0.16]", "[0, 0, -0.16]"),
         "not positive definite",
     );
-    bad(&OK.replace("\"mra\"", "\"spider\""), "unknown model");
+    bad(
+        &OK.replace("\"mra\"", "\"spider\""),
+        "unknown variant `spider`",
+    );
     bad(
         &OK.replace("0.6, 0.6, 0.6]", "0.6, 0.0, 0.6]"),
         "robot.links[2]",
     );
     bad(&OK.replace("\"alpha\": 1.0", "\"alpha\": -1.0"), "alpha");
-    bad(&OK.replace("\"alpha\": 1.0", "\"alpha\": 1e999"), "");
+    bad(
+        &OK.replace("\"alpha\": 1.0", "\"alpha\": 1e999"),
+        "number out of range",
+    );
     bad(
         &OK.replace("\"alpha\": 1.0", "\"gamma\": 1.0"),
         "unknown field",

@@ -13,11 +13,11 @@ fn run<const D: usize>(
 ) -> Result<(bool, usize, f64, usize, usize, usize, f64), String> {
     let o = execute(p, &mut |_, _| {}).map_err(|e| e.to_string())?;
     let (rep, v) = (o.report, o.verdict);
-    if !rep.reached_goal {
-        return Err(rep.message);
+    if !rep.reached_goal() {
+        return Err(rep.message());
     }
     Ok((
-        rep.reached_goal,
+        rep.reached_goal(),
         v.colliding_steps,
         v.min_clearance,
         rep.steps,
@@ -44,7 +44,10 @@ fn main() {
             random_field_3d(200 + i as u64, 2 + (i / 2) % 5, boxes)
         };
         let mut file = file;
-        file.regions.safe_set = std::env::args().nth(3);
+        file.regions.safe_set = std::env::args().nth(3).map(|s| {
+            serde_json::from_value(serde_json::Value::String(s))
+                .expect("auto, ellipsoid or polytope")
+        });
         let name = file.name.clone();
         let res = match from_file(file) {
             Err(e) => Err(format!("invalid scene: {e}")),

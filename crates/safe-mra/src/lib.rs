@@ -22,6 +22,7 @@ pub mod geometry;
 pub mod kinematics;
 pub mod pipeline;
 pub mod regions;
+pub mod rng;
 pub mod route;
 pub mod scenario;
 pub mod scene;

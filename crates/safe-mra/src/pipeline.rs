@@ -1,20 +1,22 @@
 //! The whole pipeline on a validated scenario: plan (regions, route, transition states),
-//! simulate (Algorithm 1), verify independently.
+//! simulate (Algorithm 1), verify independently — every step, at the samples and over the
+//! continuous motion between them.
 //!
 //! # Example
 //! ```
 //! use safe_mra::scenario::{Scenario, builtin};
 //! let Some(Ok(Scenario::D2(p))) = builtin("maze2d") else { unreachable!() };
 //! let o = safe_mra::pipeline::execute(&p, &mut |_, _| {}).unwrap();
-//! assert!(o.report.reached_goal);
+//! assert!(o.report.reached_goal());
 //! assert_eq!(o.verdict.colliding_steps, 0);
 //! ```
 
 use crate::error::Result;
+use crate::kinematics::Kinematics;
 use crate::route::{Plan, plan};
 use crate::scenario::Problem;
-use crate::sim::{SimReport, Trajectory, simulate_plan};
-use crate::verify::{Verdict, verify};
+use crate::sim::{Observer, SimReport, StepView, Trajectory, simulate_plan};
+use crate::verify::{Body, Verdict, Verifier};
 use std::time::Instant;
 
 /// Everything one run produced.
@@ -22,15 +24,15 @@ use std::time::Instant;
 pub struct Outcome<const D: usize> {
     /// Regions, graph, route and transition states.
     pub plan: Plan<D>,
-    /// Every recorded step.
+    /// The recorded steps (every step, or an even spread of them for very long runs).
     pub trajectory: Trajectory<D>,
     /// What the simulation did.
     pub report: SimReport,
-    /// The independent collision check of every link at every step.
+    /// The independent collision check of every body at every step and between steps.
     pub verdict: Verdict,
     /// Wall time of planning (s).
     pub plan_time_s: f64,
-    /// Wall time of the simulation (s).
+    /// Wall time of the simulation and verification (s).
     pub sim_time_s: f64,
 }
 
@@ -46,6 +48,57 @@ pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
     )
 }
 
+/// Feeds every simulated step to the independent verifier.
+struct Checking<'a, 'p, const D: usize> {
+    verifier: Verifier<'a, D>,
+    problem: &'a Problem<D>,
+    accel: Vec<f64>,
+    eps: Vec<f64>,
+    progress: &'p mut dyn FnMut(usize, usize),
+}
+
+impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
+    fn on_region(&mut self, k: usize, n: usize) {
+        (self.progress)(k, n);
+    }
+    fn on_step(&mut self, s: &StepView<'_, D>) {
+        self.verifier.check_pose(s.step, s.points_after);
+        if s.dt > 0.0 {
+            self.problem
+                .robot
+                .acceleration_bounds(s.before, s.u, s.dt, &mut self.accel);
+            for (e, a) in self.eps.iter_mut().zip(&self.accel) {
+                *e = a * s.dt * s.dt / 8.0;
+            }
+            self.verifier
+                .check_motion(s.points_before, s.points_after, &self.eps);
+        }
+    }
+}
+
+/// The robot's collision bodies as the verifier sees them.
+pub fn bodies<const D: usize>(p: &Problem<D>) -> Vec<Body> {
+    Body::chain(p.robot.edge_points(), p.radius)
+}
+
+/// Runs Algorithm 1 on an existing plan and verifies every step.
+pub fn simulate_and_verify<const D: usize>(
+    p: &Problem<D>,
+    plan: &Plan<D>,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Trajectory<D>, SimReport, Verdict)> {
+    let n = p.robot.edge_points();
+    let mut obs = Checking {
+        verifier: Verifier::new(&p.verify_obstacles, bodies(p)),
+        problem: p,
+        accel: vec![0.0; n],
+        eps: vec![0.0; n],
+        progress,
+    };
+    let (trajectory, report) = simulate_plan(&p.robot, plan, &p.start, &p.sim, &mut obs)?;
+    Ok((trajectory, report, obs.verifier.verdict()))
+}
+
 /// Plans, simulates and verifies `p`; `progress(k, n)` is called on entering route region `k`.
 pub fn execute<const D: usize>(
     p: &Problem<D>,
@@ -55,13 +108,8 @@ pub fn execute<const D: usize>(
     let plan = plan_problem(p)?;
     let plan_time_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    let (trajectory, report) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, progress);
+    let (trajectory, report, verdict) = simulate_and_verify(p, &plan, progress)?;
     let sim_time_s = t1.elapsed().as_secs_f64();
-    let verdict = verify(
-        &p.verify_obstacles,
-        p.radius,
-        (0..trajectory.len()).map(|s| trajectory.points_at(s)),
-    );
     Ok(Outcome {
         plan,
         trajectory,

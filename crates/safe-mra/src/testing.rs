@@ -1,58 +1,17 @@
-//! Seeded random instances for benchmarks, property tests and generated scene suites. A tiny
-//! SplitMix64 generator keeps the library free of a random-number dependency and makes every
-//! instance reproducible from its seed.
+//! Seeded random instances for benchmarks, property tests and generated scene suites, every one
+//! reproducible from its seed ([`SplitMix`]).
 
 use crate::geometry::{Ellipsoid, Matrix, Vector};
 use crate::kinematics::{Config, Kinematics, Mra, Robot};
 
-/// SplitMix64 (Steele, Lea, Flood 2014): fast, seedable, statistically fine for test data.
-#[derive(Clone, Debug)]
-pub struct SplitMix(u64);
-
-impl SplitMix {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Self {
-        SplitMix(seed)
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in `[lo, hi)`.
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.uniform()
-    }
-
-    /// Uniform integer in `[lo, hi)`.
-    pub fn int(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() % (hi - lo) as u64) as usize
-    }
-
-    /// Standard normal (Box-Muller).
-    pub fn normal(&mut self) -> f64 {
-        let u1 = self.uniform().max(1e-300);
-        let u2 = self.uniform();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-}
+pub use crate::rng::SplitMix;
 
 /// One MRA CBF-QP instance: a robot, a configuration strictly inside an ellipsoid, and a nominal
 /// input large enough that some constraints are usually active.
 #[derive(Clone, Debug)]
 pub struct FilterInstance<const D: usize> {
     /// The robot.
-    pub robot: Robot,
+    pub robot: Robot<D>,
     /// Its configuration.
     pub config: Config<D>,
     /// The safe set.
@@ -82,15 +41,15 @@ pub fn ellipsoid_around<const D: usize>(rng: &mut SplitMix, points: &[Vector<D>]
 }
 
 /// A random `mra` robot with `n_ep` edge points and links in `[0.2, 0.8)`.
-pub fn random_mra(rng: &mut SplitMix, n_ep: usize) -> Robot {
+pub fn random_mra(rng: &mut SplitMix, n_ep: usize) -> Robot<3> {
     let links: Vec<f64> = (0..n_ep - 1).map(|_| rng.range(0.2, 0.8)).collect();
-    Robot::Mra(Mra::new(links).expect("positive links"))
+    Robot::<3>::mra(Mra::new(links).expect("positive links"))
 }
 
 /// A random instance for an `mra` robot: random angles, an ellipsoid around the arm, a nominal
 /// input of about 3 per component.
-pub fn mra_instance(rng: &mut SplitMix, robot: &Robot) -> FilterInstance<3> {
-    let n_ep = Kinematics::<3>::edge_points(robot);
+pub fn mra_instance(rng: &mut SplitMix, robot: &Robot<3>) -> FilterInstance<3> {
+    let n_ep = robot.edge_points();
     let config = Config::new(
         Vector::<3>::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), 0.2),
         (0..n_ep - 1).map(|_| rng.range(-1.5, 1.5)).collect(),
@@ -98,7 +57,7 @@ pub fn mra_instance(rng: &mut SplitMix, robot: &Robot) -> FilterInstance<3> {
     let mut pts = vec![Vector::<3>::zeros(); n_ep];
     robot.positions(&config, &mut pts);
     let ellipsoid = ellipsoid_around(rng, &pts);
-    let m = Kinematics::<3>::inputs(robot);
+    let m = robot.inputs();
     let nominal = (0..m).map(|_| 3.0 * rng.normal()).collect();
     FilterInstance {
         robot: robot.clone(),
@@ -203,7 +162,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
         },
         obstacles,
         robot: RobotSpec {
-            model: "rod".into(),
+            model: crate::scenario::ModelKind::Rod,
             links: vec![l],
             radius: 0.0,
             base_axes: None,
@@ -236,7 +195,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         a
     };
     // poses whose edge points all lie inside the workspace (10 cm from its faces)
-    let robot = Robot::Mra(Mra::new(links.clone()).expect("positive links"));
+    let robot = Robot::<3>::mra(Mra::new(links.clone()).expect("positive links"));
     let pose = |x: f64, rng: &mut SplitMix| -> ConfigSpec {
         loop {
             let c = ConfigSpec {
@@ -285,7 +244,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         },
         obstacles,
         robot: RobotSpec {
-            model: "mra".into(),
+            model: crate::scenario::ModelKind::Mra,
             links,
             radius: 0.0,
             base_axes: None,

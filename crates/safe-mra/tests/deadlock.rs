@@ -10,7 +10,7 @@ use safe_mra::sim::{SimSettings, simulate};
 
 #[test]
 fn a_stalled_rod_recovers_and_reaches_the_goal() {
-    let robot = Robot::Rod(Rod::new(1.0).unwrap());
+    let robot = Robot::<2>::rod(Rod::new(1.0).unwrap());
     // x^2/9 + y^2/0.3025 <= 1 (semi-minor axis 0.55: the 1 m rod can only turn about its middle)
     let ell = Ellipsoid::new(
         Vector2::zeros(),
@@ -23,16 +23,10 @@ fn a_stalled_rod_recovers_and_reaches_the_goal() {
         max_steps_per_region: 20000,
         ..Default::default()
     };
-    let (traj, rep) = simulate(
-        &robot,
-        &[ell.clone()],
-        &[goal],
-        &start,
-        &settings,
-        &mut |_, _| {},
-    );
+    let (traj, rep) =
+        simulate(&robot, &[ell.clone()], &[goal], &start, &settings, &mut ()).unwrap();
     assert!(rep.stalls >= 1, "no stall: {rep:?}");
     assert!(rep.recoveries >= 1, "no recovery: {rep:?}");
-    assert!(rep.reached_goal, "{}", rep.message);
+    assert!(rep.reached_goal(), "{}", rep.message());
     assert!(traj.barrier.iter().all(|h| *h >= 0.0));
 }

@@ -16,7 +16,7 @@ fn check<const D: usize>(p: &Problem<D>) {
         assert!(reg.mvie_gap <= 1e-3);
     }
     assert_eq!(plan.waypoints.len(), plan.route.len());
-    assert!(rep.reached_goal, "{}: {}", p.name, rep.message);
+    assert!(rep.reached_goal(), "{}: {}", p.name, rep.message());
     assert!(
         rep.min_barrier >= 0.0,
         "{}: min barrier {}",

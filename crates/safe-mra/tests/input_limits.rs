@@ -17,8 +17,8 @@ fn limited_inputs_are_respected() {
         panic!("mra3d is 3D")
     };
     let plan = plan(&p.scene, &p.robot, &p.start, &p.goal, None, &p.route).unwrap();
-    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut |_, _| {});
-    assert!(rep.reached_goal, "{}", rep.message);
+    let (traj, rep) = simulate_plan(&p.robot, &plan, &p.start, &p.sim, &mut ()).unwrap();
+    assert!(rep.reached_goal(), "{}", rep.message());
     assert!(rep.min_barrier >= 0.0);
     let m = traj.m;
     for s in 0..traj.len() {
@@ -41,6 +41,6 @@ fn limited_inputs_are_respected() {
     let Some(Ok(Scenario::D3(free))) = builtin("mra3d") else {
         panic!()
     };
-    let (_, rep_free) = simulate_plan(&free.robot, &plan, &free.start, &free.sim, &mut |_, _| {});
+    let (_, rep_free) = simulate_plan(&free.robot, &plan, &free.start, &free.sim, &mut ()).unwrap();
     assert!(rep.steps > rep_free.steps);
 }

@@ -10,20 +10,19 @@ use safe_mra::kinematics::{Config, Kinematics, Mra, Robot, Rod};
 use safe_mra::testing::{SplitMix, ellipsoid_around};
 
 fn run_case<const D: usize>(
-    robot: &Robot,
+    robot: &Robot<D>,
     mut q: Config<D>,
     seed: u64,
     dt: f64,
     gain: f64,
     steps: usize,
 ) -> Result<(), TestCaseError> {
-    let n = Kinematics::<D>::edge_points(robot);
-    let m = Kinematics::<D>::inputs(robot);
-    let axes = Kinematics::<D>::base_axes(robot).to_vec();
-    let links = Kinematics::<D>::link_lengths(robot);
+    let n = robot.edge_points();
+    let m = robot.inputs();
     let mut rng = SplitMix::new(seed);
     let mut pts = vec![Vector::<D>::zeros(); n];
     robot.positions(&q, &mut pts);
+    let links: Vec<f64> = pts.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
     let ell = ellipsoid_around(&mut rng, &pts);
     let mut filter = SafetyFilter::new(robot);
     let mut guard = StepGuard::new(robot);
@@ -40,7 +39,7 @@ fn run_case<const D: usize>(
         guard.certify(robot, &q, &filter.kinematics().points, &mut u, &ell, dt);
         for k in 1..=32 {
             sub.copy_from(&q);
-            sub.integrate(&axes, &u, dt * k as f64 / 32.0);
+            robot.integrate(&mut sub, &u, dt * k as f64 / 32.0);
             robot.positions(&sub, &mut pts);
             for (i, p) in pts.iter().enumerate() {
                 prop_assert!(
@@ -72,7 +71,7 @@ proptest! {
     ) {
         let mut rng = SplitMix::new(seed ^ 0x5eed);
         let links: Vec<f64> = (0..n_ep - 1).map(|_| rng.range(0.1, 1.2)).collect();
-        let robot = Robot::Mra(Mra::new(links).unwrap());
+        let robot = Robot::<3>::mra(Mra::new(links).unwrap());
         let q = Config::new(Vector::<3>::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), 0.2), angles[..n_ep - 1].to_vec());
         run_case::<3>(&robot, q, seed, dt, gain, 12)?;
     }
@@ -85,7 +84,7 @@ proptest! {
         l in 0.1f64..3.0,
         theta in -7.0f64..7.0,
     ) {
-        let robot = Robot::Rod(Rod::new(l).unwrap());
+        let robot = Robot::<2>::rod(Rod::new(l).unwrap());
         let q = Config::new(Vector::<2>::new(1.0, -1.0), vec![theta]);
         run_case::<2>(&robot, q, seed, dt, gain, 12)?;
     }

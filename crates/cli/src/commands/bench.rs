@@ -2,7 +2,7 @@
 //! Jacobians, constraint assembly, QP) per iteration, beside the same QP solved by Clarabel.
 
 use crate::io::{CliResult, to_json, write_file};
-use safe_mra::control::{FilterParams, SafetyFilter};
+use safe_mra::control::{DenseFilter, FilterParams, SafetyFilter};
 use safe_mra::mra_qp::{Problem, reference};
 use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra};
 use serde::Serialize;
@@ -63,7 +63,7 @@ pub fn time_steps(instances: &[FilterInstance<3>], steps: usize) -> f64 {
 /// Median Clarabel time (microseconds) on the same QPs.
 fn time_clarabel(instances: &[FilterInstance<3>], solves: usize) -> f64 {
     let robot = &instances[0].robot;
-    let mut filter = SafetyFilter::new(robot);
+    let mut filter = DenseFilter::new(robot);
     let params = FilterParams::default();
     let mut samples = Vec::with_capacity(solves);
     for s in 0..solves {

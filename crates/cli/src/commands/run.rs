@@ -38,7 +38,7 @@ fn vec_json<const D: usize>(v: &Vector<D>) -> Value {
 }
 
 fn config_json<const D: usize>(c: &Config<D>) -> Value {
-    json!({"base": c.base.as_slice(), "angles": c.angles})
+    json!({"base": c.base.as_slice(), "angles": c.joints})
 }
 
 /// The `regions.json` document.
@@ -140,7 +140,7 @@ fn trajectory_csv<const D: usize>(traj: &Trajectory<D>) -> String {
         for k in 0..D {
             let _ = write!(s, ",{:.9}", traj.base[st][k]);
         }
-        for v in &traj.angles[st * (n - 1)..(st + 1) * (n - 1)] {
+        for v in traj.joints_at(st) {
             let _ = write!(s, ",{v:.9}");
         }
         for p in traj.points_at(st) {
@@ -231,7 +231,7 @@ fn go<const D: usize>(
             safe_mra::route::SafeSetKind::Polytope => "polytope",
             _ => "ellipsoid",
         },
-        reached_goal: o.report.reached_goal,
+        reached_goal: o.report.reached_goal(),
         steps: o.report.steps,
         sim_time_s: o.report.sim_time_s,
         regions: o.plan.route.len(),
@@ -251,13 +251,13 @@ fn go<const D: usize>(
         plan_time_s: o.plan_time_s,
         sim_wall_time_s: o.sim_time_s,
         wall_time_s: t0.elapsed().as_secs_f64(),
-        message: o.report.message.clone(),
+        message: o.report.message(),
     };
     write_file(&dir.join("summary.json"), to_json(&summary).as_bytes())?;
     println!(
         "{}: {} in {} steps ({:.2} s simulated) through {} {} regions; min barrier {:.4}, min clearance {:.4} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
         p.name,
-        if o.report.reached_goal {
+        if o.report.reached_goal() {
             "reached the goal"
         } else {
             "did NOT reach the goal"
@@ -273,7 +273,7 @@ fn go<const D: usize>(
         summary.wall_time_s,
         dir.display()
     );
-    if o.report.reached_goal && safe {
+    if o.report.reached_goal() && safe {
         Ok(ExitCode::SUCCESS)
     } else {
         if !safe {
@@ -282,8 +282,8 @@ fn go<const D: usize>(
                 o.verdict.colliding_steps, o.verdict.min_clearance
             );
         }
-        if !o.report.reached_goal {
-            eprintln!("error: {}", o.report.message);
+        if !o.report.reached_goal() {
+            eprintln!("error: {}", o.report.message());
         }
         Ok(ExitCode::from(1))
     }
@@ -316,9 +316,13 @@ pub fn bench_scenarios(counts: &[usize], json_out: Option<PathBuf>) -> CliResult
         let o = execute(&p, &mut |_, _| {})?;
         println!(
             "{:>5} {:>8} {:>12.3} {:>12.2} {:>8}",
-            n, o.report.steps, o.report.qp_median_us, o.report.qp_max_us, o.report.reached_goal
+            n,
+            o.report.steps,
+            o.report.qp_median_us,
+            o.report.qp_max_us,
+            o.report.reached_goal()
         );
-        rows.push(json!({"n_ep": n, "steps": o.report.steps, "step_us": o.report.qp_median_us, "max_us": o.report.qp_max_us, "reached_goal": o.report.reached_goal}));
+        rows.push(json!({"n_ep": n, "steps": o.report.steps, "step_us": o.report.qp_median_us, "max_us": o.report.qp_max_us, "reached_goal": o.report.reached_goal()}));
     }
     if let Some(path) = json_out {
         write_file(

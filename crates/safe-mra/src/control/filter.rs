@@ -4,16 +4,42 @@
 //! u* = argmin 1/2 (u - K)^T W (u - K)
 //!      s.t.   grad H_k(x_i)^T J_i(q) u >= -alpha(H_k(x_i))    for every edge point i   (eq. 12)
 //!             lo <= u <= hi                                   (optional input limits)
+//!             +-q_dot_j >= -alpha (q_j - lim_j)               (joint position limits, as CBFs)
 //! ```
 //!
 //! `J_i = dx_i/du` comes from the kinematic model, `H_k(x) = 1 - (x-c)^T B (x-c)` is the current
-//! ellipsoid, `alpha(h) = a h` (the paper uses `a = 1`). One linear constraint per edge point; the
-//! single edge-point CBF-QP (EP CBF-QP) is the `N_ep = 1` special case of the same code.
+//! ellipsoid (or one linear barrier per face of a polytope safe set), `alpha(h) = a h` (the paper
+//! uses `a = 1`). One linear constraint per edge point and barrier; the single edge-point CBF-QP
+//! (EP CBF-QP) is the `N_ep = 1` special case of the same code. Joint limits `h = q_j - lo_j`,
+//! `h = hi_j - q_j` come from the model ([`Kinematics::joint_limits`]) and share `alpha`.
+//!
+//! # The O(N_ep) step
+//! [`SafetyFilter`] never forms a Jacobian or the constraint matrix. The slack of every CBF row
+//! at an input `u` is `grad H(x_i) . v_i(u) + alpha H(x_i)`, and all edge-point velocities
+//! `v_i(u) = J_i u` come from one velocity recursion along the chain
+//! ([`Kinematics::velocities`], `O(N_ep)`). The QP is solved by a dual active-set method on the
+//! Gram matrix of the active rows only ([`active_set`](super::active_set)); a row
+//! `grad H^T J_i` is built ([`Kinematics::gradient_row`], `O(N_ep)`) only when its constraint
+//! enters the active set, and the previous step's active set is the warm start. With the 1-2
+//! active constraints a CBF-QP has, a step costs a few `O(N_ep)` passes.
+//! [`DenseFilter`](super::DenseFilter) is the textbook path (dense Jacobians, dense QP) kept as
+//! the reference the tests compare against.
+//!
+//! # Safety-first fallback
+//! When the QP is infeasible (or the solver fails), the output `u` is zero: the arm stops. Every
+//! barrier row is satisfied by `u = 0` when every `H >= 0` (its right-hand side is `-alpha H`),
+//! so stopping is always safe for the safe set; it ignores an input box that excludes zero.
+//!
+//! # Scaling
+//! The constraints are homogeneous in `(u, b)`, so a nominal input of enormous magnitude is
+//! solved as `u = s u'` with target `K / s`, right-hand sides `b / s` and bounds `/ s`
+//! (`s = max |K_j|` when it exceeds 1e8): `1e308` never overflows into a false "infeasible".
 
+use super::active_set::{ActiveSet, Oracle, Outcome};
 use crate::error::{Error, Result};
-use crate::geometry::SafeSet;
+use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, KinState, Kinematics};
-use mra_qp::{Constraint, Problem, QpWorkspace, Status};
+use std::fmt;
 
 /// The per-call parameters of the filter.
 #[derive(Clone, Copy, Debug)]
@@ -39,25 +65,278 @@ impl Default for FilterParams<'_> {
     }
 }
 
+/// One constraint of the MRA CBF-QP.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FilterConstraint {
+    /// The CBF row of edge point `point` (0-based) and barrier `barrier` of the safe set (0 for
+    /// an ellipsoid, the face index for a polytope).
+    Barrier {
+        /// Edge point.
+        point: usize,
+        /// Barrier of the safe set.
+        barrier: usize,
+    },
+    /// `u_j >= lower_j`.
+    InputLower(usize),
+    /// `u_j <= upper_j`.
+    InputUpper(usize),
+    /// The CBF of joint `j`'s lower position limit.
+    JointLower(usize),
+    /// The CBF of joint `j`'s upper position limit.
+    JointUpper(usize),
+}
+
+impl fmt::Display for FilterConstraint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FilterConstraint::Barrier { point, barrier } => {
+                write!(f, "the CBF of edge point {} (barrier {barrier})", point + 1)
+            }
+            FilterConstraint::InputLower(j) => write!(f, "lower input bound on u[{j}]"),
+            FilterConstraint::InputUpper(j) => write!(f, "upper input bound on u[{j}]"),
+            FilterConstraint::JointLower(j) => write!(f, "lower position limit of joint {j}"),
+            FilterConstraint::JointUpper(j) => write!(f, "upper position limit of joint {j}"),
+        }
+    }
+}
+
+/// How a filter call ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FilterStatus {
+    /// `u` is the unique optimum of the CBF-QP.
+    Optimal,
+    /// No input satisfies every constraint; `constraint` is one that cannot be met together
+    /// with those active when it was tried. `u` is the fallback (stop).
+    Infeasible {
+        /// The constraint that proved infeasibility.
+        constraint: FilterConstraint,
+    },
+    /// The iteration limit was reached (degenerate cycling); `u` is the fallback (stop).
+    IterationLimit,
+    /// Rounding broke the factorization; `u` is the fallback (stop).
+    NumericalFailure,
+}
+
+impl FilterStatus {
+    /// The status as JSON and the CLI spell it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            FilterStatus::Optimal => "optimal",
+            FilterStatus::Infeasible { .. } => "infeasible",
+            FilterStatus::IterationLimit => "iteration_limit",
+            FilterStatus::NumericalFailure => "numerical_failure",
+        }
+    }
+}
+
 /// What one filter call produced (borrowed from the filter's buffers).
 #[derive(Debug)]
 pub struct FilterOutput<'a> {
-    /// The safe input `u*` (length m). On an infeasible QP it is the last iterate and must not
-    /// be applied as is; see [`status`](Self::status).
+    /// The safe input `u*` (length m); the fallback `u = 0` (stop) unless the status is
+    /// [`FilterStatus::Optimal`].
     pub u: &'a [f64],
     /// `H_k(x_i)` at every edge point (the smallest over the set's barriers).
     pub barrier: &'a [f64],
     /// Indices of the edge points whose CBF constraint is active at `u*`.
     pub active: &'a [usize],
-    /// The QP status.
-    pub status: Status,
+    /// How the QP ended.
+    pub status: FilterStatus,
+}
+
+/// Checks a filter call's inputs (lengths, finiteness, alpha, box) and returns the scaling `s`.
+pub(crate) fn check_call<const D: usize>(
+    robot: &impl Kinematics<D>,
+    kin: &KinState<D>,
+    q: &Config<D>,
+    nominal: &[f64],
+    params: &FilterParams<'_>,
+) -> Result<f64> {
+    let n = robot.edge_points();
+    let m = robot.inputs();
+    if kin.points.len() != n || kin.inputs() != m {
+        return Err(Error::invalid(
+            "robot",
+            "the filter was built for a different robot",
+        ));
+    }
+    crate::error::check_len("nominal", nominal.len(), m)?;
+    crate::error::check_len("joints", q.joints.len(), robot.joint_count())?;
+    crate::error::check_finite("nominal", nominal)?;
+    crate::error::check_finite("joints", &q.joints)?;
+    crate::error::check_finite("base", q.base.as_slice())?;
+    if !(params.alpha > 0.0) || !params.alpha.is_finite() {
+        return Err(Error::invalid("alpha", "must be a positive finite number"));
+    }
+    if let Some(w) = params.weights {
+        crate::error::check_len("weights", w.len(), m)?;
+        if let Some(i) = w.iter().position(|v| !(*v > 0.0 && v.is_finite())) {
+            return Err(Error::invalid(
+                format!("weights[{i}]"),
+                "must be a positive finite number",
+            ));
+        }
+    }
+    for (name, b) in [("lower", params.lower), ("upper", params.upper)] {
+        if let Some(b) = b {
+            crate::error::check_len(name, b.len(), m)?;
+            if let Some(i) = b.iter().position(|v| v.is_nan()) {
+                return Err(Error::invalid(format!("{name}[{i}]"), "is NaN"));
+            }
+        }
+    }
+    if let Some(lo) = params.lower {
+        if let Some(i) = lo.iter().position(|v| *v == f64::INFINITY) {
+            return Err(Error::invalid(format!("lower[{i}]"), "must not be +inf"));
+        }
+    }
+    if let Some(hi) = params.upper {
+        if let Some(i) = hi.iter().position(|v| *v == f64::NEG_INFINITY) {
+            return Err(Error::invalid(format!("upper[{i}]"), "must not be -inf"));
+        }
+    }
+    if let (Some(lo), Some(hi)) = (params.lower, params.upper)
+        && let Some(i) = (0..m).find(|&i| lo[i] > hi[i])
+    {
+        return Err(Error::invalid(
+            format!("lower[{i}]"),
+            format!("exceeds upper[{i}] ({} > {})", lo[i], hi[i]),
+        ));
+    }
+    let big = nominal.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    Ok(if big > 1e8 { big } else { 1.0 })
+}
+
+/// The constraints of one call, evaluated through the fast kinematic view.
+struct Cbf<'a, const D: usize, R: Kinematics<D>> {
+    robot: &'a R,
+    kin: &'a KinState<D>,
+    q: &'a Config<D>,
+    /// barrier values and gradients per (point, barrier)
+    h: &'a [f64],
+    grad: &'a [Vector<D>],
+    per_point: usize,
+    vel: &'a mut [Vector<D>],
+    alpha: f64,
+    inv_scale: f64,
+    lower: Option<&'a [f64]>,
+    upper: Option<&'a [f64]>,
+    n1: usize,
+}
+
+/// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`.
+const TOL: f64 = 1e-11;
+
+impl<const D: usize, R: Kinematics<D>> Cbf<'_, D, R> {
+    fn joint_rhs(&self, j: usize, upper: bool) -> Option<f64> {
+        let [lo, hi] = self.robot.joint_limits(j);
+        let qj = self.q.joints[j];
+        let h = if upper { hi - qj } else { qj - lo };
+        h.is_finite().then_some(-self.alpha * h * self.inv_scale)
+    }
+}
+
+impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
+    type Id = FilterConstraint;
+
+    fn most_violated(
+        &mut self,
+        u: &[f64],
+        active: &[FilterConstraint],
+    ) -> Option<(FilterConstraint, f64)> {
+        let mut worst: Option<(FilterConstraint, f64)> = None;
+        let mut consider = |id: FilterConstraint, au: f64, b: f64| {
+            let s = au - b;
+            if s < -TOL * (1.0 + au.abs() + b.abs())
+                && worst.is_none_or(|w| s < w.1)
+                && !active.contains(&id)
+            {
+                worst = Some((id, s));
+            }
+        };
+        self.robot.velocities(self.kin, u, self.vel);
+        let k = self.per_point;
+        for (i, v) in self.vel.iter().enumerate() {
+            for j in 0..k {
+                let r = i * k + j;
+                let b = -self.alpha * self.h[r] * self.inv_scale;
+                consider(
+                    FilterConstraint::Barrier {
+                        point: i,
+                        barrier: j,
+                    },
+                    self.grad[r].dot(v),
+                    b,
+                );
+            }
+        }
+        if let Some(lo) = self.lower {
+            for (j, &l) in lo.iter().enumerate() {
+                if l.is_finite() {
+                    consider(FilterConstraint::InputLower(j), u[j], l * self.inv_scale);
+                }
+            }
+        }
+        if let Some(hi) = self.upper {
+            for (j, &h) in hi.iter().enumerate() {
+                if h.is_finite() {
+                    consider(FilterConstraint::InputUpper(j), -u[j], -h * self.inv_scale);
+                }
+            }
+        }
+        for j in 0..self.q.joints.len() {
+            let rate = u[self.n1 + j];
+            if let Some(b) = self.joint_rhs(j, false) {
+                consider(FilterConstraint::JointLower(j), rate, b);
+            }
+            if let Some(b) = self.joint_rhs(j, true) {
+                consider(FilterConstraint::JointUpper(j), -rate, b);
+            }
+        }
+        worst
+    }
+
+    fn row(&mut self, c: FilterConstraint, row: &mut [f64]) -> Option<f64> {
+        let unit = |row: &mut [f64], j: usize, v: f64| {
+            row.fill(0.0);
+            row[j] = v;
+        };
+        match c {
+            FilterConstraint::Barrier { point, barrier } => {
+                if point >= self.vel.len() || barrier >= self.per_point {
+                    return None;
+                }
+                let r = point * self.per_point + barrier;
+                self.robot.gradient_row(self.kin, point, &self.grad[r], row);
+                Some(-self.alpha * self.h[r] * self.inv_scale)
+            }
+            FilterConstraint::InputLower(j) => {
+                let l = self.lower?.get(j).copied().filter(|v| v.is_finite())?;
+                unit(row, j, 1.0);
+                Some(l * self.inv_scale)
+            }
+            FilterConstraint::InputUpper(j) => {
+                let h = self.upper?.get(j).copied().filter(|v| v.is_finite())?;
+                unit(row, j, -1.0);
+                Some(-h * self.inv_scale)
+            }
+            FilterConstraint::JointLower(j) | FilterConstraint::JointUpper(j) => {
+                if j >= self.q.joints.len() {
+                    return None;
+                }
+                let upper = matches!(c, FilterConstraint::JointUpper(_));
+                let b = self.joint_rhs(j, upper)?;
+                unit(row, self.n1 + j, if upper { -1.0 } else { 1.0 });
+                Some(b)
+            }
+        }
+    }
 }
 
 /// Buffers of the safety filter for one robot; reused every control step without allocation.
 ///
 /// # Example
 /// ```
-/// use safe_mra::control::{FilterParams, SafetyFilter};
+/// use safe_mra::control::{FilterParams, FilterStatus, SafetyFilter};
 /// use safe_mra::geometry::Ellipsoid;
 /// use safe_mra::kinematics::{Config, Rod};
 /// use nalgebra::{Matrix2, Vector2};
@@ -67,18 +346,20 @@ pub struct FilterOutput<'a> {
 /// let mut f = SafetyFilter::new(&rod);
 /// // the nominal input pushes the base far down-left; the filter slows it at the boundary
 /// let out = f.filter(&rod, &q, &ell, &[-5.0, -5.0, 0.0], &FilterParams::default()).unwrap();
-/// assert_eq!(out.status, mra_qp::Status::Optimal);
+/// assert_eq!(out.status, FilterStatus::Optimal);
 /// assert!(out.barrier.iter().all(|h| *h >= 0.0));
 /// ```
 #[derive(Clone, Debug)]
 pub struct SafetyFilter<const D: usize> {
     kin: KinState<D>,
-    a: Vec<f64>,
-    b: Vec<f64>,
     h: Vec<f64>,
+    grad: Vec<Vector<D>>,
+    hmin: Vec<f64>,
+    vel: Vec<Vector<D>>,
+    target: Vec<f64>,
     u: Vec<f64>,
     active: Vec<usize>,
-    qp: QpWorkspace,
+    qp: ActiveSet<FilterConstraint>,
 }
 
 impl<const D: usize> SafetyFilter<D> {
@@ -88,121 +369,118 @@ impl<const D: usize> SafetyFilter<D> {
         let m = robot.inputs();
         SafetyFilter {
             kin: KinState::new(n, m),
-            a: vec![0.0; n * m],
-            b: vec![0.0; n],
             h: vec![0.0; n],
+            grad: vec![Vector::<D>::zeros(); n],
+            hmin: vec![0.0; n],
+            vel: vec![Vector::<D>::zeros(); n],
+            target: vec![0.0; m],
             u: vec![0.0; m],
             active: Vec::with_capacity(n),
-            qp: QpWorkspace::new(m, n),
+            qp: ActiveSet::new(m),
         }
     }
 
-    /// The kinematic state (edge points and Jacobians) of the last call.
+    /// The kinematic state (edge points and the fast view's cache) of the last call.
     pub fn kinematics(&self) -> &KinState<D> {
         &self.kin
     }
 
-    /// The constraint matrix `A` (row-major, one row per edge point) and right-hand side `b` of
-    /// the last call: `A u >= b`.
-    pub fn constraints(&self) -> (&[f64], &[f64]) {
-        (&self.a, &self.b)
+    /// Additions and removals of active constraints in the last call.
+    pub fn iterations(&self) -> usize {
+        self.qp.iterations()
     }
 
-    /// The QP workspace (iterations, multipliers of the last solve).
-    pub fn qp(&self) -> &QpWorkspace {
-        &self.qp
+    /// The constraints active at the last solution and their multipliers.
+    pub fn active_constraints(&self) -> (&[FilterConstraint], &[f64]) {
+        (self.qp.active(), self.qp.multipliers())
     }
 
-    /// Solves the MRA CBF-QP at configuration `q` against the safe set `ell` (an ellipsoid as in
-    /// the paper, or any [`SafeSet`]: one constraint per edge point and barrier) with nominal input
-    /// `nominal` (length m). Bad input (wrong lengths, non-finite numbers, alpha <= 0) is an
-    /// error; an infeasible QP is a status.
+    /// Forgets the previous active set (the next call starts cold).
+    pub fn reset_warm_start(&mut self) {
+        self.qp.reset_warm_start();
+    }
+
+    /// Solves the MRA CBF-QP at configuration `q` against the safe set `set` (an ellipsoid as in
+    /// the paper, or any [`SafeSet`]: one constraint per edge point and barrier) with nominal
+    /// input `nominal` (length m). Bad input (wrong lengths, non-finite numbers, alpha <= 0, an
+    /// inverted box) is an error; an infeasible QP is a status, with the fallback `u = 0`.
+    /// Buffers grow only when a set has more barriers than any before.
     pub fn filter(
         &mut self,
         robot: &impl Kinematics<D>,
         q: &Config<D>,
-        ell: &impl SafeSet<D>,
+        set: &impl SafeSet<D>,
         nominal: &[f64],
         params: &FilterParams<'_>,
     ) -> Result<FilterOutput<'_>> {
+        let scale = check_call(robot, &self.kin, q, nominal, params)?;
         let n = robot.edge_points();
         let m = robot.inputs();
-        if self.kin.points.len() != n || self.kin.inputs() != m {
-            return Err(Error::invalid(
-                "robot",
-                "the filter was built for a different robot",
-            ));
-        }
-        crate::error::check_len("nominal", nominal.len(), m)?;
-        crate::error::check_len("angles", q.angles.len(), n - 1)?;
-        crate::error::check_finite("nominal", nominal)?;
-        crate::error::check_finite("angles", &q.angles)?;
-        crate::error::check_finite("base", q.base.as_slice())?;
-        if !(params.alpha > 0.0) || !params.alpha.is_finite() {
-            return Err(Error::invalid("alpha", "must be a positive finite number"));
-        }
-        robot.forward(q, &mut self.kin);
-        self.assemble(ell, params.alpha);
-        let mut problem = Problem::new(nominal, &self.a, &self.b);
-        problem.weights = params.weights;
-        problem.lower = params.lower;
-        problem.upper = params.upper;
-        let status = self
-            .qp
-            .solve(&problem, &mut self.u)
-            .map_err(|e| Error::invalid("qp", e.to_string()))?;
-        self.active.clear();
-        let per_point = ell.barriers();
-        for c in self.qp.active() {
-            if let Constraint::Row(r) = c {
-                let i = r / per_point;
-                if !self.active.contains(&i) {
-                    self.active.push(i);
-                }
-            }
-        }
-        Ok(FilterOutput {
-            u: &self.u,
-            barrier: &self.h,
-            active: &self.active,
-            status,
-        })
-    }
-
-    /// Row `(i, j)`: `a = grad H_j(x_i)^T J_i`, `b = -alpha H_j(x_i)` (eq. 12), for every edge
-    /// point `i` and barrier `j` of the safe set. Buffers grow only when a set has more barriers
-    /// than any before.
-    fn assemble(&mut self, ell: &impl SafeSet<D>, alpha: f64) {
-        let m = self.kin.inputs();
-        let n = self.kin.points.len();
-        let k = ell.barriers();
-        if self.b.len() != n * k {
-            self.a.resize(n * k * m, 0.0);
-            self.b.resize(n * k, 0.0);
+        robot.prepare(q, &mut self.kin);
+        let k = set.barriers();
+        if self.h.len() < n * k {
+            self.h.resize(n * k, 0.0);
+            self.grad.resize(n * k, Vector::<D>::zeros());
         }
         for i in 0..n {
             let x = self.kin.points[i];
             let mut hmin = f64::INFINITY;
             for j in 0..k {
-                let g = ell.gradient_at(j, &x);
-                let h = ell.barrier_at(j, &x);
+                let h = set.barrier_at(j, &x);
+                self.h[i * k + j] = h;
+                self.grad[i * k + j] = set.gradient_at(j, &x);
                 hmin = hmin.min(h);
-                let r = i * k + j;
-                self.b[r] = -alpha * h;
-                let row = &mut self.a[r * m..(r + 1) * m];
-                row.fill(0.0);
-                for ax in 0..D {
-                    let gr = g[ax];
-                    if gr == 0.0 {
-                        continue;
-                    }
-                    let jr = self.kin.jac_row(i, ax);
-                    for c in 0..m {
-                        row[c] += gr * jr[c];
-                    }
-                }
             }
-            self.h[i] = hmin;
+            self.hmin[i] = hmin;
         }
+        let inv = 1.0 / scale;
+        for j in 0..m {
+            self.target[j] = nominal[j] * inv;
+        }
+        // bounds and right-hand sides are scaled inside the oracle (b / s)
+        let mut oracle = Cbf {
+            robot,
+            kin: &self.kin,
+            q,
+            h: &self.h[..n * k],
+            grad: &self.grad[..n * k],
+            per_point: k,
+            vel: &mut self.vel,
+            alpha: params.alpha,
+            inv_scale: inv,
+            lower: params.lower,
+            upper: params.upper,
+            n1: m - robot.joint_count(),
+        };
+        let outcome = self
+            .qp
+            .solve(&mut oracle, &self.target, params.weights, &mut self.u);
+        let status = match outcome {
+            Outcome::Optimal => FilterStatus::Optimal,
+            Outcome::Infeasible(c) => FilterStatus::Infeasible { constraint: c },
+            Outcome::IterationLimit => FilterStatus::IterationLimit,
+            Outcome::NumericalFailure => FilterStatus::NumericalFailure,
+        };
+        if status == FilterStatus::Optimal {
+            for v in self.u.iter_mut() {
+                *v *= scale;
+            }
+        } else {
+            self.u.fill(0.0);
+        }
+        self.active.clear();
+        for c in self.qp.active() {
+            if let FilterConstraint::Barrier { point, .. } = c
+                && !self.active.contains(point)
+            {
+                self.active.push(*point);
+            }
+        }
+        Ok(FilterOutput {
+            u: &self.u,
+            barrier: &self.hmin,
+            active: &self.active,
+            status,
+        })
     }
 }

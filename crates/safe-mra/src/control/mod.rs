@@ -1,10 +1,13 @@
 //! The control core: the nominal controller, the MRA CBF-QP safety filter (paper eq. 12) and the
 //! sampled-data step guard. No I/O, no allocation per step.
 
+pub(crate) mod active_set;
+mod dense;
 mod filter;
 mod nominal;
 mod sampled;
 
-pub use filter::{FilterOutput, FilterParams, SafetyFilter};
+pub use dense::DenseFilter;
+pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
 pub use nominal::proportional;
 pub use sampled::{StepGuard, StepOutcome};

@@ -5,9 +5,10 @@
 //!
 //! # The bound
 //! With `u` held, the configuration moves linearly, `q(t) = q + t S u`, so the base moves on a
-//! straight line and link `j`'s direction is a product of rotations at constant rates. Link `j`
-//! depends on `theta_1 .. theta_j` (true for all three models), hence
-//! `|d^2 x_i / dt^2| <= A_i = sum_{j < i} l_j (sum_{k <= j} |theta_dot_k|)^2`. The path of `x_i`
+//! straight line and every link's direction is a product of rotations at constant rates. The
+//! model bounds `|d^2 x_i / dt^2| <= A_i` over the step ([`Kinematics::acceleration_bounds`], the
+//! contract every model states and tests; for a revolute chain
+//! `A_i = sum_{j < i} l_j (sum_{k <= j} |theta_dot_k|)^2`). The path of `x_i`
 //! over the step then stays within `eps_i = A_i dt^2 / 8` of the chord from `x_i(0)` to
 //! `x_i(dt)` (linear interpolation error). The function
 //! `c(x) = (1 - |B^{1/2}(x - c)|) / sqrt(lambda_max(B))` is concave and a lower bound on the
@@ -42,7 +43,7 @@ pub enum StepOutcome {
 pub struct StepGuard<const D: usize> {
     next: Config<D>,
     next_points: Vec<Vector<D>>,
-    links: Vec<f64>,
+    accel: Vec<f64>,
     /// Halvings tried before stopping (default 30).
     pub max_halvings: u32,
 }
@@ -52,9 +53,9 @@ impl<const D: usize> StepGuard<D> {
     pub fn new(robot: &impl Kinematics<D>) -> Self {
         let n = robot.edge_points();
         StepGuard {
-            next: Config::new(Vector::<D>::zeros(), vec![0.0; n - 1]),
+            next: Config::new(Vector::<D>::zeros(), vec![0.0; robot.joint_count()]),
             next_points: vec![Vector::<D>::zeros(); n],
-            links: robot.link_lengths(),
+            accel: vec![0.0; n],
             max_halvings: 30,
         }
     }
@@ -69,29 +70,15 @@ impl<const D: usize> StepGuard<D> {
         &self.next_points
     }
 
-    /// Whether the step to `next_points` is certified (the bound in the module docs).
-    fn tube_ok(
-        &self,
-        base_axes: &[usize],
-        points: &[Vector<D>],
-        u: &[f64],
-        ell: &impl SafeSet<D>,
-        dt: f64,
-    ) -> bool {
-        let n1 = base_axes.len();
-        let mut rate_sum = 0.0;
-        let mut accel = 0.0;
+    /// Whether the step to `next_points` is certified (the bound in the module docs), with the
+    /// acceleration bounds already in `self.accel`.
+    fn tube_ok(&self, points: &[Vector<D>], ell: &impl SafeSet<D>, dt: f64) -> bool {
         for i in 0..points.len() {
-            if i > 0 {
-                // link i-1 depends on theta_1 .. theta_{i}
-                rate_sum += u[n1 + i - 1].abs();
-                accel += self.links[i - 1] * rate_sum * rate_sum;
-            }
             let x1 = &self.next_points[i];
             if ell.min_barrier(x1) < 0.0 {
                 return false;
             }
-            let eps = accel * dt * dt / 8.0;
+            let eps = self.accel[i] * dt * dt / 8.0;
             if eps > 0.0 {
                 let c0 = ell.clearance_bound(&points[i]);
                 let c1 = ell.clearance_bound(x1);
@@ -115,12 +102,12 @@ impl<const D: usize> StepGuard<D> {
         ell: &impl SafeSet<D>,
         dt: f64,
     ) -> StepOutcome {
-        let axes = robot.base_axes();
         for halvings in 0..=self.max_halvings {
             self.next.copy_from(q);
-            self.next.integrate(axes, u, dt);
+            robot.integrate(&mut self.next, u, dt);
             robot.positions(&self.next, &mut self.next_points);
-            if self.tube_ok(axes, points, u, ell, dt) {
+            robot.acceleration_bounds(q, u, dt, &mut self.accel);
+            if self.tube_ok(points, ell, dt) {
                 return if halvings == 0 {
                     StepOutcome::Full
                 } else {

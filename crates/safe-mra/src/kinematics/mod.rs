@@ -1,56 +1,71 @@
 //! Kinematics of the MRA as edge points joined by rigid links (paper eq. 9-11).
 //!
-//! A configuration `q = (base position, theta_1 .. theta_{N_ep-1})`; the input is
-//! `u = [v (one component per driven base axis), theta_dot_1 .. theta_dot_{N_ep-1}]` (eq. 9), and
-//! the configuration moves as `base[axis_k] += v_k dt`, `theta += theta_dot dt`: exactly linear in
-//! configuration space, nonlinear in the workspace. A model fills the positions of all edge points
-//! and their analytic Jacobians `dx_i/du` into a preallocated [`KinState`].
+//! A configuration `q = (base position, q_1 .. q_n)` holds the base (edge point 1) and the joint
+//! coordinates (radians for revolute joints, metres for prismatic ones). The input is
+//! `u = [v (one component per driven base axis), q_dot_1 .. q_dot_n]` (eq. 9); for every model
+//! here the configuration moves linearly in `u` (`base[axis_k] += v_k dt`, `q += q_dot dt`),
+//! nonlinearly in the workspace.
 //!
-//! Models: [`Rod`] (Sec. IV-A), [`Mra`] (Sec. IV-B, the paper's formula literally) and [`Chain`]
-//! (a general, physically consistent serial chain of revolute joints). [`Robot`] is the closed set
-//! of the three, which is what the scenario files and the CLI use.
+//! A model provides two views of the same kinematics:
+//!
+//! - the **dense** view ([`Kinematics::forward`]): every edge point and its whole Jacobian
+//!   `J_i = dx_i/du` into a [`KinState`]. This is `O(N_ep^2)` and is the reference the tests
+//!   compare against;
+//! - the **fast** view used by the control step: [`Kinematics::prepare`] evaluates each sin/cos
+//!   once and caches per-joint vectors; [`Kinematics::velocities`] then gives every edge-point
+//!   velocity `J_i u` for one input in `O(N_ep)` (a velocity recursion along the chain) and
+//!   [`Kinematics::gradient_row`] one constraint row `g^T J_i` in `O(N_ep)`, without ever forming
+//!   a Jacobian.
+//!
+//! Models: [`Rod`] (Sec. IV-A, 2D), [`Mra`] (Sec. IV-B, the paper's formula literally, 3D) and
+//! [`Serial`] (a general serial chain of revolute and prismatic joints with fixed joint origins:
+//! the `chain` of scenario files and URDF robots). [`Robot`] is the closed set of the three for
+//! one workspace dimension; a model can only be put into a `Robot<D>` of a dimension it supports
+//! (`Robot::<2>::rod`, `Robot::<3>::mra`, `Robot::serial` checks planarity for `D = 2`), so a
+//! wrong combination is a compile error or an `Err`, never a panic.
+//!
+//! # The step-guard contract
+//! [`Kinematics::acceleration_bounds`] bounds `|d^2 x_i / dt^2|` over one held step. The
+//! sampled-data guard ([`StepGuard`](crate::control::StepGuard)) relies on nothing else, so a new
+//! model is safe between samples exactly when this bound is right; `tests.rs` checks it against
+//! the true motion of every model.
 
-mod chain;
 mod mra;
 mod rod;
+mod serial;
 
-pub use chain::{Chain, Joint};
 pub use mra::Mra;
 pub use rod::Rod;
+pub use serial::{Joint, JointKind, Serial, SerialJoint, SerialPoint};
 
 use crate::error::{Error, Result};
 use crate::geometry::Vector;
+use nalgebra::Vector3;
 
-/// A configuration: base position (edge point 1) and joint angles.
+/// A configuration: base position (edge point 1) and joint coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Config<const D: usize> {
     /// Position of edge point 1 (the mobile base).
     pub base: Vector<D>,
-    /// `theta_1 .. theta_{N_ep-1}` in radians.
-    pub angles: Vec<f64>,
+    /// Joint coordinates `q_1 .. q_n` (radians or metres), in the model's joint order.
+    pub joints: Vec<f64>,
 }
 
 impl<const D: usize> Config<D> {
     /// A configuration from its parts.
-    pub fn new(base: Vector<D>, angles: Vec<f64>) -> Self {
-        Config { base, angles }
+    pub fn new(base: Vector<D>, joints: Vec<f64>) -> Self {
+        Config { base, joints }
     }
 
-    /// Moves the configuration by `u` held for `dt` (exact: the configuration is linear in u).
-    pub fn integrate(&mut self, base_axes: &[usize], u: &[f64], dt: f64) {
-        let n1 = base_axes.len();
-        for (k, &ax) in base_axes.iter().enumerate() {
-            self.base[ax] += u[k] * dt;
-        }
-        for (j, a) in self.angles.iter_mut().enumerate() {
-            *a += u[n1 + j] * dt;
-        }
-    }
-
-    /// Copies `other` into `self` without allocating (same number of angles).
+    /// Copies `other` into `self` without allocating (same number of joints).
     pub fn copy_from(&mut self, other: &Config<D>) {
         self.base = other.base;
-        self.angles.copy_from_slice(&other.angles);
+        self.joints.copy_from_slice(&other.joints);
+    }
+
+    /// Whether every coordinate is finite.
+    pub fn is_finite(&self) -> bool {
+        self.base.iter().chain(&self.joints).all(|v| v.is_finite())
     }
 }
 
@@ -64,22 +79,33 @@ pub fn wrap_angle(a: f64) -> f64 {
     r
 }
 
-/// Edge points and their Jacobians, preallocated for one robot.
+/// Edge points, their Jacobians (dense view) and the per-step cache of the fast view,
+/// preallocated for one robot.
 #[derive(Clone, Debug)]
 pub struct KinState<const D: usize> {
     /// Edge point positions `x_1 .. x_{N_ep}`.
     pub points: Vec<Vector<D>>,
     jac: Vec<f64>,
     m: usize,
+    /// Per-joint vectors of the velocity recursion, filled by [`Kinematics::prepare`]; what they
+    /// hold is the model's business (a serial chain: world axis, pivot and frame origin of each
+    /// joint; the mra: the derivatives of each link's direction).
+    pub(crate) col_a: Vec<Vector3<f64>>,
+    pub(crate) col_b: Vec<Vector3<f64>>,
+    pub(crate) col_c: Vec<Vector3<f64>>,
 }
 
 impl<const D: usize> KinState<D> {
-    /// Buffers for `n_ep` edge points and `m` inputs.
+    /// Buffers for `n_ep` edge points, `m` inputs and up to `m` joints.
     pub fn new(n_ep: usize, m: usize) -> Self {
+        let cols = m + n_ep;
         KinState {
             points: vec![Vector::<D>::zeros(); n_ep],
             jac: vec![0.0; n_ep * D * m],
             m,
+            col_a: vec![Vector3::zeros(); cols],
+            col_b: vec![Vector3::zeros(); cols],
+            col_c: vec![Vector3::zeros(); cols],
         }
     }
 
@@ -93,7 +119,7 @@ impl<const D: usize> KinState<D> {
         self.m
     }
 
-    /// `d x_i[r] / d u_j`.
+    /// `d x_i[r] / d u_j` (after [`Kinematics::forward`]).
     #[inline]
     pub fn jac(&self, i: usize, r: usize, j: usize) -> f64 {
         self.jac[(i * D + r) * self.m + j]
@@ -106,23 +132,9 @@ impl<const D: usize> KinState<D> {
         &self.jac[s..s + self.m]
     }
 
-    /// Mutable Jacobian rows of edge point `i` (D rows of length m, row-major).
-    #[inline]
-    pub fn jac_block_mut(&mut self, i: usize) -> &mut [f64] {
-        let s = i * D * self.m;
-        &mut self.jac[s..s + D * self.m]
-    }
-
     /// All Jacobian entries (point-major, then row, then input).
     pub fn jac_all_mut(&mut self) -> &mut [f64] {
         &mut self.jac
-    }
-
-    /// Copies the Jacobian block of point `from` onto point `to`.
-    #[inline]
-    pub fn copy_block(&mut self, from: usize, to: usize) {
-        let len = D * self.m;
-        self.jac.copy_within(from * len..(from + 1) * len, to * len);
     }
 }
 
@@ -130,91 +142,272 @@ impl<const D: usize> KinState<D> {
 pub trait Kinematics<const D: usize> {
     /// `N_ep`, the number of edge points.
     fn edge_points(&self) -> usize;
-    /// The workspace axes the base translates along (`n_1` of them).
+    /// The number of joint coordinates `n` (the length of [`Config::joints`]).
+    fn joint_count(&self) -> usize;
+    /// The workspace axes the base translates along (`n_1` of them); the first `n_1` inputs are
+    /// their velocities.
     fn base_axes(&self) -> &[usize];
-    /// The number of inputs `m = n_1 + N_ep - 1`.
+    /// The number of inputs `m = n_1 + n`.
     fn inputs(&self) -> usize {
-        self.base_axes().len() + self.edge_points() - 1
+        self.base_axes().len() + self.joint_count()
     }
-    /// `l_1 .. l_{N_ep-1}`.
-    fn link_lengths(&self) -> Vec<f64>;
+    /// An upper bound on the distance from the base to any edge point (the arm's reach).
+    fn reach(&self) -> f64;
+    /// Whether joint `j` is an unbounded angle, so that the nominal controller may turn it the
+    /// short way round (false for prismatic joints and joints with position limits).
+    fn joint_wraps(&self, j: usize) -> bool;
+    /// Position limits `[lower, upper]` of joint `j` (infinite where there is none).
+    fn joint_limits(&self, j: usize) -> [f64; 2] {
+        let _ = j;
+        [f64::NEG_INFINITY, f64::INFINITY]
+    }
     /// Positions of every edge point into `points` (length N_ep).
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
-    /// Positions and Jacobians `dx_i/du` into `state`. Does not allocate.
+    /// Dense view: positions and every Jacobian `dx_i/du` into `state`. Does not allocate.
     fn forward(&self, q: &Config<D>, state: &mut KinState<D>);
+    /// Fast view: positions and the per-step cache for [`velocities`](Self::velocities) and
+    /// [`gradient_row`](Self::gradient_row), one sin/cos per joint. Does not allocate.
+    fn prepare(&self, q: &Config<D>, state: &mut KinState<D>);
+    /// Every edge-point velocity `J_i u` for input `u`, from a prepared state, in `O(N_ep)`.
+    fn velocities(&self, state: &KinState<D>, u: &[f64], out: &mut [Vector<D>]);
+    /// The row `g^T J_i` (length m) of edge point `i` for workspace vector `g`, from a prepared
+    /// state, in `O(N_ep)`.
+    fn gradient_row(&self, state: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]);
+    /// Bounds `A_i >= max |d^2 x_i/dt^2|` over holding `u` for `dt` from `q` (the step guard's
+    /// contract; see the module docs).
+    fn acceleration_bounds(&self, q: &Config<D>, u: &[f64], dt: f64, out: &mut [f64]);
+    /// Moves `q` by `u` held for `dt` (exact: the configuration is linear in `u`).
+    fn integrate(&self, q: &mut Config<D>, u: &[f64], dt: f64) {
+        let axes = self.base_axes();
+        let n1 = axes.len();
+        for (k, &ax) in axes.iter().enumerate() {
+            q.base[ax] += u[k] * dt;
+        }
+        for (j, v) in q.joints.iter_mut().enumerate() {
+            *v += u[n1 + j] * dt;
+        }
+    }
 }
 
-/// The three models behind one type, as scenario files name them.
+/// The model inside a [`Robot`].
 #[derive(Clone, Debug, PartialEq)]
-pub enum Robot {
+pub enum Model {
     /// The 2D rigid rod (Sec. IV-A).
     Rod(Rod),
     /// The paper's 3D MRA (Sec. IV-B), literally.
     Mra(Mra),
-    /// A general serial chain.
-    Chain(Chain),
+    /// A serial chain (`chain` in scenario files, URDF robots).
+    Serial(Serial),
 }
 
-impl Robot {
+/// One of the models, valid for a `D`-dimensional workspace.
+///
+/// # Example
+/// ```
+/// use safe_mra::kinematics::{Kinematics, Mra, Robot};
+/// let r = Robot::<3>::mra(Mra::new(vec![1.0, 0.6]).unwrap());
+/// assert_eq!(r.inputs(), 4);
+/// assert_eq!(r.model_name(), "mra");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot<const D: usize> {
+    model: Model,
+}
+
+impl Robot<2> {
+    /// The rod in the plane.
+    pub fn rod(rod: Rod) -> Self {
+        Robot {
+            model: Model::Rod(rod),
+        }
+    }
+}
+
+impl Robot<3> {
+    /// The paper's MRA in space.
+    pub fn mra(mra: Mra) -> Self {
+        Robot {
+            model: Model::Mra(mra),
+        }
+    }
+}
+
+impl<const D: usize> Robot<D> {
+    /// Any model, checked against the dimension: the rod needs a 2D workspace, the mra a 3D one,
+    /// a serial chain is checked by [`serial`](Self::serial).
+    pub fn new(model: Model) -> Result<Self> {
+        match model {
+            Model::Rod(_) if D != 2 => Err(Error::invalid(
+                "robot.model",
+                "the rod model is planar: it needs a 2D workspace",
+            )),
+            Model::Mra(_) if D != 3 => Err(Error::invalid(
+                "robot.model",
+                "the mra model needs a 3D workspace",
+            )),
+            Model::Serial(s) => Self::serial(s),
+            model => Ok(Robot { model }),
+        }
+    }
+
+    /// A serial chain; in 2D it must be planar (every revolute axis along z, every joint origin,
+    /// prismatic axis and edge-point offset in the xy plane, base axes 0 or 1).
+    pub fn serial(chain: Serial) -> Result<Self> {
+        const { assert!(D == 2 || D == 3, "workspaces are 2D or 3D") };
+        if D == 2 && !chain.is_planar() {
+            return Err(Error::invalid(
+                "robot",
+                "this chain does not fit a 2D workspace (in 2D every revolute axis must be \
+                 [0, 0, +-1], every joint origin, prismatic axis and point offset must have z = 0 \
+                 and the base axes must be 0 or 1)",
+            ));
+        }
+        if let Some(&a) = chain.base_axes().iter().find(|&&a| a >= D) {
+            return Err(Error::invalid(
+                "robot.base_axes",
+                format!("axis {a} does not exist in a {D}D workspace"),
+            ));
+        }
+        Ok(Robot {
+            model: Model::Serial(chain),
+        })
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
     /// The model name as scenario files spell it.
     pub fn model_name(&self) -> &'static str {
-        match self {
-            Robot::Rod(_) => "rod",
-            Robot::Mra(_) => "mra",
-            Robot::Chain(_) => "chain",
-        }
-    }
-
-    /// Checks that the model works in `dim` dimensions: `rod` is 2D, `mra` is 3D, `chain` is 3D
-    /// or planar (every axis along z, every link in the xy plane) in 2D.
-    pub fn check_dimension(&self, dim: usize) -> Result<()> {
-        let ok = match self {
-            Robot::Rod(_) => dim == 2,
-            Robot::Mra(_) => dim == 3,
-            Robot::Chain(c) => c.supports_dimension(dim),
-        };
-        if ok {
-            Ok(())
-        } else {
-            let why = match self {
-                Robot::Rod(_) => "the rod model is planar: it needs a 2D workspace".to_string(),
-                Robot::Mra(_) => "the mra model needs a 3D workspace".to_string(),
-                Robot::Chain(_) => format!(
-                    "this chain does not fit a {dim}D workspace (in 2D every joint axis must be \
-                     [0, 0, +-1], every link must have z = 0 and the base axes must be 0 or 1)"
-                ),
-            };
-            Err(Error::invalid("robot.model", why))
+        match &self.model {
+            Model::Rod(_) => "rod",
+            Model::Mra(_) => "mra",
+            Model::Serial(s) => s.model_name(),
         }
     }
 }
+
+/// The models' kinematics for any `D`, used through [`Kinematics`] on the dimension a model
+/// supports (and by [`Robot`]'s dispatch, whose constructors only pair a model with such a `D`).
+pub(crate) trait AnyDim<const D: usize> {
+    fn edge_points(&self) -> usize;
+    fn joint_count(&self) -> usize;
+    fn base_axes(&self) -> &[usize];
+    fn reach(&self) -> f64;
+    fn joint_wraps(&self, j: usize) -> bool;
+    fn joint_limits(&self, j: usize) -> [f64; 2];
+    fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
+    fn forward(&self, q: &Config<D>, state: &mut KinState<D>);
+    fn prepare(&self, q: &Config<D>, state: &mut KinState<D>);
+    fn velocities(&self, state: &KinState<D>, u: &[f64], out: &mut [Vector<D>]);
+    fn gradient_row(&self, state: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]);
+    fn acceleration_bounds(&self, q: &Config<D>, u: &[f64], dt: f64, out: &mut [f64]);
+}
+
+macro_rules! kinematics_via_any_dim {
+    ($ty:ty, $d:literal) => {
+        impl Kinematics<$d> for $ty {
+            fn edge_points(&self) -> usize {
+                AnyDim::<$d>::edge_points(self)
+            }
+            fn joint_count(&self) -> usize {
+                AnyDim::<$d>::joint_count(self)
+            }
+            fn base_axes(&self) -> &[usize] {
+                AnyDim::<$d>::base_axes(self)
+            }
+            fn reach(&self) -> f64 {
+                AnyDim::<$d>::reach(self)
+            }
+            fn joint_wraps(&self, j: usize) -> bool {
+                AnyDim::<$d>::joint_wraps(self, j)
+            }
+            fn joint_limits(&self, j: usize) -> [f64; 2] {
+                AnyDim::<$d>::joint_limits(self, j)
+            }
+            fn positions(&self, q: &Config<$d>, p: &mut [Vector<$d>]) {
+                AnyDim::<$d>::positions(self, q, p)
+            }
+            fn forward(&self, q: &Config<$d>, s: &mut KinState<$d>) {
+                AnyDim::<$d>::forward(self, q, s)
+            }
+            fn prepare(&self, q: &Config<$d>, s: &mut KinState<$d>) {
+                AnyDim::<$d>::prepare(self, q, s)
+            }
+            fn velocities(&self, s: &KinState<$d>, u: &[f64], out: &mut [Vector<$d>]) {
+                AnyDim::<$d>::velocities(self, s, u, out)
+            }
+            fn gradient_row(&self, s: &KinState<$d>, i: usize, g: &Vector<$d>, out: &mut [f64]) {
+                AnyDim::<$d>::gradient_row(self, s, i, g, out)
+            }
+            fn acceleration_bounds(&self, q: &Config<$d>, u: &[f64], dt: f64, out: &mut [f64]) {
+                AnyDim::<$d>::acceleration_bounds(self, q, u, dt, out)
+            }
+        }
+    };
+}
+pub(crate) use kinematics_via_any_dim;
 
 macro_rules! dispatch {
     ($self:ident, $r:ident => $e:expr) => {
-        match $self {
-            Robot::Rod($r) => $e,
-            Robot::Mra($r) => $e,
-            Robot::Chain($r) => $e,
+        match &$self.model {
+            Model::Rod($r) => $e,
+            Model::Mra($r) => $e,
+            Model::Serial($r) => $e,
         }
     };
 }
 
-impl<const D: usize> Kinematics<D> for Robot {
+impl<const D: usize> Kinematics<D> for Robot<D> {
     fn edge_points(&self) -> usize {
-        dispatch!(self, r => Kinematics::<D>::edge_points(r))
+        dispatch!(self, r => AnyDim::<D>::edge_points(r))
+    }
+    fn joint_count(&self) -> usize {
+        dispatch!(self, r => AnyDim::<D>::joint_count(r))
     }
     fn base_axes(&self) -> &[usize] {
-        dispatch!(self, r => Kinematics::<D>::base_axes(r))
+        dispatch!(self, r => AnyDim::<D>::base_axes(r))
     }
-    fn link_lengths(&self) -> Vec<f64> {
-        dispatch!(self, r => Kinematics::<D>::link_lengths(r))
+    fn reach(&self) -> f64 {
+        dispatch!(self, r => AnyDim::<D>::reach(r))
+    }
+    fn joint_wraps(&self, j: usize) -> bool {
+        dispatch!(self, r => AnyDim::<D>::joint_wraps(r, j))
+    }
+    fn joint_limits(&self, j: usize) -> [f64; 2] {
+        dispatch!(self, r => AnyDim::<D>::joint_limits(r, j))
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
-        dispatch!(self, r => r.positions(q, points))
+        dispatch!(self, r => AnyDim::<D>::positions(r, q, points))
     }
     fn forward(&self, q: &Config<D>, state: &mut KinState<D>) {
-        dispatch!(self, r => r.forward(q, state))
+        dispatch!(self, r => AnyDim::<D>::forward(r, q, state))
     }
+    fn prepare(&self, q: &Config<D>, state: &mut KinState<D>) {
+        dispatch!(self, r => AnyDim::<D>::prepare(r, q, state))
+    }
+    fn velocities(&self, state: &KinState<D>, u: &[f64], out: &mut [Vector<D>]) {
+        dispatch!(self, r => AnyDim::<D>::velocities(r, state, u, out))
+    }
+    fn gradient_row(&self, state: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]) {
+        dispatch!(self, r => AnyDim::<D>::gradient_row(r, state, i, g, out))
+    }
+    fn acceleration_bounds(&self, q: &Config<D>, u: &[f64], dt: f64, out: &mut [f64]) {
+        dispatch!(self, r => AnyDim::<D>::acceleration_bounds(r, q, u, dt, out))
+    }
+}
+
+/// The first `min(D, 3)` components of `v` as a `D`-vector (a 3D model's point in a `D`-space).
+#[inline]
+pub(crate) fn from3<const D: usize>(v: &Vector3<f64>) -> Vector<D> {
+    Vector::<D>::from_fn(|k, _| if k < 3 { v[k] } else { 0.0 })
+}
+
+/// `v` embedded in 3D (zero beyond its dimension).
+#[inline]
+pub(crate) fn to3<const D: usize>(v: &Vector<D>) -> Vector3<f64> {
+    Vector3::from_fn(|k, _| if k < D { v[k] } else { 0.0 })
 }
 
 pub(crate) fn check_links(links: &[f64]) -> Result<()> {

@@ -10,11 +10,19 @@
 //! Note that this formula is not a physical serial chain: `t2` tilts link 2 towards the vertical
 //! as it grows (`[sin t2, .., cos t2]`) but tilts links 3.. towards the horizontal plane
 //! (`[cos, .., sin]` of a sum containing `t2`), so `t2` turns link 2 and the links after it in
-//! opposite senses. [`Chain`](super::Chain) models a physically consistent arm.
+//! opposite senses. [`Serial`](super::Serial) models a physically consistent arm.
+//!
+//! # The fast view
+//! With `phi_k = t2 + .. + t_{k+1}` and link `k`'s direction `d_k(t1, phi_k)`,
+//! `v_{k+1} = v_k + E_k t1_dot + F_k phi_k_dot` where `E_k = l_k dd_k/dt1` and
+//! `F_k = l_k dd_k/dphi` are cached by `prepare`; `phi_k_dot` is a running sum of joint rates, so
+//! all velocities cost `O(N_ep)`. A row `g^T J_i` has `g.E_k` summed over the links before `i` in
+//! the `t1` column and suffix sums of `g.F_k` in the `t_j` columns, also `O(N_ep)`.
 
-use super::{Config, KinState, Kinematics};
+use super::{AnyDim, Config, KinState, Kinematics, from3, kinematics_via_any_dim};
 use crate::error::Result;
 use crate::geometry::Vector;
+use nalgebra::Vector3;
 
 /// The paper's MRA with links `l_1 .. l_{N_ep-1}`.
 ///
@@ -43,49 +51,86 @@ impl Mra {
         Ok(Mra { links })
     }
 
-    /// Unit direction of link `k` (0-based, so link `l_{k+1}`), given `c1, s1` and the running
-    /// angle sum `phi` (t2 for k = 1, t2 + .. + t_{k+1} for k >= 2).
+    /// `l_1 .. l_{N_ep-1}`.
+    pub fn links(&self) -> &[f64] {
+        &self.links
+    }
+
+    /// Unit direction of link `k` (0-based, so link `l_{k+1}`), given `c1, s1` and `sin, cos` of
+    /// the running angle sum `phi` (t2 for k = 1, t2 + .. + t_{k+1} for k >= 2).
     #[inline]
-    fn direction(k: usize, c1: f64, s1: f64, phi: f64) -> [f64; 3] {
-        let (s, c) = phi.sin_cos();
+    fn direction(k: usize, c1: f64, s1: f64, s: f64, c: f64) -> Vector3<f64> {
         match k {
-            0 => [0.0, 0.0, 1.0],
-            1 => [s * c1, s * s1, c],
-            _ => [c * c1, c * s1, s],
+            0 => Vector3::z(),
+            1 => Vector3::new(s * c1, s * s1, c),
+            _ => Vector3::new(c * c1, c * s1, s),
+        }
+    }
+
+    /// `l_k dd_k/dt1` and `l_k dd_k/dphi` of link `k >= 1`.
+    #[inline]
+    fn derivatives(
+        &self,
+        k: usize,
+        c1: f64,
+        s1: f64,
+        s: f64,
+        c: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let l = self.links[k];
+        if k == 1 {
+            (
+                Vector3::new(-s * s1, s * c1, 0.0) * l,
+                Vector3::new(c * c1, c * s1, -s) * l,
+            )
+        } else {
+            (
+                Vector3::new(-c * s1, c * c1, 0.0) * l,
+                Vector3::new(-s * c1, -s * s1, c) * l,
+            )
         }
     }
 }
 
-impl<const D: usize> Kinematics<D> for Mra {
+kinematics_via_any_dim!(Mra, 3);
+
+impl<const D: usize> AnyDim<D> for Mra {
     fn edge_points(&self) -> usize {
         self.links.len() + 1
+    }
+    fn joint_count(&self) -> usize {
+        self.links.len()
     }
     fn base_axes(&self) -> &[usize] {
         &AXES
     }
-    fn link_lengths(&self) -> Vec<f64> {
-        self.links.clone()
+    fn reach(&self) -> f64 {
+        self.links.iter().sum()
+    }
+    fn joint_wraps(&self, _j: usize) -> bool {
+        true
+    }
+    fn joint_limits(&self, _j: usize) -> [f64; 2] {
+        [f64::NEG_INFINITY, f64::INFINITY]
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
-        let (s1, c1) = q.angles[0].sin_cos();
+        let (s1, c1) = q.joints[0].sin_cos();
         points[0] = q.base;
+        let mut p = super::to3(&q.base);
         let mut phi = 0.0;
         for k in 0..self.links.len() {
             if k >= 1 {
-                phi += q.angles[k];
+                phi += q.joints[k];
             }
-            let d = Self::direction(k, c1, s1, phi);
-            let mut p = points[k];
-            for r in 0..3 {
-                p[r] += self.links[k] * d[r];
-            }
-            points[k + 1] = p;
+            let (s, c) = phi.sin_cos();
+            p += Self::direction(k, c1, s1, s, c) * self.links[k];
+            points[k + 1] = from3(&p);
         }
     }
     fn forward(&self, q: &Config<D>, st: &mut KinState<D>) {
-        let m = Kinematics::<D>::inputs(self);
-        let (s1, c1) = q.angles[0].sin_cos();
-        self.positions(q, &mut st.points);
+        let m = AnyDim::<D>::joint_count(self) + 2;
+        let (s1, c1) = q.joints[0].sin_cos();
+        AnyDim::<D>::positions(self, q, &mut st.points);
         let jac = st.jac_all_mut();
         // edge point 1: x/vx = 1, y/vy = 1
         let blk = D * m;
@@ -95,34 +140,86 @@ impl<const D: usize> Kinematics<D> for Mra {
         let mut phi = 0.0;
         for k in 0..self.links.len() {
             if k >= 1 {
-                phi += q.angles[k];
+                phi += q.joints[k];
             }
             // point k+1 = point k + l_k dir_k
             jac.copy_within(k * blk..(k + 1) * blk, (k + 1) * blk);
             if k == 0 {
                 continue;
             }
-            let l = self.links[k];
             let (s, c) = phi.sin_cos();
+            let (d1, dphi) = self.derivatives(k, c1, s1, s, c);
             let b = (k + 1) * blk;
-            // derivative with respect to t1 (input column 2)
-            let d1 = if k == 1 {
-                [-s * s1, s * c1, 0.0]
-            } else {
-                [-c * s1, c * c1, 0.0]
-            };
-            // derivative with respect to each of t2 .. t_{k+1} (columns 3 .. k+2)
-            let dphi = if k == 1 {
-                [c * c1, c * s1, -s]
-            } else {
-                [-s * c1, -s * s1, c]
-            };
-            for r in 0..3 {
-                jac[b + r * m + 2] += l * d1[r];
+            // t1 (input column 2), then each of t2 .. t_{k+1} (columns 3 .. k+2)
+            for r in 0..D.min(3) {
+                jac[b + r * m + 2] += d1[r];
                 for col in 3..=k + 2 {
-                    jac[b + r * m + col] += l * dphi[r];
+                    jac[b + r * m + col] += dphi[r];
                 }
             }
+        }
+    }
+    fn prepare(&self, q: &Config<D>, st: &mut KinState<D>) {
+        let (s1, c1) = q.joints[0].sin_cos();
+        st.points[0] = q.base;
+        let mut p = super::to3(&q.base);
+        let mut phi = 0.0;
+        for k in 0..self.links.len() {
+            if k >= 1 {
+                phi += q.joints[k];
+            }
+            let (s, c) = if k >= 1 { phi.sin_cos() } else { (0.0, 1.0) };
+            p += Self::direction(k, c1, s1, s, c) * self.links[k];
+            st.points[k + 1] = from3(&p);
+            if k >= 1 {
+                let (e, f) = self.derivatives(k, c1, s1, s, c);
+                st.col_a[k] = e;
+                st.col_b[k] = f;
+            }
+        }
+    }
+    fn velocities(&self, st: &KinState<D>, u: &[f64], out: &mut [Vector<D>]) {
+        let mut v = Vector3::new(u[0], u[1], 0.0);
+        out[0] = from3(&v);
+        out[1] = out[0];
+        let t1 = u[2];
+        let mut phi_dot = 0.0;
+        for k in 1..self.links.len() {
+            phi_dot += u[2 + k];
+            v += st.col_a[k] * t1 + st.col_b[k] * phi_dot;
+            out[k + 1] = from3(&v);
+        }
+    }
+    fn gradient_row(&self, st: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]) {
+        let g3 = super::to3(g);
+        out[0] = g3.x;
+        out[1] = g3.y;
+        let mut t1 = 0.0;
+        let mut acc = 0.0;
+        // links k < i move point i: columns 2 + k (k >= 1) take the suffix sums of g.F
+        for k in (1..i).rev() {
+            t1 += g3.dot(&st.col_a[k]);
+            acc += g3.dot(&st.col_b[k]);
+            out[2 + k] = acc;
+        }
+        out[2] = t1;
+        for v in out.iter_mut().skip(2 + i.max(1)) {
+            *v = 0.0;
+        }
+    }
+    /// Link `k`'s direction is `Rz(t1) Ry(-+phi_k) e`, a product of two rotations at constant
+    /// rates, so `|d_k''| <= (|t1_dot| + |phi_k_dot|)^2 <= (sum_{j <= k+1} |t_j_dot|)^2`; the
+    /// base translates at constant velocity.
+    fn acceleration_bounds(&self, _q: &Config<D>, u: &[f64], _dt: f64, out: &mut [f64]) {
+        out[0] = 0.0;
+        let mut rate_sum = 0.0;
+        let mut acc = 0.0;
+        for k in 0..self.links.len() {
+            rate_sum += u[2 + k].abs();
+            if k >= 1 {
+                acc += self.links[k] * rate_sum * rate_sum;
+            }
+            out[k + 1] = acc;
         }
     }
 }

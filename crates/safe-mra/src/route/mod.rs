@@ -47,8 +47,10 @@ pub struct RouteSettings {
     pub safe_set: SafeSetKind,
 }
 
-/// The safe sets of the CBF.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The safe sets of the CBF (`[regions] safe_set` in scenario files: `"auto"`, `"ellipsoid"`,
+/// `"polytope"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum SafeSetKind {
     /// The paper's ellipsoids `H = 1 - (x-c)^T B (x-c)` (the MVIE of each region).
     Ellipsoid,
@@ -162,10 +164,10 @@ impl<const D: usize, R: Kinematics<D>> Builder<'_, D, R> {
             }
         }
         // and a few seeded random poses, so phase 1 is not stuck with one basin
-        let mut rng = crate::testing::SplitMix::new((i * 7919 + j) as u64);
+        let mut rng = crate::rng::SplitMix::new((i * 7919 + j) as u64);
         for _ in 0..4 {
             let mut t = self.start.clone();
-            for a in t.angles.iter_mut() {
+            for a in t.joints.iter_mut() {
                 *a = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
             }
             templates.push(t);
@@ -405,7 +407,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     let margin = settings.transition.margin;
     let mut iris: IrisSettings = settings.iris;
     // clip the axes the base cannot drive to 1.2 times the arm's reach around the base
-    let reach: f64 = robot.link_lengths().iter().sum();
+    let reach: f64 = robot.reach();
     if iris.bounds.is_none() && robot.base_axes().len() < D {
         let (mut lo, mut hi) = ([f64::NEG_INFINITY; 3], [f64::INFINITY; 3]);
         for k in 0..D {
@@ -523,7 +525,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     }
     // Last resort: seeds sampled over the free space the arm can occupy (seeded, so runs are
     // reproducible), until a route exists or the region budget is spent.
-    let mut rng = crate::testing::SplitMix::new(0x005e_ed0f_5eed);
+    let mut rng = crate::rng::SplitMix::new(0x005e_ed0f_5eed);
     let (mut lo, mut hi) = (scene.lower, scene.upper);
     for k in 0..D {
         if !driven.contains(&k) {

@@ -27,7 +27,7 @@ mod builtin;
 mod robot;
 
 pub use builtin::{BUILTINS, builtin, mra3d_with};
-pub use robot::{JointSpec, RobotSpec};
+pub use robot::{JointSpec, MAX_EDGE_POINTS, ModelKind, RobotSpec};
 
 use crate::error::{Error, Result, check_finite};
 use crate::geometry::Vector;
@@ -118,7 +118,7 @@ pub struct RegionsSpec {
     pub seed_spacing: Option<f64>,
     /// Safe sets of the CBF: `"auto"` (default: the paper's ellipsoids, and the regions'
     /// polytopes if no route exists with ellipsoids), `"ellipsoid"` or `"polytope"`.
-    pub safe_set: Option<String>,
+    pub safe_set: Option<crate::route::SafeSetKind>,
 }
 
 /// A validated scenario in `D` dimensions.
@@ -131,7 +131,7 @@ pub struct Problem<const D: usize> {
     /// Obstacles as the independent verifier sees them.
     pub verify_obstacles: Vec<VerifyObstacle<D>>,
     /// The robot.
-    pub robot: Robot,
+    pub robot: Robot<D>,
     /// Link radius.
     pub radius: f64,
     /// Start configuration.
@@ -260,18 +260,17 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
             }
         }
     }
-    let robot = file.robot.build(D)?;
+    let robot = file.robot.build::<D>()?;
     let radius = file.robot.radius;
-    let n = Kinematics::<D>::edge_points(&robot);
     let config = |c: &ConfigSpec, what: &str| -> Result<Config<D>> {
         let base = vector::<D>(&c.base, &format!("{what}.base"))?;
-        if c.angles.len() != n - 1 {
+        let nj = robot.joint_count();
+        if c.angles.len() != nj {
             return Err(Error::invalid(
                 format!("{what}.angles"),
                 format!(
-                    "has {} entries, expected {} (one per link)",
+                    "has {} entries, expected {nj} (one per joint)",
                     c.angles.len(),
-                    n - 1
                 ),
             ));
         }
@@ -282,9 +281,7 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     let goal = config(&file.goal, "goal")?;
     // a base axis the robot cannot drive must agree between start and goal
     for k in 0..D {
-        if !Kinematics::<D>::base_axes(&robot).contains(&k)
-            && (start.base[k] - goal.base[k]).abs() > 1e-12
-        {
+        if !robot.base_axes().contains(&k) && (start.base[k] - goal.base[k]).abs() > 1e-12 {
             return Err(Error::invalid(
                 "goal.base",
                 format!("the base cannot move along axis {k}, but start and goal differ there"),
@@ -294,24 +291,7 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     for (q, what) in [(&start, "start"), (&goal, "goal")] {
         check_free(&scene, &verify_obstacles, &robot, radius, q, what)?;
     }
-    let c = &file.controller;
-    positive(c.gain, "controller.gain")?;
-    positive(c.alpha, "controller.alpha")?;
-    positive(c.dt, "controller.dt")?;
-    positive(c.goal_tolerance, "controller.goal_tolerance")?;
-    positive(c.waypoint_tolerance, "controller.waypoint_tolerance")?;
-    if c.max_steps_per_region == 0 {
-        return Err(Error::invalid(
-            "controller.max_steps_per_region",
-            "must be at least 1",
-        ));
-    }
-    if let Some(v) = c.max_base_speed {
-        positive(v, "controller.max_base_speed")?;
-    }
-    if let Some(v) = c.max_joint_rate {
-        positive(v, "controller.max_joint_rate")?;
-    }
+    file.controller.validate()?;
     let r = &file.regions;
     let mut route = RouteSettings {
         iris: IrisSettings {
@@ -335,20 +315,8 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     if let Some(s) = r.seed_spacing {
         route.seed_spacing = Some(positive(s, "regions.seed_spacing")?);
     }
-    if let Some(k) = &r.safe_set {
-        route.safe_set = match k.as_str() {
-            "auto" => crate::route::SafeSetKind::Auto,
-            "ellipsoid" => crate::route::SafeSetKind::Ellipsoid,
-            "polytope" => crate::route::SafeSetKind::Polytope,
-            other => {
-                return Err(Error::invalid(
-                    "regions.safe_set",
-                    format!(
-                        "unknown safe set \"{other}\" (expected \"auto\", \"ellipsoid\" or \"polytope\")"
-                    ),
-                ));
-            }
-        };
+    if let Some(k) = r.safe_set {
+        route.safe_set = k;
     }
     let seeds = match &r.seeds {
         None => None,
@@ -384,12 +352,12 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
 fn check_free<const D: usize>(
     scene: &Scene<D>,
     obstacles: &[VerifyObstacle<D>],
-    robot: &Robot,
+    robot: &Robot<D>,
     radius: f64,
     q: &Config<D>,
     what: &str,
 ) -> Result<()> {
-    let mut pts = vec![Vector::<D>::zeros(); Kinematics::<D>::edge_points(robot)];
+    let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
     for (i, p) in pts.iter().enumerate() {
         for k in 0..D {

@@ -1,9 +1,26 @@
 //! The `robot` table of scenario files and of `safe-mra filter` input.
 
 use crate::error::{Error, Result, check_finite};
-use crate::kinematics::{Chain, Joint, Mra, Robot, Rod};
+use crate::kinematics::{Joint, Model, Mra, Robot, Rod, Serial};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+
+/// The most edge points (and joints) a robot may have: the dense reference path and the
+/// planner's per-link work grow with the square of it, and a 256-point arm already plans in
+/// seconds. Larger inputs are rejected up front instead of exhausting memory.
+pub const MAX_EDGE_POINTS: usize = 256;
+
+/// The kinematic models a scenario can name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// The 2D rod of Sec. IV-A.
+    Rod,
+    /// The paper's 3D MRA of Sec. IV-B.
+    Mra,
+    /// A serial chain of revolute joints given by axes and links.
+    Chain,
+}
 
 /// A robot as written in a scenario file.
 ///
@@ -20,7 +37,7 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct RobotSpec {
     /// `rod`, `mra` or `chain`.
-    pub model: String,
+    pub model: ModelKind,
     /// Link lengths (rod: exactly one; mra: one or more). Not used by `chain`.
     #[serde(default)]
     pub links: Vec<f64>,
@@ -48,24 +65,34 @@ pub struct JointSpec {
 impl RobotSpec {
     /// The workspace dimension this robot implies, if the model fixes one (rod: 2, mra: 3).
     pub fn natural_dimension(&self) -> Option<usize> {
-        match self.model.as_str() {
-            "rod" => Some(2),
-            "mra" => Some(3),
-            _ => None,
+        match self.model {
+            ModelKind::Rod => Some(2),
+            ModelKind::Mra => Some(3),
+            ModelKind::Chain => None,
         }
     }
 
-    /// Builds and validates the kinematic model for a `dim`-dimensional workspace.
-    pub fn build(&self, dim: usize) -> Result<Robot> {
+    /// Builds and validates the kinematic model for a `D`-dimensional workspace.
+    pub fn build<const D: usize>(&self) -> Result<Robot<D>> {
         if !self.radius.is_finite() || self.radius < 0.0 {
             return Err(Error::invalid(
                 "robot.radius",
                 "must be a finite number >= 0",
             ));
         }
+        let count = self.links.len().max(self.joints.len());
+        if count + 1 > MAX_EDGE_POINTS {
+            return Err(Error::invalid(
+                "robot",
+                format!(
+                    "{} edge points; at most {MAX_EDGE_POINTS} are supported",
+                    count + 1
+                ),
+            ));
+        }
         check_finite("robot.links", &self.links)?;
-        let robot = match self.model.as_str() {
-            "rod" => {
+        let model = match self.model {
+            ModelKind::Rod => {
                 if self.links.len() != 1 {
                     return Err(Error::invalid(
                         "robot.links",
@@ -73,13 +100,13 @@ impl RobotSpec {
                     ));
                 }
                 self.no_chain_keys()?;
-                Robot::Rod(Rod::new(self.links[0])?)
+                Model::Rod(Rod::new(self.links[0])?)
             }
-            "mra" => {
+            ModelKind::Mra => {
                 self.no_chain_keys()?;
-                Robot::Mra(Mra::new(self.links.clone())?)
+                Model::Mra(Mra::new(self.links.clone())?)
             }
-            "chain" => {
+            ModelKind::Chain => {
                 if !self.links.is_empty() {
                     return Err(Error::invalid(
                         "robot.links",
@@ -100,23 +127,16 @@ impl RobotSpec {
                     })
                     .collect::<Result<Vec<_>>>()?;
                 let axes = self.base_axes.clone().unwrap_or_else(|| vec![0, 1]);
-                if let Some(bad) = axes.iter().position(|&a| a >= dim) {
+                if let Some(bad) = axes.iter().position(|&a| a >= D) {
                     return Err(Error::invalid(
                         format!("robot.base_axes[{bad}]"),
-                        format!("axis {} does not exist in a {dim}D workspace", axes[bad]),
+                        format!("axis {} does not exist in a {D}D workspace", axes[bad]),
                     ));
                 }
-                Robot::Chain(Chain::new(axes, joints)?)
-            }
-            other => {
-                return Err(Error::invalid(
-                    "robot.model",
-                    format!("unknown model \"{other}\" (expected \"rod\", \"mra\" or \"chain\")"),
-                ));
+                Model::Serial(Serial::chain(axes, joints)?)
             }
         };
-        robot.check_dimension(dim)?;
-        Ok(robot)
+        Robot::new(model)
     }
 
     fn no_chain_keys(&self) -> Result<()> {

@@ -6,17 +6,34 @@
 //! `C_{k+1}`); stop when every edge point is within `delta_1` of the goal's, or after `I` steps in
 //! one region. Distances `|X - Y|` are the largest edge-point distance, in metres.
 //!
-//! Deadlock: when the distance to the current aim has not improved for a window of steps, the
-//! arm is stalled (the filter blocks the nominal motion). Recovery aims at an intermediate
-//! configuration inside `C_k`, a few feasible sequential-QP steps from the current configuration
-//! towards the waypoint (solved like eq. 8 with `C_k` alone); each stall and recovery is counted.
+//! The step loop ([`simulate`]) is split from region switching ([`Route`] keeps the targets)
+//! and deadlock recovery ([`recovery`]). Every step is handed to an [`Observer`] (the
+//! independent verifier in [`pipeline`](crate::pipeline)) before the bounded
+//! [`Trajectory`] decides whether to keep it, so safety checks see every step of a run of any
+//! length.
 
-use crate::control::{FilterParams, SafetyFilter, StepGuard, StepOutcome, proportional};
+mod record;
+mod recovery;
+
+pub use record::{RECORD_BUDGET_BYTES, Trajectory};
+
+use crate::control::{
+    FilterParams, FilterStatus, SafetyFilter, StepGuard, StepOutcome, proportional,
+};
+use crate::error::{Error, Result};
 use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, Kinematics};
-use crate::transition::{TransitionSettings, TransitionSolver};
-use mra_qp::Status;
+use crate::transition::TransitionSolver;
+use record::{StepRecord, TimeHistogram};
+use recovery::{Stall, detour};
+use std::fmt;
 use std::time::Instant;
+
+/// Steps at most in one region (`controller.max_steps_per_region`).
+pub const MAX_STEPS_PER_REGION: usize = 10_000_000;
+/// Steps at most in one run, whatever the route's length: at about a microsecond per step a
+/// run stays within a minute.
+pub const MAX_TOTAL_STEPS: usize = 50_000_000;
 
 /// Settings of Algorithm 1: the scenario's `[controller]` table (every key optional, unknown keys
 /// are errors).
@@ -38,7 +55,7 @@ pub struct SimSettings {
     /// Bound on each base velocity component (m/s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_base_speed: Option<f64>,
-    /// Bound on each joint rate (rad/s).
+    /// Bound on each joint rate (rad/s or m/s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_joint_rate: Option<f64>,
 }
@@ -58,68 +75,118 @@ impl Default for SimSettings {
     }
 }
 
-/// Everything recorded, one entry per step (step 0 is the start), stored flat.
-#[derive(Clone, Debug, Default)]
-pub struct Trajectory<const D: usize> {
-    /// Edge points per step.
-    pub n_ep: usize,
-    /// Inputs per step.
-    pub m: usize,
-    /// Time of each step (s).
-    pub t: Vec<f64>,
-    /// Index into the route of the region in force.
-    pub region: Vec<usize>,
-    /// Base positions.
-    pub base: Vec<Vector<D>>,
-    /// Joint angles (`n_ep - 1` per step).
-    pub angles: Vec<f64>,
-    /// Edge points (`n_ep` per step).
-    pub points: Vec<Vector<D>>,
-    /// Applied input (`m` per step; the input that led to this step, zero at step 0).
-    pub u: Vec<f64>,
-    /// Nominal input (`m` per step).
-    pub nominal: Vec<f64>,
-    /// `H_k` of every edge point against the region in force (`n_ep` per step).
-    pub barrier: Vec<f64>,
-    /// Signed Euclidean distance of every edge point to that region's boundary (`n_ep` per step).
-    pub distance: Vec<f64>,
-    /// QP solve time of the step (microseconds).
-    pub qp_us: Vec<f64>,
-    /// Whether each edge point's CBF constraint was active (`n_ep` per step).
-    pub active: Vec<bool>,
+fn positive(v: f64, field: &str) -> Result<()> {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            field,
+            format!("must be a positive finite number, got {v}"),
+        ))
+    }
 }
 
-impl<const D: usize> Trajectory<D> {
-    /// Number of recorded steps.
-    pub fn len(&self) -> usize {
-        self.t.len()
+impl SimSettings {
+    /// Checks every value (`field` prefix: `controller`).
+    pub fn validate(&self) -> Result<()> {
+        positive(self.gain, "controller.gain")?;
+        positive(self.alpha, "controller.alpha")?;
+        positive(self.dt, "controller.dt")?;
+        positive(self.goal_tolerance, "controller.goal_tolerance")?;
+        positive(self.waypoint_tolerance, "controller.waypoint_tolerance")?;
+        if !(1..=MAX_STEPS_PER_REGION).contains(&self.max_steps_per_region) {
+            return Err(Error::invalid(
+                "controller.max_steps_per_region",
+                format!(
+                    "must be between 1 and {MAX_STEPS_PER_REGION}, got {}",
+                    self.max_steps_per_region
+                ),
+            ));
+        }
+        if let Some(v) = self.max_base_speed {
+            positive(v, "controller.max_base_speed")?;
+        }
+        if let Some(v) = self.max_joint_rate {
+            positive(v, "controller.max_joint_rate")?;
+        }
+        Ok(())
     }
+}
 
-    /// No steps recorded.
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
-    }
+/// Why a simulation stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StopReason {
+    /// Every edge point ended within delta_1 of the goal's.
+    ReachedGoal,
+    /// `I` steps in one region without reaching its waypoint.
+    StepBudget {
+        /// The waypoint aimed at (1-based).
+        waypoint: usize,
+        /// Route regions.
+        regions: usize,
+        /// `I`.
+        budget: usize,
+        /// Largest edge-point distance to the waypoint at the end (m).
+        distance: f64,
+    },
+    /// The run used [`MAX_TOTAL_STEPS`].
+    TotalStepBudget {
+        /// Steps taken.
+        steps: usize,
+    },
+    /// Stalled, and no detour moves the arm.
+    Deadlock {
+        /// The route region (1-based).
+        region: usize,
+        /// Route regions.
+        regions: usize,
+    },
+    /// The safety filter rejected its input (for instance a configuration that is not finite).
+    FilterRejected(Error),
+}
 
-    /// Edge points of step `s`.
-    pub fn points_at(&self, s: usize) -> &[Vector<D>] {
-        &self.points[s * self.n_ep..(s + 1) * self.n_ep]
+impl fmt::Display for StopReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StopReason::ReachedGoal => write!(f, "reached the goal"),
+            StopReason::StepBudget {
+                waypoint,
+                regions,
+                budget,
+                distance,
+            } => write!(
+                f,
+                "did not reach waypoint {waypoint} of {regions} within {budget} steps (I); {distance:.4} m away"
+            ),
+            StopReason::TotalStepBudget { steps } => write!(
+                f,
+                "stopped after {steps} steps, the most one run may take ({MAX_TOTAL_STEPS})"
+            ),
+            StopReason::Deadlock { region, regions } => write!(
+                f,
+                "deadlock in route region {region} of {regions}: no detour found"
+            ),
+            StopReason::FilterRejected(e) => {
+                write!(f, "stopped: the safety filter rejected its input ({e})")
+            }
+        }
     }
 }
 
 /// What happened in a simulation.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SimReport {
-    /// Every edge point ended within delta_1 of the goal.
-    pub reached_goal: bool,
+    /// Why it stopped.
+    pub stop: StopReason,
     /// Control steps taken.
     pub steps: usize,
     /// Simulated time (s).
     pub sim_time_s: f64,
     /// Smallest barrier value over every edge point and step, against the region in force.
     pub min_barrier: f64,
-    /// Median QP time (microseconds).
+    /// Median filter time per step (microseconds; exact to 1 %).
     pub qp_median_us: f64,
-    /// Largest QP time (microseconds).
+    /// Largest filter time (microseconds).
     pub qp_max_us: f64,
     /// QPs that were not solved to optimality (the arm was stopped for that step).
     pub qp_infeasible: usize,
@@ -133,25 +200,142 @@ pub struct SimReport {
     pub recoveries: usize,
     /// Route regions entered.
     pub regions_visited: usize,
-    /// What happened, in words.
-    pub message: String,
 }
 
-/// Runs Algorithm 1 for `robot` from `start` along `ellipsoids` (the route's safe sets, in
-/// order) and `waypoints` (transition states, then the goal; as many as ellipsoids).
-/// `progress(k, n)` is called on entering route region `k` of `n`.
-pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
-    robot: &R,
-    ellipsoids: &[S],
+impl SimReport {
+    /// Whether the goal was reached.
+    pub fn reached_goal(&self) -> bool {
+        self.stop == StopReason::ReachedGoal
+    }
+
+    /// What happened, in words.
+    pub fn message(&self) -> String {
+        self.stop.to_string()
+    }
+}
+
+/// One simulated step, as an [`Observer`] sees it.
+#[derive(Debug)]
+pub struct StepView<'a, const D: usize> {
+    /// Step index (0 is the start).
+    pub step: usize,
+    /// Time after the step (s).
+    pub t: f64,
+    /// Route region in force.
+    pub region: usize,
+    /// Configuration before the step.
+    pub before: &'a Config<D>,
+    /// Configuration after the step.
+    pub after: &'a Config<D>,
+    /// Edge points before the step.
+    pub points_before: &'a [Vector<D>],
+    /// Edge points after the step.
+    pub points_after: &'a [Vector<D>],
+    /// The input held over the step.
+    pub u: &'a [f64],
+    /// The step's length (s).
+    pub dt: f64,
+}
+
+/// Receives a simulation's progress and every step.
+pub trait Observer<const D: usize> {
+    /// Entering route region `k` of `n`.
+    fn on_region(&mut self, k: usize, n: usize) {
+        let _ = (k, n);
+    }
+    /// A step was taken (also called once for step 0, with `before == after`).
+    fn on_step(&mut self, step: &StepView<'_, D>) {
+        let _ = step;
+    }
+}
+
+/// Observes nothing.
+impl<const D: usize> Observer<D> for () {}
+
+/// The route's targets: each waypoint's edge points.
+struct Route<const D: usize> {
+    targets: Vec<Vec<Vector<D>>>,
+}
+
+impl<const D: usize> Route<D> {
+    fn new(robot: &impl Kinematics<D>, waypoints: &[Config<D>]) -> Self {
+        let n = robot.edge_points();
+        let targets = waypoints
+            .iter()
+            .map(|w| {
+                let mut p = vec![Vector::<D>::zeros(); n];
+                robot.positions(w, &mut p);
+                p
+            })
+            .collect();
+        Route { targets }
+    }
+
+    /// The largest edge-point distance `|X - Y|` (paper's metric).
+    fn distance(a: &[Vector<D>], b: &[Vector<D>]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Checks the inputs of [`simulate`].
+fn check_inputs<const D: usize, S>(
+    robot: &impl Kinematics<D>,
+    sets: &[S],
     waypoints: &[Config<D>],
     start: &Config<D>,
     settings: &SimSettings,
-    progress: &mut dyn FnMut(usize, usize),
-) -> (Trajectory<D>, SimReport) {
+) -> Result<()> {
+    if sets.is_empty() {
+        return Err(Error::invalid(
+            "route",
+            "is empty: at least one safe set is needed",
+        ));
+    }
+    if waypoints.len() != sets.len() {
+        return Err(Error::invalid(
+            "waypoints",
+            format!(
+                "has {} entries, expected one per safe set ({})",
+                waypoints.len(),
+                sets.len()
+            ),
+        ));
+    }
+    let nj = robot.joint_count();
+    for (i, w) in std::iter::once(start).chain(waypoints).enumerate() {
+        let what = if i == 0 {
+            "start".to_string()
+        } else {
+            format!("waypoints[{}]", i - 1)
+        };
+        crate::error::check_len(&format!("{what}.joints"), w.joints.len(), nj)?;
+        if !w.is_finite() {
+            return Err(Error::invalid(what, "must be finite"));
+        }
+    }
+    settings.validate()
+}
+
+/// Runs Algorithm 1 for `robot` from `start` through `sets` (the route's safe sets, in order)
+/// and `waypoints` (transition states, then the goal; one per set). Every step goes to
+/// `observer`. Inconsistent inputs (no sets, a waypoint count that does not match, wrong
+/// lengths, bad settings) are errors.
+pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
+    robot: &R,
+    sets: &[S],
+    waypoints: &[Config<D>],
+    start: &Config<D>,
+    settings: &SimSettings,
+    observer: &mut dyn Observer<D>,
+) -> Result<(Trajectory<D>, SimReport)> {
+    check_inputs(robot, sets, waypoints, start, settings)?;
     let n = robot.edge_points();
     let m = robot.inputs();
-    let n1 = robot.base_axes().len();
-    let axes = robot.base_axes().to_vec();
+    let nj = robot.joint_count();
+    let n1 = m - nj;
     let mut filter = SafetyFilter::new(robot);
     let mut guard = StepGuard::new(robot);
     let mut detour_solver = TransitionSolver::new(robot);
@@ -174,211 +358,188 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         lower: limits.then_some(&lo[..]),
         upper: limits.then_some(&hi[..]),
     };
-    let mut traj = Trajectory::<D> {
-        n_ep: n,
-        m,
-        ..Default::default()
-    };
+    let route = Route::new(robot, waypoints);
+    let mut traj = Trajectory::<D>::new(n, nj, m, RECORD_BUDGET_BYTES);
     let mut rep = SimReport {
+        stop: StopReason::ReachedGoal,
+        steps: 0,
+        sim_time_s: 0.0,
         min_barrier: f64::INFINITY,
-        ..Default::default()
-    };
-    let targets: Vec<Vec<Vector<D>>> = waypoints
-        .iter()
-        .map(|w| {
-            let mut p = vec![Vector::<D>::zeros(); n];
-            robot.positions(w, &mut p);
-            p
-        })
-        .collect();
-    let far = |pts: &[Vector<D>], tgt: &[Vector<D>]| -> f64 {
-        pts.iter()
-            .zip(tgt)
-            .map(|(a, b)| (a - b).norm())
-            .fold(0.0, f64::max)
+        qp_median_us: 0.0,
+        qp_max_us: 0.0,
+        qp_infeasible: 0,
+        guard_scaled: 0,
+        guard_stopped: 0,
+        stalls: 0,
+        recoveries: 0,
+        regions_visited: 0,
     };
     let mut q = start.clone();
+    let mut prev_q = start.clone();
     let mut pts = vec![Vector::<D>::zeros(); n];
+    let mut prev_pts = vec![Vector::<D>::zeros(); n];
     let mut nominal = vec![0.0; m];
     let mut u = vec![0.0; m];
-    let mut qp_times = Vec::new();
+    let mut times = TimeHistogram::new();
     // per-step scratch, allocated once
     let mut aim_pts = vec![Vector::<D>::zeros(); n];
     let mut active: Vec<usize> = Vec::with_capacity(n);
-    let nreg = ellipsoids.len();
-    let record = |traj: &mut Trajectory<D>,
-                  t: f64,
-                  k: usize,
-                  q: &Config<D>,
-                  pts: &[Vector<D>],
-                  u: &[f64],
-                  nom: &[f64],
-                  ell: &S,
-                  qp_us: f64,
-                  active: &[usize]| {
-        traj.t.push(t);
-        traj.region.push(k);
-        traj.base.push(q.base);
-        traj.angles.extend_from_slice(&q.angles);
-        traj.points.extend_from_slice(pts);
-        traj.u.extend_from_slice(u);
-        traj.nominal.extend_from_slice(nom);
-        for p in pts {
-            traj.barrier.push(ell.min_barrier(p));
-            traj.distance.push(ell.boundary_distance(p));
-        }
-        traj.qp_us.push(qp_us);
-        let base = traj.active.len();
-        traj.active.resize(base + pts.len(), false);
-        for &i in active {
-            traj.active[base + i] = true;
-        }
-    };
-    robot.positions(&q, &mut pts);
-    record(
-        &mut traj,
-        0.0,
-        0,
-        &q,
-        &pts,
-        &u,
-        &nominal,
-        &ellipsoids[0],
-        0.0,
-        &[],
-    );
+    let mut barrier = vec![0.0; n];
+    let mut distance = vec![0.0; n];
+    let nreg = sets.len();
     let mut t = 0.0;
-    let window = ((1.0 / settings.dt).round() as usize).max(50);
-    let detour_settings = TransitionSettings {
-        margin: 0.01,
-        max_iterations: 6,
-        trust: 0.3,
-    };
-    'regions: for k in 0..nreg {
-        progress(k, nreg);
-        rep.regions_visited = k + 1;
-        let ell = &ellipsoids[k];
-        let last = k + 1 == nreg;
-        let target = &waypoints[k];
-        let mut aim: Option<Config<D>> = None; // a detour, when recovering from a stall
-        let mut best = f64::INFINITY;
-        let mut since_best = 0;
-        let mut steps_here = 0;
-        loop {
-            robot.positions(&q, &mut pts);
-            let d_target = far(&pts, &targets[k]);
-            if last && d_target <= settings.goal_tolerance {
-                rep.reached_goal = true;
-                rep.message = "reached the goal".into();
-                break 'regions;
+    let mut qp_us = 0.0;
+    let window = ((1.0 / settings.dt).round() as usize).clamp(50, 1_000_000);
+    robot.positions(&q, &mut pts);
+    prev_pts.copy_from_slice(&pts);
+    let mut region = 0;
+    let mut stall = Stall::new(window);
+    let mut aim: Option<Config<D>> = None; // a detour, when recovering from a stall
+    let mut steps_here = 0;
+    observer.on_region(0, nreg);
+    rep.regions_visited = 1;
+    let mut fresh = true; // the state reached has not been recorded yet
+    loop {
+        let set = &sets[region];
+        let last = region + 1 == nreg;
+        let d_target = Route::distance(&pts, &route.targets[region]);
+        let stop = if last && d_target <= settings.goal_tolerance {
+            Some(StopReason::ReachedGoal)
+        } else if rep.steps >= MAX_TOTAL_STEPS {
+            Some(StopReason::TotalStepBudget { steps: rep.steps })
+        } else if steps_here >= settings.max_steps_per_region {
+            Some(StopReason::StepBudget {
+                waypoint: region + 1,
+                regions: nreg,
+                budget: settings.max_steps_per_region,
+                distance: d_target,
+            })
+        } else {
+            None
+        };
+        if fresh {
+            // the state reached (step 0: the start), against the region in force
+            for (i, p) in pts.iter().enumerate() {
+                barrier[i] = set.min_barrier(p);
+                distance[i] = set.boundary_distance(p);
+                rep.min_barrier = rep.min_barrier.min(barrier[i]);
             }
-            if !last
-                && d_target <= settings.waypoint_tolerance
-                && pts.iter().all(|p| ellipsoids[k + 1].min_barrier(p) >= 0.0)
-            {
+            observer.on_step(&StepView {
+                step: rep.steps,
+                t,
+                region,
+                before: &prev_q,
+                after: &q,
+                points_before: &prev_pts,
+                points_after: &pts,
+                u: &u,
+                dt: if rep.steps == 0 { 0.0 } else { settings.dt },
+            });
+        }
+        if fresh || stop.is_some() {
+            fresh = false;
+            let record = StepRecord {
+                step: rep.steps,
+                t,
+                region,
+                base: &q.base,
+                joints: &q.joints,
+                points: &pts,
+                u: &u,
+                nominal: &nominal,
+                barrier: &barrier,
+                distance: &distance,
+                qp_us,
+                active: &active,
+            };
+            traj.offer(&record, stop.is_some());
+        }
+        if let Some(s) = stop {
+            rep.stop = s;
+            break;
+        }
+        // Algorithm 1's switching test
+        if !last
+            && d_target <= settings.waypoint_tolerance
+            && pts.iter().all(|p| sets[region + 1].min_barrier(p) >= 0.0)
+        {
+            region += 1;
+            rep.regions_visited = region + 1;
+            observer.on_region(region, nreg);
+            aim = None;
+            stall.reset();
+            steps_here = 0;
+            continue;
+        }
+        // deadlock detection and recovery
+        let d_aim = match &aim {
+            Some(a) => {
+                robot.positions(a, &mut aim_pts);
+                Route::distance(&pts, &aim_pts)
+            }
+            None => d_target,
+        };
+        if aim.is_some() && d_aim <= 5.0 * settings.waypoint_tolerance {
+            aim = None;
+            stall.reset();
+            rep.recoveries += 1;
+        } else if stall.update(d_aim) {
+            rep.stalls += 1;
+            match detour(&mut detour_solver, robot, set, &waypoints[region], &q) {
+                Some(d) => aim = Some(d),
+                None => {
+                    rep.stop = StopReason::Deadlock {
+                        region: region + 1,
+                        regions: nreg,
+                    };
+                    break;
+                }
+            }
+        }
+        // one control step: nominal, CBF-QP, step guard, integrate
+        let goal_of_step = aim.as_ref().unwrap_or(&waypoints[region]);
+        proportional(robot, &q, goal_of_step, settings.gain, &mut nominal);
+        let t0 = Instant::now();
+        let out = match filter.filter(robot, &q, set, &nominal, &params) {
+            Ok(out) => out,
+            Err(e) => {
+                rep.stop = StopReason::FilterRejected(e);
                 break;
             }
-            if steps_here >= settings.max_steps_per_region {
-                rep.message = format!(
-                    "did not reach waypoint {} of {nreg} within {} steps (I); {:.4} m away",
-                    k + 1,
-                    settings.max_steps_per_region,
-                    d_target
-                );
-                break 'regions;
-            }
-            // deadlock detection and recovery
-            let d_aim = match &aim {
-                Some(a) => {
-                    robot.positions(a, &mut aim_pts);
-                    far(&pts, &aim_pts)
-                }
-                None => d_target,
-            };
-            if aim.is_some() && d_aim <= 5.0 * settings.waypoint_tolerance {
-                aim = None;
-                best = f64::INFINITY;
-                since_best = 0;
-                rep.recoveries += 1;
-            }
-            if d_aim < best * (1.0 - 1e-4) - 1e-9 {
-                best = d_aim;
-                since_best = 0;
-            } else {
-                since_best += 1;
-            }
-            if since_best >= window {
-                rep.stalls += 1;
-                since_best = 0;
-                best = f64::INFINITY;
-                let ells = [ell];
-                match detour_solver.solve(robot, &ells, target, &q, &detour_settings) {
-                    Ok(d)
-                        if (0..n1).any(|j| (d.base[axes[j]] - q.base[axes[j]]).abs() > 1e-3)
-                            || d.angles
-                                .iter()
-                                .zip(&q.angles)
-                                .any(|(a, b)| (a - b).abs() > 1e-3) =>
-                    {
-                        aim = Some(d);
-                    }
-                    _ => {
-                        rep.message = format!(
-                            "deadlock in route region {} of {nreg}: no detour found",
-                            k + 1
-                        );
-                        break 'regions;
-                    }
-                }
-            }
-            let goal_of_step = aim.as_ref().unwrap_or(target);
-            proportional(&q, goal_of_step, &axes, settings.gain, &mut nominal);
-            let t0 = Instant::now();
-            let out = match filter.filter(robot, &q, ell, &nominal, &params) {
-                Ok(out) => out,
-                Err(e) => {
-                    rep.message = format!("stopped: the safety filter rejected its input ({e})");
-                    break 'regions;
-                }
-            };
-            let qp_us = t0.elapsed().as_secs_f64() * 1e6;
-            qp_times.push(qp_us);
-            if out.status == Status::Optimal {
-                u.copy_from_slice(out.u);
-            } else {
-                rep.qp_infeasible += 1;
-                u.fill(0.0);
-            }
-            active.clear();
-            active.extend_from_slice(out.active);
-            match guard.certify(
-                robot,
-                &q,
-                &filter.kinematics().points,
-                &mut u,
-                ell,
-                settings.dt,
-            ) {
-                StepOutcome::Full => {}
-                StepOutcome::Scaled(_) => rep.guard_scaled += 1,
-                StepOutcome::Stopped => rep.guard_stopped += 1,
-            }
-            q.copy_from(guard.next());
-            t += settings.dt;
-            steps_here += 1;
-            rep.steps += 1;
-            pts.copy_from_slice(guard.next_points());
-            record(&mut traj, t, k, &q, &pts, &u, &nominal, ell, qp_us, &active);
+        };
+        qp_us = t0.elapsed().as_secs_f64() * 1e6;
+        times.add(qp_us);
+        if out.status != FilterStatus::Optimal {
+            rep.qp_infeasible += 1;
         }
+        u.copy_from_slice(out.u);
+        active.clear();
+        active.extend_from_slice(out.active);
+        match guard.certify(
+            robot,
+            &q,
+            &filter.kinematics().points,
+            &mut u,
+            set,
+            settings.dt,
+        ) {
+            StepOutcome::Full => {}
+            StepOutcome::Scaled(_) => rep.guard_scaled += 1,
+            StepOutcome::Stopped => rep.guard_stopped += 1,
+        }
+        prev_q.copy_from(&q);
+        prev_pts.copy_from_slice(&pts);
+        q.copy_from(guard.next());
+        pts.copy_from_slice(guard.next_points());
+        t += settings.dt;
+        steps_here += 1;
+        rep.steps += 1;
+        fresh = true;
     }
     rep.sim_time_s = t;
-    rep.min_barrier = traj.barrier.iter().copied().fold(f64::INFINITY, f64::min);
-    if !qp_times.is_empty() {
-        rep.qp_max_us = qp_times.iter().copied().fold(0.0, f64::max);
-        qp_times.sort_by(f64::total_cmp);
-        rep.qp_median_us = qp_times[qp_times.len() / 2];
-    }
-    (traj, rep)
+    rep.qp_median_us = times.median();
+    rep.qp_max_us = times.max();
+    Ok((traj, rep))
 }
 
 /// Runs Algorithm 1 along a planned route, in the safe sets it was planned for (the regions'
@@ -388,9 +549,15 @@ pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
     plan: &crate::route::Plan<D>,
     start: &Config<D>,
     settings: &SimSettings,
-    progress: &mut dyn FnMut(usize, usize),
-) -> (Trajectory<D>, SimReport) {
+    observer: &mut dyn Observer<D>,
+) -> Result<(Trajectory<D>, SimReport)> {
     use crate::route::SafeSetKind;
+    if let Some(&bad) = plan.route.iter().find(|&&i| i >= plan.regions.len()) {
+        return Err(Error::invalid(
+            "route",
+            format!("names region {bad}, but there are {}", plan.regions.len()),
+        ));
+    }
     match plan.safe_set {
         SafeSetKind::Polytope => {
             let sets: Vec<_> = plan
@@ -398,15 +565,15 @@ pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
                 .iter()
                 .map(|&i| plan.regions[i].polytope.clone())
                 .collect();
-            simulate(robot, &sets, &plan.waypoints, start, settings, progress)
+            simulate(robot, &sets, &plan.waypoints, start, settings, observer)
         }
-        _ => {
+        SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
             let sets: Vec<_> = plan
                 .route
                 .iter()
                 .map(|&i| plan.regions[i].ellipsoid.clone())
                 .collect();
-            simulate(robot, &sets, &plan.waypoints, start, settings, progress)
+            simulate(robot, &sets, &plan.waypoints, start, settings, observer)
         }
     }
 }

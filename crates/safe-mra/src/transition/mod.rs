@@ -9,8 +9,8 @@
 //! X_{k+1} = argmin 1/2 |q - X_k|^2   s.t.  H_k(x_i(q)) >= margin, H_{k+1}(x_i(q)) >= margin  for all i
 //! ```
 //!
-//! in input coordinates (driven base axes and joint angles, angle differences wrapped). The
-//! constraints are nonlinear in `q`; the problem is solved by sequential QP with the project's QP
+//! in input coordinates (driven base axes and joint coordinates, differences of unbounded angles
+//! wrapped), with every joint inside its position limits. The constraints are nonlinear in `q`; the problem is solved by sequential QP with the project's QP
 //! solver and a trust region. Phase 1 maximizes the smallest barrier value until every edge point
 //! has `margin`; phase 2 then moves towards the reference while every accepted iterate stays
 //! feasible, so the result is always a certified transition state. Failure is reported with the
@@ -137,6 +137,20 @@ impl<const D: usize> TransitionSolver<D> {
         debug_assert_eq!(self.a.len(), cols * self.b.len());
     }
 
+    /// The step box: the trust region, intersected with the joints' position limits (so every
+    /// iterate stays within them).
+    fn trust_box(&mut self, robot: &impl Kinematics<D>, q: &Config<D>, n1: usize, trust: f64) {
+        for j in 0..robot.inputs() {
+            self.lo[j] = -trust;
+            self.hi[j] = trust;
+        }
+        for j in 0..robot.joint_count() {
+            let [lo, hi] = robot.joint_limits(j);
+            self.lo[n1 + j] = self.lo[n1 + j].max(lo - q.joints[j]).min(0.0);
+            self.hi[n1 + j] = self.hi[n1 + j].min(hi - q.joints[j]).max(0.0);
+        }
+    }
+
     /// Finds a configuration with every edge point inside all `ells` by `margin`, as close as the
     /// SQP can get to `reference`, starting from `init`.
     pub fn solve<S: SafeSet<D>>(
@@ -148,8 +162,13 @@ impl<const D: usize> TransitionSolver<D> {
         settings: &TransitionSettings,
     ) -> std::result::Result<Config<D>, NoTransition> {
         let m = robot.inputs();
-        let axes = robot.base_axes().to_vec();
+        let n1 = m - robot.joint_count();
         let mut q = init.clone();
+        // the start must respect the joint limits for the limits to hold on every iterate
+        for j in 0..robot.joint_count() {
+            let [lo, hi] = robot.joint_limits(j);
+            q.joints[j] = q.joints[j].clamp(lo, hi);
+        }
         let mut trial = init.clone();
         let margin = settings.margin;
         // Phase 1: maximize tau = min barrier.
@@ -166,9 +185,8 @@ impl<const D: usize> TransitionSolver<D> {
             for j in 0..m {
                 self.target[j] = 0.0;
                 self.weights[j] = 1e-4;
-                self.lo[j] = -trust;
-                self.hi[j] = trust;
             }
+            self.trust_box(robot, &q, n1, trust);
             self.target[m] = h + 1.0;
             self.weights[m] = 1.0;
             self.lo[m] = f64::NEG_INFINITY;
@@ -182,7 +200,7 @@ impl<const D: usize> TransitionSolver<D> {
                 _ => return Err(NoTransition { best_barrier: h }),
             }
             trial.copy_from(&q);
-            trial.integrate(&axes, &self.step[..m], 1.0);
+            robot.integrate(&mut trial, &self.step[..m], 1.0);
             let h_new = self.min_barrier(robot, &trial, ells);
             if h_new > h + 1e-12 {
                 let predicted = self.step[m] - h;
@@ -202,22 +220,23 @@ impl<const D: usize> TransitionSolver<D> {
                 break;
             }
             self.linearize(robot, &q, ells, margin, false);
-            // target delta = reference - q (wrapped angles)
-            let n1 = axes.len();
-            for (k, &ax) in axes.iter().enumerate() {
+            // target delta = reference - q (unbounded angles wrapped)
+            for (k, &ax) in robot.base_axes().iter().enumerate() {
                 self.target[k] = reference.base[ax] - q.base[ax];
             }
-            for j in 0..q.angles.len() {
-                self.target[n1 + j] = wrap_angle(reference.angles[j] - q.angles[j]);
+            for j in 0..q.joints.len() {
+                let d = reference.joints[j] - q.joints[j];
+                self.target[n1 + j] = if robot.joint_wraps(j) {
+                    wrap_angle(d)
+                } else {
+                    d
+                };
             }
             let dist: f64 = self.target[..m].iter().map(|v| v * v).sum::<f64>().sqrt();
             if dist < 1e-9 {
                 break;
             }
-            for j in 0..m {
-                self.lo[j] = -trust;
-                self.hi[j] = trust;
-            }
+            self.trust_box(robot, &q, n1, trust);
             let p = Problem::new(&self.target[..m], &self.a, &self.b)
                 .with_bounds(&self.lo[..m], &self.hi[..m]);
             self.qp.reset_warm_start();
@@ -233,7 +252,7 @@ impl<const D: usize> TransitionSolver<D> {
                 break;
             }
             trial.copy_from(&q);
-            trial.integrate(&axes, &self.step[..m], 1.0);
+            robot.integrate(&mut trial, &self.step[..m], 1.0);
             if self.min_barrier(robot, &trial, ells) >= margin {
                 q.copy_from(&trial);
                 trust = (trust * 1.5).min(10.0 * settings.trust);

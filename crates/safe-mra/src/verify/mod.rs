@@ -8,14 +8,27 @@
 //! intersect, the penetration depth is the largest depth of a segment point below the obstacle's
 //! facets (found here by brute-force facet enumeration); clearance is then negative. A capsule of
 //! radius `r` has clearance `distance - r`.
+//!
+//! # Between samples
+//! The clearance at the samples says nothing about the motion in between. Over one held step
+//! every edge point stays within `eps_i = A_i dt^2 / 8` of its chord (`A_i` the model's
+//! acceleration bound, the same one the step guard uses, itself tested against the true
+//! motion), and a link is the segment between two edge points, so the link over the whole step
+//! lies within `max(eps_a, eps_b)` of the convex hull of its four end positions. The
+//! continuous clearance reported is `dist(hull, obstacle) - r - eps`: a lower bound on the
+//! clearance over the whole motion, computed with the same exact minimum-norm machinery.
 
 use nalgebra::SVector;
 
 /// The outcome of a verification.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
-    /// The smallest clearance over every step, link and obstacle (negative: penetration).
+    /// The smallest clearance over every recorded sample, link and obstacle (negative:
+    /// penetration).
     pub min_clearance: f64,
+    /// A lower bound on the clearance over the continuous motion between samples (see the
+    /// module docs); `min_clearance` when no motion was checked.
+    pub min_clearance_continuous: f64,
     /// Steps at which some link has clearance < 0.
     pub colliding_steps: usize,
     /// Where the minimum occurred: (step, link, obstacle).
@@ -243,12 +256,7 @@ pub fn segment_clearance<const D: usize>(
     r: f64,
     ob: &VerifyObstacle<D>,
 ) -> f64 {
-    let mut diff = Vec::with_capacity(2 * ob.vertices.len());
-    for v in &ob.vertices {
-        diff.push(p - v);
-        diff.push(q - v);
-    }
-    let d = min_norm(&diff);
+    let d = hull_distance(&[*p, *q], ob);
     if d > 1e-12 {
         return d - r;
     }
@@ -277,14 +285,26 @@ pub fn segment_clearance<const D: usize>(
         - r
 }
 
-/// A lower bound on the clearance from the bounding boxes (cheap broad phase).
-fn aabb_gap<const D: usize>(
-    p: &SVector<f64, D>,
-    q: &SVector<f64, D>,
-    ob: &VerifyObstacle<D>,
-) -> f64 {
-    let lo = p.inf(q);
-    let hi = p.sup(q);
+/// Exact distance between the convex hull of `pts` and an obstacle (0 when they meet).
+pub fn hull_distance<const D: usize>(pts: &[SVector<f64, D>], ob: &VerifyObstacle<D>) -> f64 {
+    let mut diff = Vec::with_capacity(pts.len() * ob.vertices.len());
+    for v in &ob.vertices {
+        for p in pts {
+            diff.push(p - v);
+        }
+    }
+    min_norm(&diff)
+}
+
+/// A lower bound on the distance from the bounding box of `pts` to the obstacle's (cheap broad
+/// phase).
+fn aabb_gap<const D: usize>(pts: &[SVector<f64, D>], ob: &VerifyObstacle<D>) -> f64 {
+    let mut lo = pts[0];
+    let mut hi = pts[0];
+    for p in pts {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
     let mut g2 = 0.0;
     for k in 0..D {
         let gap = (ob.lo[k] - hi[k]).max(lo[k] - ob.hi[k]).max(0.0);
@@ -293,38 +313,129 @@ fn aabb_gap<const D: usize>(
     g2.sqrt()
 }
 
-/// Verifies a trajectory: `steps` yields the edge points of the arm at each recorded step.
-pub fn verify<'a, const D: usize>(
-    obstacles: &[VerifyObstacle<D>],
-    radius: f64,
-    steps: impl IntoIterator<Item = &'a [SVector<f64, D>]>,
-) -> Verdict {
-    let mut v = Verdict {
-        min_clearance: f64::INFINITY,
-        colliding_steps: 0,
-        worst: None,
-    };
-    for (s, pts) in steps.into_iter().enumerate() {
+/// One collision body of the robot: the capsule of radius `radius` around the segment between
+/// edge points `a` and `b` (a sphere when `a == b`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// First edge point.
+    pub a: usize,
+    /// Second edge point.
+    pub b: usize,
+    /// Radius (m).
+    pub radius: f64,
+}
+
+impl Body {
+    /// Capsules of radius `r` between consecutive edge points of an `n`-point chain.
+    pub fn chain(n: usize, r: f64) -> Vec<Body> {
+        (0..n.saturating_sub(1))
+            .map(|i| Body {
+                a: i,
+                b: i + 1,
+                radius: r,
+            })
+            .collect()
+    }
+}
+
+/// Checks a trajectory step by step, in constant memory.
+#[derive(Clone, Debug)]
+pub struct Verifier<'a, const D: usize> {
+    obstacles: &'a [VerifyObstacle<D>],
+    bodies: Vec<Body>,
+    verdict: Verdict,
+}
+
+impl<'a, const D: usize> Verifier<'a, D> {
+    /// A verifier of `bodies` against `obstacles`.
+    pub fn new(obstacles: &'a [VerifyObstacle<D>], bodies: Vec<Body>) -> Self {
+        Verifier {
+            obstacles,
+            bodies,
+            verdict: Verdict {
+                min_clearance: f64::INFINITY,
+                min_clearance_continuous: f64::INFINITY,
+                colliding_steps: 0,
+                worst: None,
+            },
+        }
+    }
+
+    /// Checks the pose `pts` of sample `step`.
+    pub fn check_pose(&mut self, step: usize, pts: &[SVector<f64, D>]) {
         let mut collides = false;
-        for l in 0..pts.len().saturating_sub(1) {
-            for (o, ob) in obstacles.iter().enumerate() {
-                let lb = aabb_gap(&pts[l], &pts[l + 1], ob) - radius;
-                if lb > v.min_clearance && lb > 0.0 {
+        for (l, body) in self.bodies.iter().enumerate() {
+            let (p, q) = (&pts[body.a], &pts[body.b]);
+            for (o, ob) in self.obstacles.iter().enumerate() {
+                let lb = aabb_gap(&[*p, *q], ob) - body.radius;
+                if lb > self.verdict.min_clearance && lb > 0.0 {
                     continue;
                 }
-                let c = segment_clearance(&pts[l], &pts[l + 1], radius, ob);
-                if c < v.min_clearance {
-                    v.min_clearance = c;
-                    v.worst = Some((s, l, o));
+                let c = segment_clearance(p, q, body.radius, ob);
+                if c < self.verdict.min_clearance {
+                    self.verdict.min_clearance = c;
+                    self.verdict.worst = Some((step, l, o));
                 }
                 collides |= c < 0.0;
             }
         }
         if collides {
-            v.colliding_steps += 1;
+            self.verdict.colliding_steps += 1;
         }
     }
-    v
+
+    /// Checks the motion from `before` to `after`, every edge point `i` within `eps[i]` of its
+    /// chord (see the module docs).
+    pub fn check_motion(
+        &mut self,
+        before: &[SVector<f64, D>],
+        after: &[SVector<f64, D>],
+        eps: &[f64],
+    ) {
+        for body in &self.bodies {
+            let hull = [before[body.a], before[body.b], after[body.a], after[body.b]];
+            let slack = body.radius + eps[body.a].max(eps[body.b]);
+            for ob in self.obstacles {
+                let lb = aabb_gap(&hull, ob) - slack;
+                if lb > self.verdict.min_clearance_continuous && lb > 0.0 {
+                    continue;
+                }
+                let c = hull_distance(&hull, ob) - slack;
+                self.verdict.min_clearance_continuous =
+                    self.verdict.min_clearance_continuous.min(c);
+            }
+        }
+    }
+
+    /// The verdict so far.
+    pub fn verdict(&self) -> Verdict {
+        let mut v = self.verdict.clone();
+        v.min_clearance_continuous = v.min_clearance_continuous.min(v.min_clearance);
+        v
+    }
+}
+
+/// Verifies the poses of a trajectory: `steps` yields the edge points of the arm at each sample;
+/// capsules of `radius` join consecutive edge points.
+pub fn verify<'a, const D: usize>(
+    obstacles: &[VerifyObstacle<D>],
+    radius: f64,
+    steps: impl IntoIterator<Item = &'a [SVector<f64, D>]>,
+) -> Verdict {
+    let mut v: Option<Verifier<'_, D>> = None;
+    for (s, pts) in steps.into_iter().enumerate() {
+        let ver = v.get_or_insert_with(|| Verifier::new(obstacles, Body::chain(pts.len(), radius)));
+        ver.check_pose(s, pts);
+    }
+    v.map_or(
+        Verdict {
+            min_clearance: f64::INFINITY,
+            min_clearance_continuous: f64::INFINITY,
+            colliding_steps: 0,
+            worst: None,
+        },
+        |v| v.verdict(),
+    )
 }
 
 #[cfg(test)]

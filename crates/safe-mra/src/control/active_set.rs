@@ -1,0 +1,399 @@
+//! A dual active-set QP solver that only ever touches the rows of its active set, for QPs whose
+//! constraints are cheap to *evaluate* all at once but expensive to *write down*:
+//!
+//! ```text
+//!   minimize 1/2 (u - K)^T W (u - K)   subject to   a_c . u >= b_c   for every constraint c
+//! ```
+//!
+//! with `W` diagonal and positive. The method is Goldfarb and Idnani's (Math. Programming 27,
+//! 1983) in the form DAQP uses (Arnström, Bemporad, Axehill, IEEE TAC 2022): for the active set
+//! `S` it keeps the Gram matrix `G = A_S W^{-1} A_S^T` (k x k, k = |S|, usually 1 or 2 here) and
+//! its Cholesky factor, so that the primal point is `u = K + W^{-1} A_S^T lambda` with
+//! `G lambda = b_S - A_S K`. A constraint row is built only when the constraint enters `S`;
+//! which constraint is most violated is asked of an [`Oracle`], which for the MRA CBF-QP answers
+//! with one `O(N_ep)` velocity pass (every slack is `grad H . v_i(u) + alpha H`).
+//!
+//! Every iterate is dual feasible (`lambda >= 0`), and the first primal feasible one is optimal.
+//! A constraint that is violated but linearly dependent on the active rows, with no active
+//! constraint left to drop, proves infeasibility exactly as in the dense solver.
+//!
+//! **Warm start.** The previous solve's active set is loaded first: its Gram system is solved,
+//! constraints with negative multipliers are dropped until the rest is dual feasible, and the
+//! iteration starts from that (dual feasible, primal on the face) point. In a control loop where
+//! the same 1-2 edge points stay active, the first velocity pass then usually finds nothing
+//! violated.
+
+/// What the solver needs to know about the constraints.
+pub(crate) trait Oracle {
+    /// A constraint's identity (stable across solves, for the warm start).
+    type Id: Copy + PartialEq;
+    /// The most violated constraint at `u` that is not in `active`, with its slack
+    /// `a.u - b < 0`, or `None` if `u` satisfies every constraint (to the oracle's tolerance).
+    fn most_violated(&mut self, u: &[f64], active: &[Self::Id]) -> Option<(Self::Id, f64)>;
+    /// Writes the row `a_c` into `row` (length n) and returns `b_c`; `None` if `c` does not
+    /// exist in this problem (a stale warm-start id).
+    fn row(&mut self, c: Self::Id, row: &mut [f64]) -> Option<f64>;
+}
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Outcome<I> {
+    Optimal,
+    Infeasible(I),
+    IterationLimit,
+    NumericalFailure,
+}
+
+/// Buffers of the solver, sized once for `n` variables (at most `n` rows are ever active).
+#[derive(Clone, Debug)]
+pub(crate) struct ActiveSet<I> {
+    n: usize,
+    k: usize,
+    ids: Vec<I>,
+    prev: Vec<I>,
+    /// active rows `a_s` (k x n, row-major) and `W^{-1} a_s`
+    rows: Vec<f64>,
+    wrows: Vec<f64>,
+    rhs: Vec<f64>,
+    lam: Vec<f64>,
+    gram: Vec<f64>,
+    chol: Vec<f64>,
+    c: Vec<f64>,
+    r: Vec<f64>,
+    z: Vec<f64>,
+    ap: Vec<f64>,
+    apw: Vec<f64>,
+    winv: Vec<f64>,
+    iterations: usize,
+    /// Relative tolerance of the dependence test `a_p^T W^{-1} a_p - c^T G^{-1} c`.
+    pub dependence_tol: f64,
+}
+
+impl<I: Copy + PartialEq> ActiveSet<I> {
+    pub(crate) fn new(n: usize) -> Self {
+        ActiveSet {
+            n,
+            k: 0,
+            ids: Vec::with_capacity(n),
+            prev: Vec::with_capacity(n),
+            rows: vec![0.0; n * n],
+            wrows: vec![0.0; n * n],
+            rhs: vec![0.0; n],
+            lam: vec![0.0; n],
+            gram: vec![0.0; n * n],
+            chol: vec![0.0; n * n],
+            c: vec![0.0; n],
+            r: vec![0.0; n],
+            z: vec![0.0; n],
+            ap: vec![0.0; n],
+            apw: vec![0.0; n],
+            winv: vec![1.0; n],
+            iterations: 0,
+            dependence_tol: 1e-12,
+        }
+    }
+
+    /// The active constraints of the last solve.
+    pub(crate) fn active(&self) -> &[I] {
+        &self.ids
+    }
+
+    /// Their multipliers.
+    pub(crate) fn multipliers(&self) -> &[f64] {
+        &self.lam[..self.k]
+    }
+
+    /// Additions and removals of the last solve.
+    pub(crate) fn iterations(&self) -> usize {
+        self.iterations
+    }
+
+    /// Forgets the previous active set.
+    pub(crate) fn reset_warm_start(&mut self) {
+        self.prev.clear();
+    }
+
+    #[inline]
+    fn dot(a: &[f64], b: &[f64]) -> f64 {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+
+    /// Cholesky factor of the leading k x k Gram block into `chol`; false if not positive
+    /// definite.
+    fn factor(&mut self) -> bool {
+        let (n, k) = (self.n, self.k);
+        for i in 0..k {
+            for j in 0..=i {
+                let mut s = self.gram[i * n + j];
+                for l in 0..j {
+                    s -= self.chol[i * n + l] * self.chol[j * n + l];
+                }
+                if i == j {
+                    if !(s > 0.0) {
+                        return false;
+                    }
+                    self.chol[i * n + i] = s.sqrt();
+                } else {
+                    self.chol[i * n + j] = s / self.chol[j * n + j];
+                }
+            }
+        }
+        true
+    }
+
+    /// `x = G^{-1} x` in place (first k entries) with the Cholesky factor.
+    fn chol_solve(chol: &[f64], n: usize, k: usize, x: &mut [f64]) {
+        for i in 0..k {
+            let mut s = x[i];
+            for l in 0..i {
+                s -= chol[i * n + l] * x[l];
+            }
+            x[i] = s / chol[i * n + i];
+        }
+        for i in (0..k).rev() {
+            let mut s = x[i];
+            for l in i + 1..k {
+                s -= chol[l * n + i] * x[l];
+            }
+            x[i] = s / chol[i * n + i];
+        }
+    }
+
+    /// Appends constraint `id` with row `ap` (already in `self.ap`), `W^{-1} a` in `self.apw`,
+    /// right-hand side `b` and multiplier `mu`, filling its Gram row.
+    fn push(&mut self, id: I, b: f64, mu: f64) {
+        let (n, k) = (self.n, self.k);
+        self.rows[k * n..(k + 1) * n].copy_from_slice(&self.ap[..n]);
+        self.wrows[k * n..(k + 1) * n].copy_from_slice(&self.apw[..n]);
+        for s in 0..k {
+            let g = Self::dot(&self.wrows[s * n..(s + 1) * n], &self.ap[..n]);
+            self.gram[k * n + s] = g;
+            self.gram[s * n + k] = g;
+        }
+        self.gram[k * n + k] = Self::dot(&self.ap[..n], &self.apw[..n]);
+        self.ids.push(id);
+        self.rhs[k] = b;
+        self.lam[k] = mu;
+        self.k = k + 1;
+    }
+
+    /// Removes active constraint `pos` and refactors.
+    fn remove(&mut self, pos: usize) -> bool {
+        let (n, k) = (self.n, self.k);
+        self.ids.remove(pos);
+        for s in pos..k - 1 {
+            self.rows.copy_within((s + 1) * n..(s + 2) * n, s * n);
+            self.wrows.copy_within((s + 1) * n..(s + 2) * n, s * n);
+            self.rhs[s] = self.rhs[s + 1];
+            self.lam[s] = self.lam[s + 1];
+        }
+        // delete row and column `pos` of the Gram matrix
+        for i in 0..k {
+            for j in pos..k - 1 {
+                self.gram[i * n + j] = self.gram[i * n + j + 1];
+            }
+        }
+        for i in pos..k - 1 {
+            for j in 0..k - 1 {
+                self.gram[i * n + j] = self.gram[(i + 1) * n + j];
+            }
+        }
+        self.k = k - 1;
+        self.factor()
+    }
+
+    /// `u = K + sum_s lambda_s W^{-1} a_s`.
+    fn primal(&self, target: &[f64], u: &mut [f64]) {
+        let n = self.n;
+        u[..n].copy_from_slice(&target[..n]);
+        for s in 0..self.k {
+            let l = self.lam[s];
+            for (ui, w) in u.iter_mut().zip(&self.wrows[s * n..(s + 1) * n]) {
+                *ui += l * w;
+            }
+        }
+    }
+
+    /// Loads the previous active set into a dual feasible start; returns false on numerical
+    /// trouble (then the solve starts cold).
+    fn warm_start<O: Oracle<Id = I>>(&mut self, oracle: &mut O, target: &[f64]) -> bool {
+        let n = self.n;
+        for pi in 0..self.prev.len() {
+            if self.k >= n {
+                break;
+            }
+            let id = self.prev[pi];
+            let Some(b) = oracle.row(id, &mut self.ap[..n]) else {
+                continue;
+            };
+            for j in 0..n {
+                self.apw[j] = self.ap[j] * self.winv[j];
+            }
+            self.push(id, b, 0.0);
+            if !self.factor() {
+                // dependent on the rows before it
+                let last = self.k - 1;
+                if !self.remove(last) {
+                    return false;
+                }
+            }
+        }
+        // lambda = G^{-1} (b_S - A_S K), dropping negative multipliers until none is left
+        loop {
+            let k = self.k;
+            if k == 0 {
+                return true;
+            }
+            for s in 0..k {
+                self.lam[s] = self.rhs[s] - Self::dot(&self.rows[s * n..(s + 1) * n], &target[..n]);
+            }
+            Self::chol_solve(&self.chol, n, k, &mut self.lam);
+            let (pos, min) = (0..k)
+                .map(|s| (s, self.lam[s]))
+                .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+            if !min.is_finite() {
+                return false;
+            }
+            if min >= 0.0 {
+                return true;
+            }
+            if !self.remove(pos) {
+                return false;
+            }
+        }
+    }
+
+    /// Solves the QP with target `target` (length n) and weights `weights` (or the identity),
+    /// writing the solution into `u`.
+    pub(crate) fn solve<O: Oracle<Id = I>>(
+        &mut self,
+        oracle: &mut O,
+        target: &[f64],
+        weights: Option<&[f64]>,
+        u: &mut [f64],
+    ) -> Outcome<I> {
+        let n = self.n;
+        for j in 0..n {
+            self.winv[j] = weights.map_or(1.0, |w| 1.0 / w[j]);
+        }
+        self.k = 0;
+        self.ids.clear();
+        self.iterations = 0;
+        if !self.warm_start(oracle, target) {
+            self.k = 0;
+            self.ids.clear();
+        }
+        self.primal(target, u);
+        let out = self.iterate(oracle, u);
+        self.prev.clear();
+        if out == Outcome::Optimal {
+            self.prev.extend_from_slice(&self.ids);
+        }
+        out
+    }
+
+    fn iterate<O: Oracle<Id = I>>(&mut self, oracle: &mut O, u: &mut [f64]) -> Outcome<I> {
+        let n = self.n;
+        let max_iter = 50 * n + 100;
+        loop {
+            let Some((p, _)) = oracle.most_violated(u, &self.ids) else {
+                return Outcome::Optimal;
+            };
+            let Some(bp) = oracle.row(p, &mut self.ap[..n]) else {
+                return Outcome::NumericalFailure;
+            };
+            for j in 0..n {
+                self.apw[j] = self.ap[j] * self.winv[j];
+            }
+            let app = Self::dot(&self.ap[..n], &self.apw[..n]);
+            if !(app > 0.0) {
+                // a zero row that is violated: 0 >= b > 0
+                return Outcome::Infeasible(p);
+            }
+            let mut mu = 0.0; // multiplier of p so far
+            let mut force_dependent = false; // the Gram factor rejected p as numerically dependent
+            loop {
+                self.iterations += 1;
+                if self.iterations > max_iter {
+                    return Outcome::IterationLimit;
+                }
+                let k = self.k;
+                // c = A_S W^{-1} a_p, r = G^{-1} c, z = W^{-1} (a_p - A_S^T r)
+                for s in 0..k {
+                    self.c[s] = Self::dot(&self.rows[s * n..(s + 1) * n], &self.apw[..n]);
+                    self.r[s] = self.c[s];
+                }
+                Self::chol_solve(&self.chol, n, k, &mut self.r);
+                self.z[..n].copy_from_slice(&self.apw[..n]);
+                for s in 0..k {
+                    let rs = self.r[s];
+                    for (zj, w) in self.z.iter_mut().zip(&self.wrows[s * n..(s + 1) * n]) {
+                        *zj -= rs * w;
+                    }
+                }
+                let curv = Self::dot(&self.ap[..n], &self.z[..n]);
+                // dual step length to the first active multiplier that reaches zero
+                let mut t1 = f64::INFINITY;
+                let mut drop = usize::MAX;
+                for s in 0..k {
+                    if self.r[s] > 0.0 {
+                        let t = self.lam[s] / self.r[s];
+                        if t < t1 {
+                            t1 = t;
+                            drop = s;
+                        }
+                    }
+                }
+                // with n rows active any further row is dependent, whatever rounding says
+                let dependent = force_dependent || k >= n || !(curv > self.dependence_tol * app);
+                let t2 = if dependent {
+                    f64::INFINITY
+                } else {
+                    let slack = Self::dot(&self.ap[..n], &u[..n]) - bp;
+                    (-slack / curv).max(0.0)
+                };
+                if t1.is_infinite() && t2.is_infinite() {
+                    return Outcome::Infeasible(p);
+                }
+                let t = t1.min(t2);
+                if !dependent {
+                    for (uj, zj) in u.iter_mut().zip(&self.z[..n]) {
+                        *uj += t * zj;
+                    }
+                }
+                for s in 0..k {
+                    self.lam[s] -= t * self.r[s];
+                }
+                mu += t;
+                if t2 <= t1 {
+                    self.push(p, bp, mu);
+                    if self.factor() {
+                        break;
+                    }
+                    // undo the step and treat p as dependent
+                    self.ids.pop();
+                    self.k -= 1;
+                    if !self.factor() {
+                        return Outcome::NumericalFailure;
+                    }
+                    for (uj, zj) in u.iter_mut().zip(&self.z[..n]) {
+                        *uj -= t * zj;
+                    }
+                    for s in 0..self.k {
+                        self.lam[s] += t * self.r[s];
+                    }
+                    mu -= t;
+                    force_dependent = true;
+                    continue;
+                }
+                self.lam[drop] = 0.0;
+                if !self.remove(drop) {
+                    return Outcome::NumericalFailure;
+                }
+            }
+            if u[..n].iter().any(|v| !v.is_finite()) {
+                return Outcome::NumericalFailure;
+            }
+        }
+    }
+}
