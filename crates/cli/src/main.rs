@@ -6,6 +6,8 @@
 #![allow(clippy::needless_range_loop)]
 
 mod commands;
+#[cfg(feature = "daqp")]
+mod daqp;
 mod figures;
 mod io;
 
@@ -68,12 +70,15 @@ enum Command {
         /// Write the table as JSON.
         #[arg(long)]
         json: Option<PathBuf>,
-        /// Steps timed per row.
+        /// Steps timed per row (32 to 10,000,000).
         #[arg(long, default_value_t = 20000)]
         steps: usize,
         /// Time the QP inside real mra3d runs instead of random states.
         #[arg(long)]
         scenario: bool,
+        /// Also solve the same QPs with DAQP (needs a build with the `daqp` feature).
+        #[arg(long)]
+        vs_daqp: bool,
     },
     /// List the built-in scenarios.
     Scenarios,
@@ -100,7 +105,8 @@ fn main() -> ExitCode {
             json,
             steps,
             scenario,
-        }) => commands::bench::run(n_ep, json, steps, scenario),
+            vs_daqp,
+        }) => commands::bench::run(n_ep, json, steps, scenario, vs_daqp),
         Some(Command::Scenarios) => commands::scenarios::run(),
     };
     match result {

@@ -1,7 +1,13 @@
 //! `safe-mra bench`: the paper's timing table. One full control step (forward kinematics,
-//! Jacobians, constraint assembly, QP) per iteration, beside the same QP solved by Clarabel.
+//! constraint evaluation, QP) per iteration, beside the same QP solved alone by Clarabel and,
+//! with the bench-only `daqp` feature, by DAQP, in the same run on the same QPs.
+//!
+//! Random states are unrelated problems, so every timed step starts cold (no warm start); the
+//! in-run numbers of `--scenario` show the closed-loop warm start. Timing is in batches of 32
+//! steps (clock overhead out); ours and the peers alternate in rounds so that a noisy machine
+//! slows both alike, and the table reports the median batch.
 
-use crate::io::{CliResult, to_json, write_file};
+use crate::io::{CliError, CliResult, to_json, write_file};
 use safe_mra::control::{DenseFilter, FilterParams, SafetyFilter};
 use safe_mra::mra_qp::{Problem, reference};
 use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra};
@@ -14,19 +20,30 @@ use std::time::Instant;
 struct Row {
     n_ep: usize,
     step_us: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    daqp_us: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    daqp_oneshot_us: Option<f64>,
     clarabel_us: f64,
-    ratio: f64,
+    ratio_clarabel: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ratio_daqp: Option<f64>,
 }
 
 #[derive(Serialize)]
 struct Table {
     source: &'static str,
     rows: Vec<Row>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    exponent_10_100: Option<f64>,
 }
 
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
+    if n == 0 {
+        return f64::NAN;
+    }
     if n % 2 == 1 {
         v[n / 2]
     } else {
@@ -34,93 +51,253 @@ fn median(v: &mut [f64]) -> f64 {
     }
 }
 
-/// Median time of one control step in microseconds over `steps` steps cycling through
-/// `instances`, timed in batches of 32 steps to keep clock overhead out.
-pub fn time_steps(instances: &[FilterInstance<3>], steps: usize) -> f64 {
-    let robot = &instances[0].robot;
-    let mut filter = SafetyFilter::new(robot);
-    let params = FilterParams::default();
-    let batch = 32;
-    let mut samples = Vec::with_capacity(steps / batch + 1);
+const BATCH: usize = 32;
+
+/// Times `batches` batches of one step each over the instances, appending microseconds per
+/// step to `samples`.
+fn time_batches(samples: &mut Vec<f64>, batches: usize, mut step: impl FnMut(usize) -> f64) {
     let mut k = 0;
     let mut sink = 0.0;
-    for _ in 0..(steps / batch).max(1) {
+    for _ in 0..batches {
         let t0 = Instant::now();
-        for _ in 0..batch {
-            let inst = &instances[k % instances.len()];
+        for _ in 0..BATCH {
+            sink += step(k);
             k += 1;
-            let out = filter
-                .filter(robot, &inst.config, &inst.ellipsoid, &inst.nominal, &params)
-                .expect("valid instance");
-            sink += out.u[0];
         }
-        samples.push(t0.elapsed().as_secs_f64() * 1e6 / batch as f64);
+        samples.push(t0.elapsed().as_secs_f64() * 1e6 / BATCH as f64);
     }
     std::hint::black_box(sink);
-    median(&mut samples)
 }
 
-/// Median Clarabel time (microseconds) on the same QPs.
-fn time_clarabel(instances: &[FilterInstance<3>], solves: usize) -> f64 {
-    let robot = &instances[0].robot;
-    let mut filter = DenseFilter::new(robot);
+/// One cold control step per call, cycling through `instances`.
+fn step_timer<'a>(
+    instances: &'a [FilterInstance<3>],
+    filter: &'a mut SafetyFilter<3>,
+) -> impl FnMut(usize) -> f64 + 'a {
     let params = FilterParams::default();
+    move |k| {
+        let inst = &instances[k % instances.len()];
+        filter.reset_warm_start();
+        let out = filter
+            .filter(
+                &inst.robot,
+                &inst.config,
+                &inst.ellipsoid,
+                &inst.nominal,
+                &params,
+            )
+            .expect("valid instance");
+        out.u[0]
+    }
+}
+
+/// The dense QPs of the instances: `(K, A, b)`.
+fn dense_qps(instances: &[FilterInstance<3>]) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let mut dense = DenseFilter::new(&instances[0].robot);
+    instances
+        .iter()
+        .map(|i| {
+            dense
+                .filter(
+                    &i.robot,
+                    &i.config,
+                    &i.ellipsoid,
+                    &i.nominal,
+                    &FilterParams::default(),
+                )
+                .expect("valid instance");
+            let (a, b) = dense.constraints();
+            (i.nominal.clone(), a.to_vec(), b.to_vec())
+        })
+        .collect()
+}
+
+/// Median Clarabel time (microseconds) on the same QPs (setup included, as a per-step user
+/// pays it; Clarabel's default tolerances tightened to 1e-11, see `mra_qp::reference`).
+fn time_clarabel(qps: &[(Vec<f64>, Vec<f64>, Vec<f64>)], solves: usize) -> f64 {
     let mut samples = Vec::with_capacity(solves);
     for s in 0..solves {
-        let inst = &instances[s % instances.len()];
-        filter
-            .filter(robot, &inst.config, &inst.ellipsoid, &inst.nominal, &params)
-            .expect("valid");
-        let (a, b) = filter.constraints();
-        let problem = Problem::new(&inst.nominal, a, b);
+        let (k, a, b) = &qps[s % qps.len()];
         let t0 = Instant::now();
-        let r = reference::solve(&problem);
+        let r = reference::solve(&Problem::new(k, a, b));
         samples.push(t0.elapsed().as_secs_f64() * 1e6);
         std::hint::black_box(r.objective);
     }
     median(&mut samples)
 }
 
+#[cfg(feature = "daqp")]
+mod peer {
+    use super::*;
+    use crate::daqp::{Daqp, Qp, quadprog};
+
+    /// DAQP on the same QPs: `(workspace re-used, one-shot)` medians, alternating in rounds
+    /// with our step; the solutions are checked against ours.
+    pub fn time(
+        instances: &[FilterInstance<3>],
+        qps: &[(Vec<f64>, Vec<f64>, Vec<f64>)],
+        steps: usize,
+        ours: &mut Vec<f64>,
+    ) -> CliResult<(f64, f64)> {
+        let n = qps[0].0.len();
+        let mut dq: Vec<Qp> = qps.iter().map(|(k, a, b)| Qp::from_cbf(k, a, b)).collect();
+        let mut ws =
+            Daqp::new(n, &mut dq[0].clone()).ok_or_else(|| CliError("DAQP setup failed".into()))?;
+        let mut x = vec![0.0; n];
+        // agreement with the filter on every QP
+        let mut filter = SafetyFilter::new(&instances[0].robot);
+        for (i, q) in dq.iter_mut().enumerate() {
+            let flag = ws.solve(q, &mut x);
+            let inst = &instances[i];
+            let out = filter
+                .filter(
+                    &inst.robot,
+                    &inst.config,
+                    &inst.ellipsoid,
+                    &inst.nominal,
+                    &FilterParams::default(),
+                )
+                .expect("valid");
+            let off = out
+                .u
+                .iter()
+                .zip(&x)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            if flag != 1 || off > 1e-6 * (1.0 + x.iter().map(|v| v.abs()).fold(0.0, f64::max)) {
+                return Err(CliError(format!(
+                    "DAQP and the filter disagree on QP {i}: exit flag {flag}, |du| = {off:e}"
+                )));
+            }
+        }
+        let (mut reuse, mut oneshot) = (Vec::new(), Vec::new());
+        let rounds = 10;
+        let per = (steps / BATCH / rounds).max(1);
+        for _ in 0..rounds {
+            time_batches(ours, per, step_timer(instances, &mut filter));
+            time_batches(&mut reuse, per, |k| {
+                let q = &mut dq[k % qps.len()];
+                ws.solve(q, &mut x);
+                x[0]
+            });
+            time_batches(&mut oneshot, (per / 4).max(1), |k| {
+                let q = &mut dq[k % qps.len()];
+                quadprog(q, &mut x);
+                x[0]
+            });
+        }
+        Ok((median(&mut reuse), median(&mut oneshot)))
+    }
+}
+
+#[cfg(not(feature = "daqp"))]
+mod peer {
+    use super::*;
+    pub fn time(
+        _: &[FilterInstance<3>],
+        _: &[(Vec<f64>, Vec<f64>, Vec<f64>)],
+        _: usize,
+        _: &mut Vec<f64>,
+    ) -> CliResult<(f64, f64)> {
+        Err(CliError(
+            "--vs-daqp: this binary was built without DAQP; run tools/fetch_daqp.sh, then \
+             cargo build --release --features daqp"
+                .into(),
+        ))
+    }
+}
+
+/// The least-squares slope of `log t` against `log N_ep`.
+fn exponent(rows: &[(f64, f64)]) -> Option<f64> {
+    if rows.len() < 2 {
+        return None;
+    }
+    let n = rows.len() as f64;
+    let (xs, ys): (Vec<f64>, Vec<f64>) = rows.iter().map(|(a, b)| (a.ln(), b.ln())).unzip();
+    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// Largest `--steps`.
+pub const MAX_STEPS: usize = 10_000_000;
+
 pub fn run(
     n_ep: Option<Vec<usize>>,
     json: Option<PathBuf>,
     steps: usize,
     scenario: bool,
+    vs_daqp: bool,
 ) -> CliResult<ExitCode> {
-    let counts = n_ep.unwrap_or_else(|| vec![2, 3, 4, 5, 6]);
-    if let Some(bad) = counts.iter().find(|&&n| !(2..=200).contains(&n)) {
-        return Err(crate::io::CliError(format!(
-            "--n-ep: {bad} is outside 2..=200"
+    let counts = n_ep.unwrap_or_else(|| vec![2, 3, 4, 5, 6, 10, 20, 50, 100]);
+    let max = safe_mra::scenario::MAX_EDGE_POINTS;
+    if let Some(bad) = counts.iter().find(|&&n| !(2..=max).contains(&n)) {
+        return Err(CliError(format!("--n-ep: {bad} is outside 2..={max}")));
+    }
+    if !(BATCH..=MAX_STEPS).contains(&steps) {
+        return Err(CliError(format!(
+            "--steps: {steps} is outside {BATCH}..={MAX_STEPS}"
         )));
     }
     if scenario {
         return super::run::bench_scenarios(&counts, json);
     }
     let mut rows = Vec::new();
-    println!("MRA CBF-QP, one full control step (FK + Jacobians + constraints + QP), median");
     println!(
-        "{:>5} {:>12} {:>14} {:>8}",
-        "N_ep", "step [us]", "Clarabel [us]", "ratio"
+        "MRA CBF-QP, one full control step (FK + constraints + QP) beside the QP alone, median"
     );
+    println!(
+        "{:>5} {:>10} {:>10} {:>12} {:>10} {:>9} {:>9}",
+        "N_ep", "step [us]", "DAQP [us]", "DAQP 1x [us]", "Clar. [us]", "DAQP/us", "Clar./us"
+    );
+    let mut fit = Vec::new();
     for &n in &counts {
         let mut rng = SplitMix::new(1000 + n as u64);
         let robot = random_mra(&mut rng, n);
         let instances: Vec<_> = (0..64).map(|_| mra_instance(&mut rng, &robot)).collect();
-        let step = time_steps(&instances, steps);
-        let clar = time_clarabel(&instances, (steps / 20).clamp(200, 2000));
+        let qps = dense_qps(&instances);
+        let mut ours = Vec::new();
+        let daqp = if vs_daqp {
+            Some(peer::time(&instances, &qps, steps, &mut ours)?)
+        } else {
+            let mut filter = SafetyFilter::new(&robot);
+            time_batches(
+                &mut ours,
+                steps / BATCH,
+                step_timer(&instances, &mut filter),
+            );
+            None
+        };
+        let step = median(&mut ours);
+        let clar = time_clarabel(&qps, (steps / 20).clamp(200, 2000));
+        let ratio_daqp = daqp.map(|(d, _)| d / step);
         println!(
-            "{:>5} {:>12.3} {:>14.2} {:>8.1}",
+            "{:>5} {:>10.3} {:>10} {:>12} {:>10.2} {:>9} {:>9.1}",
             n,
             step,
+            daqp.map_or("-".into(), |(d, _)| format!("{d:.3}")),
+            daqp.map_or("-".into(), |(_, o)| format!("{o:.3}")),
             clar,
+            ratio_daqp.map_or("-".into(), |r| format!("{r:.2}")),
             clar / step
         );
+        if n >= 10 {
+            fit.push((n as f64, step));
+        }
         rows.push(Row {
             n_ep: n,
             step_us: step,
+            daqp_us: daqp.map(|d| d.0),
+            daqp_oneshot_us: daqp.map(|d| d.1),
             clarabel_us: clar,
-            ratio: clar / step,
+            ratio_clarabel: clar / step,
+            ratio_daqp,
         });
+    }
+    let exponent = exponent(&fit);
+    if let Some(e) = exponent {
+        println!("step time ~ N_ep^{e:.2} from N_ep = 10 to 100 (least squares on log-log)");
     }
     println!("(paper, CVXGEN inside MATLAB: 23000 us at N_ep = 2 to 28200 us at N_ep = 6)");
     if let Some(path) = json {
@@ -129,6 +306,7 @@ pub fn run(
             to_json(&Table {
                 source: "random",
                 rows,
+                exponent_10_100: exponent,
             })
             .as_bytes(),
         )?;

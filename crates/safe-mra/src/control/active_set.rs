@@ -273,13 +273,18 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         u: &mut [f64],
     ) -> Outcome<I> {
         let n = self.n;
-        for j in 0..n {
-            self.winv[j] = weights.map_or(1.0, |w| 1.0 / w[j]);
+        match weights {
+            Some(w) => {
+                for j in 0..n {
+                    self.winv[j] = 1.0 / w[j];
+                }
+            }
+            None => self.winv[..n].fill(1.0),
         }
         self.k = 0;
         self.ids.clear();
         self.iterations = 0;
-        if !self.warm_start(oracle, target) {
+        if !self.prev.is_empty() && !self.warm_start(oracle, target) {
             self.k = 0;
             self.ids.clear();
         }

@@ -211,8 +211,8 @@ struct Cbf<'a, const D: usize, R: Kinematics<D>> {
     robot: &'a R,
     kin: &'a KinState<D>,
     q: &'a Config<D>,
-    /// barrier values and gradients per (point, barrier)
-    h: &'a [f64],
+    /// right-hand sides `-alpha H / s` and gradients per (point, barrier)
+    rhs: &'a [f64],
     grad: &'a [Vector<D>],
     per_point: usize,
     vel: &'a mut [Vector<D>],
@@ -221,14 +221,17 @@ struct Cbf<'a, const D: usize, R: Kinematics<D>> {
     lower: Option<&'a [f64]>,
     upper: Option<&'a [f64]>,
     n1: usize,
+    /// joints with a finite limit: (joint, lower, upper)
+    limits: &'a [(usize, f64, f64)],
 }
 
 /// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`.
 const TOL: f64 = 1e-11;
 
 impl<const D: usize, R: Kinematics<D>> Cbf<'_, D, R> {
+    /// `b` of joint `j`'s limit row (`-alpha h / s`), if that limit is finite.
     fn joint_rhs(&self, j: usize, upper: bool) -> Option<f64> {
-        let [lo, hi] = self.robot.joint_limits(j);
+        let &(_, lo, hi) = self.limits.iter().find(|l| l.0 == j)?;
         let qj = self.q.joints[j];
         let h = if upper { hi - qj } else { qj - lo };
         h.is_finite().then_some(-self.alpha * h * self.inv_scale)
@@ -255,18 +258,38 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
         };
         self.robot.velocities(self.kin, u, self.vel);
         let k = self.per_point;
-        for (i, v) in self.vel.iter().enumerate() {
-            for j in 0..k {
-                let r = i * k + j;
-                let b = -self.alpha * self.h[r] * self.inv_scale;
-                consider(
-                    FilterConstraint::Barrier {
+        if k == 1 {
+            // one barrier per point (an ellipsoid): a straight pass
+            for (i, ((v, b), g)) in self.vel.iter().zip(self.rhs).zip(self.grad).enumerate() {
+                let au = g.dot(v);
+                if au < *b {
+                    let id = FilterConstraint::Barrier {
                         point: i,
-                        barrier: j,
-                    },
-                    self.grad[r].dot(v),
-                    b,
+                        barrier: 0,
+                    };
+                    consider(id, au, *b);
+                }
+            }
+        } else {
+            for (i, v) in self.vel.iter().enumerate() {
+                let (rhs, grad) = (
+                    &self.rhs[i * k..(i + 1) * k],
+                    &self.grad[i * k..(i + 1) * k],
                 );
+                for (j, (b, g)) in rhs.iter().zip(grad).enumerate() {
+                    let au = g.dot(v);
+                    // most constraints are satisfied: test the sign before anything else
+                    if au < *b {
+                        consider(
+                            FilterConstraint::Barrier {
+                                point: i,
+                                barrier: j,
+                            },
+                            au,
+                            *b,
+                        );
+                    }
+                }
             }
         }
         if let Some(lo) = self.lower {
@@ -283,12 +306,15 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
                 }
             }
         }
-        for j in 0..self.q.joints.len() {
+        for &(j, lo, hi) in self.limits {
             let rate = u[self.n1 + j];
-            if let Some(b) = self.joint_rhs(j, false) {
+            let qj = self.q.joints[j];
+            if lo.is_finite() {
+                let b = -self.alpha * (qj - lo) * self.inv_scale;
                 consider(FilterConstraint::JointLower(j), rate, b);
             }
-            if let Some(b) = self.joint_rhs(j, true) {
+            if hi.is_finite() {
+                let b = -self.alpha * (hi - qj) * self.inv_scale;
                 consider(FilterConstraint::JointUpper(j), -rate, b);
             }
         }
@@ -307,7 +333,7 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
                 }
                 let r = point * self.per_point + barrier;
                 self.robot.gradient_row(self.kin, point, &self.grad[r], row);
-                Some(-self.alpha * self.h[r] * self.inv_scale)
+                Some(self.rhs[r])
             }
             FilterConstraint::InputLower(j) => {
                 let l = self.lower?.get(j).copied().filter(|v| v.is_finite())?;
@@ -357,6 +383,7 @@ pub struct SafetyFilter<const D: usize> {
     hmin: Vec<f64>,
     vel: Vec<Vector<D>>,
     target: Vec<f64>,
+    limits: Vec<(usize, f64, f64)>,
     u: Vec<f64>,
     active: Vec<usize>,
     qp: ActiveSet<FilterConstraint>,
@@ -374,6 +401,7 @@ impl<const D: usize> SafetyFilter<D> {
             hmin: vec![0.0; n],
             vel: vec![Vector::<D>::zeros(); n],
             target: vec![0.0; m],
+            limits: Vec::with_capacity(m),
             u: vec![0.0; m],
             active: Vec::with_capacity(n),
             qp: ActiveSet::new(m),
@@ -426,23 +454,38 @@ impl<const D: usize> SafetyFilter<D> {
             let x = self.kin.points[i];
             let mut hmin = f64::INFINITY;
             for j in 0..k {
-                let h = set.barrier_at(j, &x);
+                let (h, g) = set.barrier_and_gradient(j, &x);
                 self.h[i * k + j] = h;
-                self.grad[i * k + j] = set.gradient_at(j, &x);
+                self.grad[i * k + j] = g;
                 hmin = hmin.min(h);
             }
             self.hmin[i] = hmin;
         }
         let inv = 1.0 / scale;
+        let b_of_h = -params.alpha * inv;
+        for v in self.h[..n * k].iter_mut() {
+            *v *= b_of_h;
+        }
         for j in 0..m {
             self.target[j] = nominal[j] * inv;
+        }
+        self.limits.clear();
+        for j in 0..if robot.has_joint_limits() {
+            robot.joint_count()
+        } else {
+            0
+        } {
+            let [lo, hi] = robot.joint_limits(j);
+            if lo.is_finite() || hi.is_finite() {
+                self.limits.push((j, lo, hi));
+            }
         }
         // bounds and right-hand sides are scaled inside the oracle (b / s)
         let mut oracle = Cbf {
             robot,
             kin: &self.kin,
             q,
-            h: &self.h[..n * k],
+            rhs: &self.h[..n * k],
             grad: &self.grad[..n * k],
             per_point: k,
             vel: &mut self.vel,
@@ -451,6 +494,7 @@ impl<const D: usize> SafetyFilter<D> {
             lower: params.lower,
             upper: params.upper,
             n1: m - robot.joint_count(),
+            limits: &self.limits,
         };
         let outcome = self
             .qp

@@ -13,6 +13,11 @@ pub trait SafeSet<const D: usize> {
     fn barrier_at(&self, j: usize, x: &Vector<D>) -> f64;
     /// Gradient of barrier `j` at `x`.
     fn gradient_at(&self, j: usize, x: &Vector<D>) -> Vector<D>;
+    /// Barrier `j` and its gradient at `x` together (one pass where they share work).
+    #[inline]
+    fn barrier_and_gradient(&self, j: usize, x: &Vector<D>) -> (f64, Vector<D>) {
+        (self.barrier_at(j, x), self.gradient_at(j, x))
+    }
     /// The smallest barrier value at `x` (`>= 0` exactly when `x` is in the set).
     fn min_barrier(&self, x: &Vector<D>) -> f64 {
         (0..self.barriers())
@@ -40,6 +45,12 @@ impl<const D: usize> SafeSet<D> for Ellipsoid<D> {
     #[inline]
     fn min_barrier(&self, x: &Vector<D>) -> f64 {
         self.barrier(x)
+    }
+    #[inline]
+    fn barrier_and_gradient(&self, _j: usize, x: &Vector<D>) -> (f64, Vector<D>) {
+        let e = x - self.center();
+        let be = self.matrix() * e;
+        (1.0 - e.dot(&be), be * -2.0)
     }
     fn clearance_bound(&self, x: &Vector<D>) -> f64 {
         self.clearance_lower_bound(x)

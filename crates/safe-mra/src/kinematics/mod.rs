@@ -33,6 +33,7 @@
 mod mra;
 mod rod;
 mod serial;
+pub mod trig;
 
 pub use mra::Mra;
 pub use rod::Rod;
@@ -160,6 +161,14 @@ pub trait Kinematics<const D: usize> {
     fn joint_limits(&self, j: usize) -> [f64; 2] {
         let _ = j;
         [f64::NEG_INFINITY, f64::INFINITY]
+    }
+    /// Whether any joint has a finite position limit (lets the control step skip the limit
+    /// rows of models that have none).
+    fn has_joint_limits(&self) -> bool {
+        (0..self.joint_count()).any(|j| {
+            let [lo, hi] = self.joint_limits(j);
+            lo.is_finite() || hi.is_finite()
+        })
     }
     /// Positions of every edge point into `points` (length N_ep).
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
@@ -297,6 +306,7 @@ pub(crate) trait AnyDim<const D: usize> {
     fn reach(&self) -> f64;
     fn joint_wraps(&self, j: usize) -> bool;
     fn joint_limits(&self, j: usize) -> [f64; 2];
+    fn has_joint_limits(&self) -> bool;
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
     fn forward(&self, q: &Config<D>, state: &mut KinState<D>);
     fn prepare(&self, q: &Config<D>, state: &mut KinState<D>);
@@ -325,6 +335,9 @@ macro_rules! kinematics_via_any_dim {
             }
             fn joint_limits(&self, j: usize) -> [f64; 2] {
                 AnyDim::<$d>::joint_limits(self, j)
+            }
+            fn has_joint_limits(&self) -> bool {
+                AnyDim::<$d>::has_joint_limits(self)
             }
             fn positions(&self, q: &Config<$d>, p: &mut [Vector<$d>]) {
                 AnyDim::<$d>::positions(self, q, p)
@@ -377,6 +390,9 @@ impl<const D: usize> Kinematics<D> for Robot<D> {
     }
     fn joint_limits(&self, j: usize) -> [f64; 2] {
         dispatch!(self, r => AnyDim::<D>::joint_limits(r, j))
+    }
+    fn has_joint_limits(&self) -> bool {
+        dispatch!(self, r => AnyDim::<D>::has_joint_limits(r))
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         dispatch!(self, r => AnyDim::<D>::positions(r, q, points))

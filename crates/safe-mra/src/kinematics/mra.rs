@@ -113,8 +113,11 @@ impl<const D: usize> AnyDim<D> for Mra {
     fn joint_limits(&self, _j: usize) -> [f64; 2] {
         [f64::NEG_INFINITY, f64::INFINITY]
     }
+    fn has_joint_limits(&self) -> bool {
+        false
+    }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
-        let (s1, c1) = q.joints[0].sin_cos();
+        let (s1, c1) = super::trig::sin_cos(q.joints[0]);
         points[0] = q.base;
         let mut p = super::to3(&q.base);
         let mut phi = 0.0;
@@ -122,7 +125,7 @@ impl<const D: usize> AnyDim<D> for Mra {
             if k >= 1 {
                 phi += q.joints[k];
             }
-            let (s, c) = phi.sin_cos();
+            let (s, c) = super::trig::sin_cos(phi);
             p += Self::direction(k, c1, s1, s, c) * self.links[k];
             points[k + 1] = from3(&p);
         }
@@ -160,22 +163,34 @@ impl<const D: usize> AnyDim<D> for Mra {
         }
     }
     fn prepare(&self, q: &Config<D>, st: &mut KinState<D>) {
-        let (s1, c1) = q.joints[0].sin_cos();
+        let (s1, c1) = super::trig::sin_cos(q.joints[0]);
+        let links = self.links.len();
         st.points[0] = q.base;
         let mut p = super::to3(&q.base);
-        let mut phi = 0.0;
-        for k in 0..self.links.len() {
-            if k >= 1 {
-                phi += q.joints[k];
-            }
-            let (s, c) = if k >= 1 { phi.sin_cos() } else { (0.0, 1.0) };
-            p += Self::direction(k, c1, s1, s, c) * self.links[k];
-            st.points[k + 1] = from3(&p);
-            if k >= 1 {
-                let (e, f) = self.derivatives(k, c1, s1, s, c);
-                st.col_a[k] = e;
-                st.col_b[k] = f;
-            }
+        p.z += self.links[0];
+        st.points[1] = from3(&p);
+        if links < 2 {
+            return;
+        }
+        // link 2: [s2 c1, s2 s1, c2]
+        let mut phi = q.joints[1];
+        let (s, c) = super::trig::sin_cos(phi);
+        let l = self.links[1];
+        p += Vector3::new(s * c1, s * s1, c) * l;
+        st.points[2] = from3(&p);
+        st.col_a[1] = Vector3::new(-s * s1, s * c1, 0.0) * l;
+        st.col_b[1] = Vector3::new(c * c1, c * s1, -s) * l;
+        // links 3..: [C c1, C s1, S] of the running sum
+        let rest = self.links[2..].iter().zip(&q.joints[2..links]);
+        let cache = st.col_a[2..links].iter_mut().zip(&mut st.col_b[2..links]);
+        for (((l, qk), (ca, cb)), pt) in rest.zip(cache).zip(&mut st.points[3..=links]) {
+            phi += qk;
+            let (s, c) = super::trig::sin_cos(phi);
+            let (cc, cs) = (c * c1, c * s1);
+            p += Vector3::new(cc, cs, s) * *l;
+            *pt = from3(&p);
+            *ca = Vector3::new(-cs, cc, 0.0) * *l;
+            *cb = Vector3::new(-s * c1, -s * s1, c) * *l;
         }
     }
     fn velocities(&self, st: &KinState<D>, u: &[f64], out: &mut [Vector<D>]) {
@@ -184,10 +199,12 @@ impl<const D: usize> AnyDim<D> for Mra {
         out[1] = out[0];
         let t1 = u[2];
         let mut phi_dot = 0.0;
-        for k in 1..self.links.len() {
-            phi_dot += u[2 + k];
-            v += st.col_a[k] * t1 + st.col_b[k] * phi_dot;
-            out[k + 1] = from3(&v);
+        let links = self.links.len();
+        let cols = st.col_a[1..links].iter().zip(&st.col_b[1..links]);
+        for ((o, rate), (e, f)) in out[2..].iter_mut().zip(&u[3..]).zip(cols) {
+            phi_dot += rate;
+            v += e * t1 + f * phi_dot;
+            *o = from3(&v);
         }
     }
     fn gradient_row(&self, st: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]) {

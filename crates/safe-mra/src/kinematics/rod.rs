@@ -58,8 +58,11 @@ impl<const D: usize> AnyDim<D> for Rod {
     fn joint_limits(&self, _j: usize) -> [f64; 2] {
         [f64::NEG_INFINITY, f64::INFINITY]
     }
+    fn has_joint_limits(&self) -> bool {
+        false
+    }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
-        let (s, c) = q.joints[0].sin_cos();
+        let (s, c) = super::trig::sin_cos(q.joints[0]);
         points[0] = q.base;
         points[1] = q.base;
         points[1][0] += self.length * s;
@@ -80,7 +83,7 @@ impl<const D: usize> AnyDim<D> for Rod {
         jac[p1 + 3 + 2] = -self.length * s;
     }
     fn prepare(&self, q: &Config<D>, st: &mut KinState<D>) {
-        let (s, c) = q.joints[0].sin_cos();
+        let (s, c) = super::trig::sin_cos(q.joints[0]);
         st.points[0] = q.base;
         st.points[1] = q.base;
         st.points[1][0] += self.length * s;

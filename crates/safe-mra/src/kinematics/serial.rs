@@ -319,7 +319,7 @@ impl Serial {
     /// `R_{k-1} S_k Rot(a_k, q)` by Rodrigues' formula in the joint's own frame.
     #[inline]
     fn turn(&self, k: usize, rs: &Matrix3<f64>, q: f64) -> Matrix3<f64> {
-        let (s, c) = q.sin_cos();
+        let (s, c) = super::trig::sin_cos(q);
         let rot = Matrix3::identity() * c + self.outer[k] * (1.0 - c) + self.skew[k] * s;
         rs * rot
     }
@@ -386,6 +386,9 @@ impl<const D: usize> AnyDim<D> for Serial {
         self.joints[j]
             .limits
             .unwrap_or([f64::NEG_INFINITY, f64::INFINITY])
+    }
+    fn has_joint_limits(&self) -> bool {
+        self.joints.iter().any(|j| j.limits.is_some())
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         self.walk(q, |_, _, _, _| {}, |i, x| points[i] = from3(x));
