@@ -11,6 +11,7 @@ use plotters::prelude::*;
 use safe_mra::geometry::{Matrix, Vector, linalg::sym_eigen};
 use safe_mra::kinematics::{Config, Kinematics};
 use safe_mra::regions::Region;
+use safe_mra::route::Plan;
 use safe_mra::scenario::Problem;
 use safe_mra::sim::Trajectory;
 use std::path::Path;
@@ -36,8 +37,27 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The colour of edge point `i`: the palette, then hues spaced by the golden angle, so every
+/// edge point of a long arm has its own colour.
 fn color(i: usize) -> RGBColor {
-    PALETTE[i % PALETTE.len()]
+    if i < PALETTE.len() {
+        return PALETTE[i];
+    }
+    let h = ((i - PALETTE.len()) as f64 * 0.618_033_988_75 + 0.13).fract() * 6.0;
+    let (s, v) = (0.75, 0.8 - 0.25 * (((i / 8) % 2) as f64));
+    let c = v * s;
+    let x = c * (1.0 - (h % 2.0 - 1.0).abs());
+    let (r, g, b) = match h as usize {
+        0 => (c, x, 0.0),
+        1 => (x, c, 0.0),
+        2 => (0.0, c, x),
+        3 => (0.0, x, c),
+        4 => (x, 0.0, c),
+        _ => (c, 0.0, x),
+    };
+    let m = v - c;
+    let u8c = |f: f64| ((f + m) * 255.0).round().clamp(0.0, 255.0) as u8;
+    RGBColor(u8c(r), u8c(g), u8c(b))
 }
 
 /// The view: identity in 2D, an oblique projection in 3D.
@@ -60,6 +80,21 @@ impl<const D: usize> View<D> {
                 ],
             }
         }
+    }
+
+    /// Distance along the viewing direction (larger is farther from the viewer).
+    fn depth(&self, x: &Vector<D>) -> f64 {
+        if D == 2 {
+            return 0.0;
+        }
+        // the view direction is the cross product of the two image axes (towards the scene)
+        let (a, b) = (self.p[0], self.p[1]);
+        let d = [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ];
+        -(0..D.min(3)).map(|k| d[k] * x[k]).sum::<f64>()
     }
 
     fn proj(&self, x: &Vector<D>) -> (f64, f64) {
@@ -177,12 +212,13 @@ fn hull2(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
 
 struct Scene2<'a, const D: usize> {
     problem: &'a Problem<D>,
+    name: &'a str,
     view: View<D>,
     bounds: ((f64, f64), (f64, f64)),
 }
 
 impl<'a, const D: usize> Scene2<'a, D> {
-    fn new(problem: &'a Problem<D>) -> Self {
+    fn new(problem: &'a Problem<D>, name: &'a str) -> Self {
         let view = View::<D>::new();
         let (lo, hi) = (problem.scene.lower, problem.scene.upper);
         let mut xs = Vec::new();
@@ -205,6 +241,7 @@ impl<'a, const D: usize> Scene2<'a, D> {
         let pad = 0.03 * (x1 - x0).max(y1 - y0);
         Scene2 {
             problem,
+            name,
             view,
             bounds: ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad)),
         }
@@ -273,7 +310,16 @@ impl<'a, const D: usize> Scene2<'a, D> {
             }
         }
         let mut first = true;
-        for ob in &self.problem.scene.obstacles {
+        // painter's order: the farthest obstacle first (depth along the view direction)
+        let mut order: Vec<usize> = (0..self.problem.scene.obstacles.len()).collect();
+        let depth = |i: usize| {
+            let ob = &self.problem.scene.obstacles[i];
+            let c = ob.vertices.iter().fold(Vector::<D>::zeros(), |a, v| a + v)
+                / ob.vertices.len() as f64;
+            self.view.depth(&c)
+        };
+        order.sort_by(|&a, &b| depth(b).total_cmp(&depth(a)));
+        for ob in order.iter().map(|&i| &self.problem.scene.obstacles[i]) {
             let poly = hull2(ob.vertices.iter().map(|v| self.view.proj(v)).collect());
             let s = chart
                 .draw_series(std::iter::once(Polygon::new(
@@ -371,10 +417,7 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
 ) -> Result<(), String> {
     let mut chart = s.chart(
         &root,
-        &format!(
-            "{}: obstacle-free regions and transition states",
-            s.problem.name
-        ),
+        &format!("{}: obstacle-free regions and transition states", s.name),
     )?;
     if polytopes {
         // the safe sets in force are the route's polytopes
@@ -405,6 +448,24 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
             }
             chart
                 .draw_series(std::iter::once(PathElement::new(outline, col.mix(0.6))))
+                .map_err(chart_err)?;
+        }
+    }
+    if D == 3 && !polytopes {
+        // the route's ellipsoids as translucent solids, farthest first
+        let mut order: Vec<usize> = route.to_vec();
+        order.sort_by(|&a, &b| {
+            s.view
+                .depth(regions[b].ellipsoid.center())
+                .total_cmp(&s.view.depth(regions[a].ellipsoid.center()))
+        });
+        for i in order {
+            let r = &regions[i];
+            chart
+                .draw_series(std::iter::once(Polygon::new(
+                    s.view.ellipse(r.ellipsoid.center(), r.ellipsoid.matrix()),
+                    RGBColor(220, 60, 160).mix(0.07).filled(),
+                )))
                 .map_err(chart_err)?;
         }
     }
@@ -463,7 +524,7 @@ fn motion<DB: DrawingBackend, const D: usize>(
 ) -> Result<(), String> {
     let mut chart = s.chart(
         &root,
-        &format!("{}: safe motion and edge-point paths", s.problem.name),
+        &format!("{}: safe motion and edge-point paths", s.name),
     )?;
     let n = traj.n_ep;
     let steps = traj.len();
@@ -494,10 +555,52 @@ fn motion<DB: DrawingBackend, const D: usize>(
     root.present().map_err(chart_err)
 }
 
+/// Columns of the distance plot's envelope (about one per pixel of the plot area).
+pub const ENVELOPE_COLUMNS: usize = 900;
+
+/// A curve thinned without losing its extremes: the samples are bucketed into `columns` equal
+/// time columns and each column contributes its first, smallest, largest and last value in
+/// time order, so the drawn line covers exactly the data's range in every column (a plain
+/// stride would drop spikes and dips; the drawing never adds any).
+pub fn envelope(
+    t: &[f64],
+    value: impl Fn(usize) -> f64,
+    t0: f64,
+    t1: f64,
+    columns: usize,
+) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let width = (t1 - t0).max(1e-12) / columns as f64;
+    let mut s = 0;
+    while s < t.len() {
+        let col = ((t[s] - t0) / width).floor();
+        let mut e = s;
+        while e + 1 < t.len() && ((t[e + 1] - t0) / width).floor() == col {
+            e += 1;
+        }
+        let (mut lo, mut hi) = (s, s);
+        for k in s..=e {
+            if value(k) < value(lo) {
+                lo = k;
+            }
+            if value(k) > value(hi) {
+                hi = k;
+            }
+        }
+        let mut keep = vec![s, lo, hi, e];
+        keep.sort_unstable();
+        keep.dedup();
+        out.extend(keep.into_iter().map(|k| (t[k], value(k))));
+        s = e + 1;
+    }
+    out
+}
+
 fn barrier_distance<DB: DrawingBackend, const D: usize>(
     root: DrawingArea<DB, Shift>,
     name: &str,
     traj: &Trajectory<D>,
+    width: u32,
 ) -> Result<(), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let n = traj.n_ep;
@@ -528,16 +631,17 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
         .map_err(chart_err)?
         .label("boundary (0)")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
-    // thin out long runs to about 4000 points per curve
-    let stride = (traj.len() / 4000).max(1);
     for i in 0..n {
         let c = color(i);
-        let pts: Vec<(f64, f64)> = (0..traj.len())
-            .step_by(stride)
-            .map(|s| (traj.t[s], traj.distance[s * n + i]))
-            .collect();
+        let pts = envelope(
+            &traj.t,
+            |s| traj.distance[s * n + i],
+            0.0,
+            tmax,
+            ENVELOPE_COLUMNS,
+        );
         chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .draw_series(LineSeries::new(pts, c.stroke_width(width)))
             .map_err(chart_err)?
             .label(format!("edge point {}", i + 1))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
@@ -550,14 +654,14 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
 pub fn write_all<const D: usize>(
     dir: &Path,
     problem: &Problem<D>,
-    regions: &[Region<D>],
-    route: &[usize],
-    waypoints: &[Config<D>],
+    plan: &Plan<D>,
     traj: &Trajectory<D>,
-    polytopes: bool,
 ) -> CliResult<Vec<String>> {
     register_font();
-    let s = Scene2::new(problem);
+    let (regions, route, waypoints) = (&plan.regions, &plan.route, &plan.waypoints);
+    let polytopes = plan.safe_set == safe_mra::route::SafeSetKind::Polytope;
+    let name = safe_mra::report::display_name(&problem.name);
+    let s = Scene2::new(problem, &name);
     let (w, h) = s.size();
     let mut written = Vec::new();
     let wrap =
@@ -568,7 +672,7 @@ pub fn write_all<const D: usize>(
         let f3 = dir.join(format!("barrier_distance.{ext}"));
         // the same three drawings on either backend
         macro_rules! draw_all {
-            ($backend:ident) => {{
+            ($backend:ident, $line_width:expr) => {{
                 wrap(
                     scene_regions(
                         $backend::new(&f1, (w, h)).into_drawing_area(),
@@ -587,17 +691,20 @@ pub fn write_all<const D: usize>(
                 wrap(
                     barrier_distance(
                         $backend::new(&f3, (1000, 500)).into_drawing_area(),
-                        &problem.name,
+                        &name,
                         traj,
+                        $line_width,
                     ),
                     &f3.display().to_string(),
                 )?;
             }};
         }
+        // plotters' bitmap backend draws lines wider than a pixel with spikes at sharp turns
+        // (they are not in the data): PNG curves are one pixel wide
         if ext == "svg" {
-            draw_all!(SVGBackend);
+            draw_all!(SVGBackend, 2);
         } else {
-            draw_all!(BitMapBackend);
+            draw_all!(BitMapBackend, 1);
         }
         for f in [f1, f2, f3] {
             written.push(f.display().to_string());

@@ -80,8 +80,49 @@ enum Command {
         #[arg(long)]
         vs_daqp: bool,
     },
+    /// Run many scenario files in parallel; one row per scenario in DIR/batch.jsonl.
+    Batch {
+        /// Scenario files (or built-in names).
+        #[arg(required = true)]
+        files: Vec<String>,
+        /// Worker threads (default: every core).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Output directory (default out/batch).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// The generated scene suite (random mazes and 3D box fields), run like `batch`.
+    Suite {
+        /// Number of scenes.
+        #[arg(long, default_value_t = 50)]
+        scenes: usize,
+        /// Seed offset of the generated scenes (0 = the documented 50-scene suite).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Boxes per 3D field.
+        #[arg(long, default_value_t = 18)]
+        boxes: usize,
+        /// Which scenes.
+        #[arg(long, value_enum, default_value_t = commands::batch::SuiteKind::Mixed)]
+        kind: commands::batch::SuiteKind,
+        /// Safe sets (default: each scene's own, `auto`).
+        #[arg(long, value_parser = parse_safe_set)]
+        safe_set: Option<safe_mra::route::SafeSetKind>,
+        /// Worker threads (default: every core).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Output directory for batch.jsonl (default out/suite).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// List the built-in scenarios.
     Scenarios,
+}
+
+fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
+    serde_json::from_value(serde_json::Value::String(s.to_string()))
+        .map_err(|_| format!("unknown safe set `{s}` (expected auto, ellipsoid or polytope)"))
 }
 
 fn main() -> ExitCode {
@@ -107,6 +148,16 @@ fn main() -> ExitCode {
             scenario,
             vs_daqp,
         }) => commands::bench::run(n_ep, json, steps, scenario, vs_daqp),
+        Some(Command::Batch { files, jobs, out }) => commands::batch::batch(files, jobs, out),
+        Some(Command::Suite {
+            scenes,
+            seed,
+            boxes,
+            kind,
+            safe_set,
+            jobs,
+            out,
+        }) => commands::batch::suite(scenes, seed, boxes, kind, safe_set, jobs, out),
         Some(Command::Scenarios) => commands::scenarios::run(),
     };
     match result {

@@ -6,7 +6,7 @@
 //!
 //! scene -> [`regions`] (free-space ellipsoids) -> [`route`] (ellipsoid graph) ->
 //! [`transition`] (eq. 8) -> [`control`] (MRA CBF-QP, eq. 12) -> [`sim`] (Algorithm 1) ->
-//! [`verify`] (independent collision check).
+//! [`verify`] (independent collision check) -> [`report`].
 //!
 //! The control core ([`geometry`], [`kinematics`], [`control`]) does no I/O and does not allocate
 //! per control step.
@@ -22,6 +22,7 @@ pub mod geometry;
 pub mod kinematics;
 pub mod pipeline;
 pub mod regions;
+pub mod report;
 pub mod rng;
 pub mod route;
 pub mod scenario;

@@ -1,8 +1,9 @@
 //! `safe-mra regions`: free-space regions, the route and transition states as JSON.
 
-use super::run::{load, regions_json};
+use super::run::load;
 use crate::io::{CliResult, to_json, write_file};
 use safe_mra::pipeline::plan_problem;
+use safe_mra::report::regions_json;
 use safe_mra::scenario::{Problem, Scenario};
 use std::path::PathBuf;
 use std::process::ExitCode;

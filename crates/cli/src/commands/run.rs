@@ -2,16 +2,11 @@
 
 use crate::figures;
 use crate::io::{CliError, CliResult, read_input, to_json, write_file};
-use safe_mra::geometry::Vector;
-use safe_mra::kinematics::Config;
-use safe_mra::pipeline::execute;
-use safe_mra::route::Plan;
-use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with, parse};
-use safe_mra::sim::Trajectory;
-use serde::Serialize;
-use serde_json::{Value, json};
-use std::fmt::Write as _;
-use std::path::PathBuf;
+use safe_mra::pipeline::{Outcome, execute};
+use safe_mra::report::{Summary, dir_name, regions_json, summary_of, trajectory_csv};
+use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse};
+use serde_json::json;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -29,144 +24,61 @@ pub fn load(scenario: Option<&str>, n_ep: Option<usize>) -> CliResult<Scenario> 
     if let Some(s) = builtin(name) {
         return s.map_err(|e| CliError(format!("built-in {name}: {e}")));
     }
+    if !Path::new(name).exists() && !name.contains(['/', '.']) {
+        let names: Vec<&str> = BUILTINS.iter().map(|b| b.0).collect();
+        return Err(CliError(format!(
+            "{name}: no such file and no such built-in scenario (built-ins: {})",
+            names.join(", ")
+        )));
+    }
     let text = read_input(name)?;
     parse(&text).map_err(|e| CliError(format!("{name}: {e}")))
 }
 
-fn vec_json<const D: usize>(v: &Vector<D>) -> Value {
-    json!(v.as_slice())
+/// Plans, simulates and verifies `p`, with a progress bar on stderr when `progress`.
+pub fn outcome<const D: usize>(p: &Problem<D>, progress: bool) -> CliResult<Outcome<D>> {
+    let bar = if progress {
+        indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr())
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} regions")
+            .expect("template"),
+    );
+    bar.set_message(format!(
+        "simulating {}",
+        safe_mra::report::display_name(&p.name)
+    ));
+    let mut on_region = |k: usize, n: usize| {
+        bar.set_length(n as u64);
+        bar.set_position(k as u64);
+    };
+    let o = execute(p, &mut on_region);
+    bar.finish_and_clear();
+    Ok(o?)
 }
 
-fn config_json<const D: usize>(c: &Config<D>) -> Value {
-    json!({"base": c.base.as_slice(), "angles": c.joints})
-}
-
-/// The `regions.json` document.
-pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
-    let regions: Vec<Value> = plan
-        .regions
-        .iter()
-        .map(|r| {
-            let m = r.ellipsoid.matrix();
-            json!({
-                "seed": r.seed.iter().map(vec_json).collect::<Vec<_>>(),
-                "halfspaces": {
-                    "a": r.polytope.normals.iter().map(vec_json).collect::<Vec<_>>(),
-                    "b": r.polytope.offsets,
-                },
-                "ellipsoid": {
-                    "center": r.ellipsoid.center().as_slice(),
-                    "matrix": (0..D).map(|i| (0..D).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
-                },
-                "time_ms": r.time_ms,
-                "iterations": r.iterations,
-                "mvie_gap": r.mvie_gap,
-            })
-        })
-        .collect();
-    json!({
-        "dim": D,
-        "safe_set": match plan.safe_set {
-            safe_mra::route::SafeSetKind::Polytope => "polytope",
-            _ => "ellipsoid",
-        },
-        "regions": regions,
-        "edges": plan.edges,
-        "route": plan.route,
-        "waypoints": plan.waypoints.iter().map(config_json).collect::<Vec<_>>(),
-    })
-}
-
-#[derive(Serialize)]
-struct Qp {
-    median_us: f64,
-    max_us: f64,
-    infeasible: usize,
-}
-
-#[derive(Serialize)]
-struct Summary {
-    scenario: String,
-    safe_set: &'static str,
-    reached_goal: bool,
-    steps: usize,
-    sim_time_s: f64,
-    regions: usize,
-    regions_built: usize,
-    min_barrier: f64,
-    min_clearance: f64,
-    collisions: usize,
-    qp: Qp,
-    guard_scaled_steps: usize,
-    guard_stopped_steps: usize,
-    stalls: usize,
-    recoveries: usize,
-    plan_time_s: f64,
-    sim_wall_time_s: f64,
-    wall_time_s: f64,
-    message: String,
-}
-
-fn trajectory_csv<const D: usize>(traj: &Trajectory<D>) -> String {
-    let (n, m) = (traj.n_ep, traj.m);
-    let mut s = String::with_capacity(traj.len() * (n * 40 + 100));
-    s.push_str("step,t,region");
-    for k in 0..D {
-        let _ = write!(s, ",base_{k}");
+/// Writes `regions.json`, `trajectory.csv`, the figures and `summary.json` into `dir`.
+pub fn write_outputs<const D: usize>(
+    p: &Problem<D>,
+    o: &Outcome<D>,
+    dir: &Path,
+    figures_too: bool,
+    summary: &Summary,
+) -> CliResult<()> {
+    write_file(
+        &dir.join("regions.json"),
+        to_json(&regions_json(&o.plan)).as_bytes(),
+    )?;
+    write_file(
+        &dir.join("trajectory.csv"),
+        trajectory_csv(p, &o.trajectory).as_bytes(),
+    )?;
+    if figures_too {
+        figures::write_all(dir, p, &o.plan, &o.trajectory)?;
     }
-    for j in 1..n {
-        let _ = write!(s, ",theta_{j}");
-    }
-    for i in 1..=n {
-        for k in 0..D {
-            let _ = write!(s, ",x{i}_{k}");
-        }
-    }
-    for j in 0..m {
-        let _ = write!(s, ",u_{j}");
-    }
-    for j in 0..m {
-        let _ = write!(s, ",nominal_{j}");
-    }
-    for i in 1..=n {
-        let _ = write!(s, ",H_{i}");
-    }
-    for i in 1..=n {
-        let _ = write!(s, ",dist_{i}");
-    }
-    s.push_str(",qp_us,active\n");
-    for st in 0..traj.len() {
-        let _ = write!(s, "{st},{:.6},{}", traj.t[st], traj.region[st]);
-        for k in 0..D {
-            let _ = write!(s, ",{:.9}", traj.base[st][k]);
-        }
-        for v in traj.joints_at(st) {
-            let _ = write!(s, ",{v:.9}");
-        }
-        for p in traj.points_at(st) {
-            for k in 0..D {
-                let _ = write!(s, ",{:.9}", p[k]);
-            }
-        }
-        for v in &traj.u[st * m..(st + 1) * m] {
-            let _ = write!(s, ",{v:.9}");
-        }
-        for v in &traj.nominal[st * m..(st + 1) * m] {
-            let _ = write!(s, ",{v:.9}");
-        }
-        for v in &traj.barrier[st * n..(st + 1) * n] {
-            let _ = write!(s, ",{v:.9}");
-        }
-        for v in &traj.distance[st * n..(st + 1) * n] {
-            let _ = write!(s, ",{v:.9}");
-        }
-        let act: Vec<String> = (0..n)
-            .filter(|&i| traj.active[st * n + i])
-            .map(|i| (i + 1).to_string())
-            .collect();
-        let _ = writeln!(s, ",{:.3},{}", traj.qp_us[st], act.join(" "));
-    }
-    s
+    write_file(&dir.join("summary.json"), to_json(summary).as_bytes())
 }
 
 fn go<const D: usize>(
@@ -175,115 +87,42 @@ fn go<const D: usize>(
     no_figures: bool,
 ) -> CliResult<ExitCode> {
     let t0 = Instant::now();
-    let bar =
-        indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} regions")
-            .expect("template"),
-    );
-    bar.set_message(format!("simulating {}", p.name));
-    let mut progress = |k: usize, n: usize| {
-        bar.set_length(n as u64);
-        bar.set_position(k as u64);
-    };
-    let o = execute(p, &mut progress)?;
-    let traj = &o.trajectory;
-    bar.finish_and_clear();
-    // the scenario's name becomes one directory name, never a path
-    let safe_name: String = p
-        .name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    let safe_name = if safe_name.is_empty() || safe_name.chars().all(|c| c == '.') {
-        "scenario".to_string()
-    } else {
-        safe_name
-    };
-    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(safe_name));
-    write_file(
-        &dir.join("regions.json"),
-        to_json(&regions_json(&o.plan)).as_bytes(),
-    )?;
-    write_file(&dir.join("trajectory.csv"), trajectory_csv(traj).as_bytes())?;
-    if !no_figures {
-        let route_regions: Vec<usize> = o.plan.route.clone();
-        figures::write_all(
-            &dir,
-            p,
-            &o.plan.regions,
-            &route_regions,
-            &o.plan.waypoints,
-            traj,
-            o.plan.safe_set == safe_mra::route::SafeSetKind::Polytope,
-        )?;
-    }
-    let safe = o.verdict.colliding_steps == 0;
-    let summary = Summary {
-        scenario: p.name.clone(),
-        safe_set: match o.plan.safe_set {
-            safe_mra::route::SafeSetKind::Polytope => "polytope",
-            _ => "ellipsoid",
-        },
-        reached_goal: o.report.reached_goal(),
-        steps: o.report.steps,
-        sim_time_s: o.report.sim_time_s,
-        regions: o.plan.route.len(),
-        regions_built: o.plan.regions.len(),
-        min_barrier: o.report.min_barrier,
-        min_clearance: o.verdict.min_clearance,
-        collisions: o.verdict.colliding_steps,
-        qp: Qp {
-            median_us: o.report.qp_median_us,
-            max_us: o.report.qp_max_us,
-            infeasible: o.report.qp_infeasible,
-        },
-        guard_scaled_steps: o.report.guard_scaled,
-        guard_stopped_steps: o.report.guard_stopped,
-        stalls: o.report.stalls,
-        recoveries: o.report.recoveries,
-        plan_time_s: o.plan_time_s,
-        sim_wall_time_s: o.sim_time_s,
-        wall_time_s: t0.elapsed().as_secs_f64(),
-        message: o.report.message(),
-    };
-    write_file(&dir.join("summary.json"), to_json(&summary).as_bytes())?;
+    let o = outcome(p, true)?;
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(dir_name(&p.name)));
+    let summary = summary_of(p, &o, t0.elapsed().as_secs_f64());
+    write_outputs(p, &o, &dir, !no_figures, &summary)?;
+    let num = |v: Option<f64>| v.map_or("n/a".to_string(), |v| format!("{v:.4}"));
     println!(
-        "{}: {} in {} steps ({:.2} s simulated) through {} {} regions; min barrier {:.4}, min clearance {:.4} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
-        p.name,
-        if o.report.reached_goal() {
+        "{}: {} in {} steps ({:.2} s simulated) through {} {} regions; min barrier {}, min clearance {} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
+        summary.scenario,
+        if summary.reached_goal {
             "reached the goal"
         } else {
             "did NOT reach the goal"
         },
-        o.report.steps,
-        o.report.sim_time_s,
-        o.plan.route.len(),
+        summary.steps,
+        summary.sim_time_s,
+        summary.regions,
         summary.safe_set,
-        o.report.min_barrier,
-        o.verdict.min_clearance,
-        o.verdict.colliding_steps,
-        o.report.qp_median_us,
+        num(summary.min_barrier),
+        num(summary.min_clearance),
+        summary.collisions,
+        summary.qp.median_us,
         summary.wall_time_s,
         dir.display()
     );
-    if o.report.reached_goal() && safe {
+    if summary.ok() {
         Ok(ExitCode::SUCCESS)
     } else {
-        if !safe {
+        if summary.collisions > 0 {
             eprintln!(
-                "error: the independent check found {} colliding steps (min clearance {:.4} m)",
-                o.verdict.colliding_steps, o.verdict.min_clearance
+                "error: the independent check found {} colliding steps (min clearance {} m)",
+                summary.collisions,
+                num(summary.min_clearance_at_samples)
             );
         }
-        if !o.report.reached_goal() {
-            eprintln!("error: {}", o.report.message());
+        if !summary.reached_goal {
+            eprintln!("error: {}", summary.message);
         }
         Ok(ExitCode::from(1))
     }
@@ -301,7 +140,8 @@ pub fn run(
     }
 }
 
-/// `bench --scenario`: the per-iteration QP time inside real `mra3d` runs.
+/// `bench --scenario`: the per-iteration filter time inside real `mra3d` runs (warm started,
+/// as in a control loop).
 pub fn bench_scenarios(counts: &[usize], json_out: Option<PathBuf>) -> CliResult<ExitCode> {
     println!("MRA CBF-QP inside mra3d runs: per-iteration filter time (FK + constraints + QP)");
     println!(
@@ -309,7 +149,7 @@ pub fn bench_scenarios(counts: &[usize], json_out: Option<PathBuf>) -> CliResult
         "N_ep", "steps", "median [us]", "max [us]", "goal"
     );
     let mut rows = Vec::new();
-    for &n in counts {
+    for &n in counts.iter().filter(|&&n| n <= 8) {
         let Scenario::D3(p) = mra3d_with(n)? else {
             unreachable!("mra3d is 3D")
         };

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 pub fn run() -> CliResult<ExitCode> {
     for (name, about, _) in BUILTINS {
-        println!("{name:8} {about}");
+        println!("{name:13} {about}");
     }
     println!("(mra3d takes --n-ep N for N = 2..8 edge points)");
     Ok(ExitCode::SUCCESS)

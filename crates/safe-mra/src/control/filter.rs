@@ -36,7 +36,7 @@
 //! (`s = max |K_j|` when it exceeds 1e8): `1e308` never overflows into a false "infeasible".
 
 use super::active_set::{ActiveSet, Oracle, Outcome};
-use crate::error::{Error, Result};
+use crate::error::{FilterError, Result};
 use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, KinState, Kinematics};
 use std::fmt;
@@ -150,57 +150,69 @@ pub(crate) fn check_call<const D: usize>(
     q: &Config<D>,
     nominal: &[f64],
     params: &FilterParams<'_>,
-) -> Result<f64> {
+) -> std::result::Result<f64, FilterError> {
     let n = robot.edge_points();
     let m = robot.inputs();
     if kin.points.len() != n || kin.inputs() != m {
-        return Err(Error::invalid(
-            "robot",
-            "the filter was built for a different robot",
-        ));
+        return Err(FilterError::WrongRobot);
     }
-    crate::error::check_len("nominal", nominal.len(), m)?;
-    crate::error::check_len("joints", q.joints.len(), robot.joint_count())?;
-    crate::error::check_finite("nominal", nominal)?;
-    crate::error::check_finite("joints", &q.joints)?;
-    crate::error::check_finite("base", q.base.as_slice())?;
+    let len = |what, got: usize, expected| {
+        if got == expected {
+            Ok(())
+        } else {
+            Err(FilterError::Length {
+                what,
+                got,
+                expected,
+            })
+        }
+    };
+    let finite = |what, v: &[f64]| match v.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(FilterError::NotFinite { what, index }),
+        None => Ok(()),
+    };
+    len("nominal", nominal.len(), m)?;
+    len("joints", q.joints.len(), robot.joint_count())?;
+    finite("nominal", nominal)?;
+    finite("joints", &q.joints)?;
+    finite("base", q.base.as_slice())?;
     if !(params.alpha > 0.0) || !params.alpha.is_finite() {
-        return Err(Error::invalid("alpha", "must be a positive finite number"));
+        return Err(FilterError::Alpha(params.alpha));
     }
     if let Some(w) = params.weights {
-        crate::error::check_len("weights", w.len(), m)?;
+        len("weights", w.len(), m)?;
         if let Some(i) = w.iter().position(|v| !(*v > 0.0 && v.is_finite())) {
-            return Err(Error::invalid(
-                format!("weights[{i}]"),
-                "must be a positive finite number",
-            ));
+            return Err(FilterError::Weight(i));
         }
     }
-    for (name, b) in [("lower", params.lower), ("upper", params.upper)] {
+    for (what, b, wrong) in [
+        ("lower", params.lower, f64::INFINITY),
+        ("upper", params.upper, f64::NEG_INFINITY),
+    ] {
         if let Some(b) = b {
-            crate::error::check_len(name, b.len(), m)?;
-            if let Some(i) = b.iter().position(|v| v.is_nan()) {
-                return Err(Error::invalid(format!("{name}[{i}]"), "is NaN"));
+            len(what, b.len(), m)?;
+            if let Some(index) = b.iter().position(|v| v.is_nan() || *v == wrong) {
+                let problem = if b[index].is_nan() {
+                    "is NaN"
+                } else {
+                    "is infinite on the wrong side"
+                };
+                return Err(FilterError::Bound {
+                    what,
+                    index,
+                    problem,
+                });
             }
         }
     }
-    if let Some(lo) = params.lower {
-        if let Some(i) = lo.iter().position(|v| *v == f64::INFINITY) {
-            return Err(Error::invalid(format!("lower[{i}]"), "must not be +inf"));
-        }
-    }
-    if let Some(hi) = params.upper {
-        if let Some(i) = hi.iter().position(|v| *v == f64::NEG_INFINITY) {
-            return Err(Error::invalid(format!("upper[{i}]"), "must not be -inf"));
-        }
-    }
     if let (Some(lo), Some(hi)) = (params.lower, params.upper)
-        && let Some(i) = (0..m).find(|&i| lo[i] > hi[i])
+        && let Some(index) = (0..m).find(|&i| lo[i] > hi[i])
     {
-        return Err(Error::invalid(
-            format!("lower[{i}]"),
-            format!("exceeds upper[{i}] ({} > {})", lo[i], hi[i]),
-        ));
+        return Err(FilterError::Inverted {
+            index,
+            lower: lo[index],
+            upper: hi[index],
+        });
     }
     let big = nominal.iter().fold(0.0f64, |s, v| s.max(v.abs()));
     Ok(if big > 1e8 { big } else { 1.0 })

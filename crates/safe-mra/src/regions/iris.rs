@@ -21,7 +21,7 @@
 //! the MVIE (which is then centered near the seed) contains it.
 
 use super::mvie::{Mvie, MvieSettings, mvie, refine};
-use crate::error::{Error, Result};
+use crate::error::{Error, PlanError, Result};
 use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
 use crate::scene::Scene;
 use mra_qp::{Problem, QpWorkspace, Status};
@@ -116,10 +116,11 @@ impl<const D: usize> Inflator<D> {
         let center = seed.iter().fold(Vector::<D>::zeros(), |s, p| s + p) / seed.len() as f64;
         for p in seed {
             scene.point_clearance(p, settings.margin).map_err(|e| {
-                Error::planning(
-                    "regions",
-                    format!("seed {:?} is not free: {e}", p.as_slice()),
-                )
+                Error::Plan(PlanError::SeedNotFree {
+                    index: None,
+                    point: p.as_slice().to_vec(),
+                    why: e,
+                })
             })?;
         }
         // a small ball at the seed center to start from
@@ -211,12 +212,12 @@ impl<const D: usize> Inflator<D> {
             let st = self
                 .qp
                 .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
-                .map_err(|e| Error::planning("regions", format!("closest-point QP: {e}")))?;
+                .map_err(|e| PlanError::Inflation(format!("closest-point QP: {e}")))?;
             if st != Status::Optimal {
-                return Err(Error::planning(
-                    "regions",
-                    format!("closest-point QP for obstacle {i} failed: {st:?}"),
-                ));
+                return Err(PlanError::Inflation(format!(
+                    "closest-point QP for obstacle {i} failed: {st:?}"
+                ))
+                .into());
             }
             let w = Vector::<D>::from_column_slice(&w[..D]);
             self.order.push((w.norm(), i, w));
@@ -253,17 +254,20 @@ impl<const D: usize> Inflator<D> {
             }
             if !ok {
                 a = self.max_margin_plane(seed, &ob.vertices).ok_or_else(|| {
-                    Error::planning(
-                        "regions",
-                        format!("the seed touches obstacle {i} (inflated by the link radius)"),
-                    )
+                    Error::Plan(PlanError::SeedNotFree {
+                        index: None,
+                        point: seed[0].as_slice().to_vec(),
+                        why: format!("it touches obstacle {i} (inflated by the link radius)"),
+                    })
                 })?;
                 let b = support_offset(&a, &ob.vertices, margin);
                 if seed.iter().any(|s| a.dot(s) > b) {
-                    return Err(Error::planning(
-                        "regions",
-                        format!("the seed is within the link radius of obstacle {i}"),
-                    ));
+                    return Err(PlanError::SeedNotFree {
+                        index: None,
+                        point: seed[0].as_slice().to_vec(),
+                        why: format!("it is within the link radius of obstacle {i}"),
+                    }
+                    .into());
                 }
                 poly.push(a, b);
             }
@@ -345,13 +349,11 @@ impl<const D: usize> Inflator<D> {
             }
             half *= 0.5;
         }
-        Err(Error::planning(
-            "regions",
-            format!(
-                "could not keep the seed {:?} inside its region's ellipsoid",
-                center.as_slice()
-            ),
+        Err(PlanError::Inflation(format!(
+            "could not keep the seed {:?} inside its region's ellipsoid",
+            center.as_slice()
         ))
+        .into())
     }
 }
 

@@ -14,7 +14,7 @@
 //! within `m / t` of the optimal `log det` (the standard duality-gap bound for convex
 //! constraints), which is the stopping rule. `lambda_i = 1 / (t s_i)` are the dual multipliers.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, PlanError, Result};
 use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector};
 
 const PMAX: usize = 9;
@@ -259,10 +259,10 @@ pub fn mvie<const D: usize>(
         None => {
             let s = slack(interior);
             if !(s > 0.0) {
-                return Err(Error::planning(
-                    "regions",
-                    "MVIE: the start point is not strictly inside the polytope",
-                ));
+                return Err(PlanError::Inflation(
+                    "MVIE: the start point is not strictly inside the polytope".into(),
+                )
+                .into());
             }
             (Matrix::<D>::identity() * (0.5 * s), *interior)
         }
@@ -357,10 +357,10 @@ fn follow<const D: usize>(
                         break 'outer;
                     }
                     _ => {
-                        return Err(Error::planning(
-                            "regions",
-                            "MVIE: Newton iteration limit reached",
-                        ));
+                        return Err(PlanError::Inflation(
+                            "MVIE: Newton iteration limit reached".into(),
+                        )
+                        .into());
                     }
                 }
             }
@@ -368,7 +368,7 @@ fn follow<const D: usize>(
             inner += 1;
             pb.derivatives(&x, t, &mut g, &mut h);
             if !newton_direction(&h, &g, np, &mut dx) {
-                return Err(Error::planning("regions", "MVIE: singular Newton system"));
+                return Err(PlanError::Inflation("MVIE: singular Newton system".into()).into());
             }
             let dec: f64 = -(0..np).map(|p| g[p] * dx[p]).sum::<f64>();
             // dec/2 estimates the barrier's suboptimality; it costs about dec/(2t) in log det

@@ -11,7 +11,7 @@
 //! itself (affine image of a cube and its inscribed ball), so the pair is again an exact
 //! polytope-and-MVIE region.
 
-use crate::error::{Error, Result};
+use crate::error::{PlanError, Result};
 use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
 use crate::kinematics::{Config, Kinematics};
 use crate::regions::{Inflator, IrisSettings, Region};
@@ -27,7 +27,7 @@ pub fn arm_region<const D: usize>(
     q: &Config<D>,
     iris: &IrisSettings,
     margin: Option<f64>,
-    what: &str,
+    what: &'static str,
 ) -> Result<Region<D>> {
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
@@ -53,22 +53,14 @@ pub fn arm_region<const D: usize>(
             best = Some((score, ls, ds));
         }
     }
-    let (_, ls, ds) = best.ok_or_else(|| {
-        Error::planning(
-            "route",
-            format!("the {what} configuration does not fit inside an obstacle-free ellipsoid"),
-        )
-    })?;
+    let (_, ls, ds) = best.ok_or(PlanError::ArmDoesNotFit { what, point: None })?;
     let ellipsoid = Ellipsoid::from_shape(&ls, ds)?;
     if let Some(i) = pts.iter().position(|p| ellipsoid.barrier(p) < margin) {
-        return Err(Error::planning(
-            "route",
-            format!(
-                "the {what} configuration does not fit inside an obstacle-free ellipsoid (edge point {} at {:?} has no room)",
-                i + 1,
-                pts[i].as_slice()
-            ),
-        ));
+        return Err(PlanError::ArmDoesNotFit {
+            what,
+            point: Some((i + 1, pts[i].as_slice().to_vec())),
+        }
+        .into());
     }
     let mut polytope = region.polytope.clone();
     let rinv = lower_inverse(&ls);

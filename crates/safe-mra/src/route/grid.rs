@@ -147,45 +147,27 @@ impl<const D: usize> Grid<D> {
             if idx == t {
                 break;
             }
-            let c = self.coords(idx);
             let here = self.center(idx);
-            // neighbours: all cells at Chebyshev distance 1 along the grid's real axes
-            let zr = if self.dims[2] > 1 { -1..=1 } else { 0..=0 };
-            let yr = if self.dims[1] > 1 { -1..=1 } else { 0..=0 };
-            let xr = if self.dims[0] > 1 { -1i64..=1 } else { 0..=0 };
-            for dz in zr {
-                for dy in yr.clone() {
-                    for dx in xr.clone() {
-                        if dx == 0 && dy == 0 && dz == 0 {
-                            continue;
-                        }
-                        let nc = [c[0] as i64 + dx, c[1] as i64 + dy, c[2] as i64 + dz];
-                        if (0..3).any(|k| nc[k] < 0 || nc[k] >= self.dims[k] as i64) {
-                            continue;
-                        }
-                        let ni = nc[0] as usize
-                            + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize);
-                        let clear = self.clearance[ni];
-                        let there = self.center(ni);
-                        let len = (there - here).norm();
-                        // both ends with clearance >= len/2 make the whole step free (every
-                        // point of it is within len/2 of an end), so the path never cuts a
-                        // corner between touching obstacles
-                        let need = min_clear + 0.5 * len;
-                        if ni != t && (clear < need || (idx != s && self.clearance[idx] < need)) {
-                            continue;
-                        }
-                        let step = len * (1.0 + hmin / clear.max(0.1 * hmin));
-                        let nc_cost = cost[idx] + step;
-                        if nc_cost < cost[ni] {
-                            cost[ni] = nc_cost;
-                            prev[ni] = idx;
-                            heap.push(Node {
-                                f: nc_cost + (there - goal).norm(),
-                                idx: ni,
-                            });
-                        }
-                    }
+            for ni in self.neighbours(idx) {
+                let clear = self.clearance[ni];
+                let there = self.center(ni);
+                let len = (there - here).norm();
+                // both ends with clearance >= len/2 make the whole step free (every
+                // point of it is within len/2 of an end), so the path never cuts a
+                // corner between touching obstacles
+                let need = min_clear + 0.5 * len;
+                if ni != t && (clear < need || (idx != s && self.clearance[idx] < need)) {
+                    continue;
+                }
+                let step = len * (1.0 + hmin / clear.max(0.1 * hmin));
+                let nc_cost = cost[idx] + step;
+                if nc_cost < cost[ni] {
+                    cost[ni] = nc_cost;
+                    prev[ni] = idx;
+                    heap.push(Node {
+                        f: nc_cost + (there - goal).norm(),
+                        idx: ni,
+                    });
                 }
             }
         }
@@ -210,6 +192,78 @@ impl<const D: usize> Grid<D> {
         );
         pts.push(*to);
         Some(pts)
+    }
+}
+
+impl<const D: usize> Grid<D> {
+    /// The cells adjacent to `idx` (Chebyshev distance 1 along the grid's real axes).
+    fn neighbours(&self, idx: usize) -> impl Iterator<Item = usize> + '_ {
+        let c = self.coords(idx);
+        let span = |k: usize| if self.dims[k] > 1 { -1i64..=1 } else { 0..=0 };
+        span(2).flat_map(move |dz| {
+            span(1).flat_map(move |dy| {
+                span(0).filter_map(move |dx| {
+                    if dx == 0 && dy == 0 && dz == 0 {
+                        return None;
+                    }
+                    let nc = [c[0] as i64 + dx, c[1] as i64 + dy, c[2] as i64 + dz];
+                    if (0..3).any(|k| nc[k] < 0 || nc[k] >= self.dims[k] as i64) {
+                        return None;
+                    }
+                    Some(
+                        nc[0] as usize
+                            + self.dims[0] * (nc[1] as usize + self.dims[1] * nc[2] as usize),
+                    )
+                })
+            })
+        })
+    }
+
+    /// The widest corridor from `from` to `to`: the path maximizing its smallest cell
+    /// clearance (a bottleneck Dijkstra). Returns that clearance and the cell centre where it
+    /// is reached, or `None` if no path exists even through cells of zero clearance.
+    pub fn narrowest_on_widest_path(
+        &self,
+        from: &Vector<D>,
+        to: &Vector<D>,
+    ) -> Option<(f64, Vector<D>)> {
+        let s = self.cell_of(from);
+        let t = self.cell_of(to);
+        let n = self.clearance.len();
+        let mut best = vec![f64::NEG_INFINITY; n];
+        let mut prev = vec![usize::MAX; n];
+        let mut heap = BinaryHeap::new();
+        best[s] = f64::INFINITY;
+        heap.push(Node {
+            f: -f64::INFINITY,
+            idx: s,
+        });
+        while let Some(Node { idx, .. }) = heap.pop() {
+            if idx == t {
+                break;
+            }
+            for ni in self.neighbours(idx) {
+                let w = best[idx].min(self.clearance[ni]);
+                if w > best[ni] && self.clearance[ni] > 0.0 {
+                    best[ni] = w;
+                    prev[ni] = idx;
+                    heap.push(Node { f: -w, idx: ni });
+                }
+            }
+        }
+        if prev[t] == usize::MAX && s != t {
+            return None;
+        }
+        // the cell where the bottleneck is reached
+        let mut at = t;
+        let mut worst = (f64::INFINITY, t);
+        while at != s && at != usize::MAX {
+            if self.clearance[at] < worst.0 {
+                worst = (self.clearance[at], at);
+            }
+            at = prev[at];
+        }
+        Some((worst.0, self.center(worst.1)))
     }
 }
 

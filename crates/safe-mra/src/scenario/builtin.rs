@@ -1,4 +1,4 @@
-//! The built-in scenarios, embedded from `scenarios/` at the repository root.
+//! The built-in scenarios, embedded from the crate's `scenarios/` folder.
 
 use super::{Scenario, ScenarioFile, from_file, parse};
 use crate::error::{Error, Result};
@@ -8,12 +8,22 @@ pub const BUILTINS: &[(&str, &str, &str)] = &[
     (
         "maze2d",
         "the rigid rod (Sec. IV-A) through a 2D maze, lower left to upper right (Fig. 2-3)",
-        include_str!("../../../../scenarios/maze2d.toml"),
+        include_str!("../../scenarios/maze2d.toml"),
     ),
     (
         "mra3d",
         "the 5-edge-point MRA (Sec. IV-B) through a low slot it passes only stretched (Fig. 6-7)",
-        include_str!("../../../../scenarios/mra3d.toml"),
+        include_str!("../../scenarios/mra3d.toml"),
+    ),
+    (
+        "chain3d",
+        "a 4-joint serial chain with capsule links (r = 0.05 m) through a 3D scene",
+        include_str!("../../scenarios/chain3d.toml"),
+    ),
+    (
+        "maze2d_chain",
+        "a planar 2-link chain with capsule links (r = 0.05 m) through the 2D maze",
+        include_str!("../../scenarios/maze2d_chain.toml"),
     ),
 ];
 

@@ -119,7 +119,14 @@ pub struct RegionsSpec {
     /// Safe sets of the CBF: `"auto"` (default: the paper's ellipsoids, and the regions'
     /// polytopes if no route exists with ellipsoids), `"ellipsoid"` or `"polytope"`.
     pub safe_set: Option<crate::route::SafeSetKind>,
+    /// Cells of the seed-path grid along the longest driven axis (default: automatic, 120 for
+    /// a planar base, refined while no path exists).
+    pub grid_cells: Option<usize>,
 }
+
+/// The largest `[regions] max_regions`: region inflation and the graph's pairwise edge tests
+/// grow with it (quadratically for the edges).
+pub const MAX_REGIONS: usize = 5000;
 
 /// A validated scenario in `D` dimensions.
 #[derive(Clone, Debug)]
@@ -140,6 +147,9 @@ pub struct Problem<const D: usize> {
     pub goal: Config<D>,
     /// Explicit seeds, if any.
     pub seeds: Option<Vec<Vec<Vector<D>>>>,
+    /// Column name of each joint coordinate in `trajectory.csv` (`theta_1 ..` for the rod, mra
+    /// and chain).
+    pub joint_names: Vec<String>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -307,8 +317,11 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         route.transition.margin = m;
     }
     if let Some(m) = r.max_regions {
-        if m < 2 {
-            return Err(Error::invalid("regions.max_regions", "must be at least 2"));
+        if !(2..=MAX_REGIONS).contains(&m) {
+            return Err(Error::invalid(
+                "regions.max_regions",
+                format!("must be between 2 and {MAX_REGIONS}, got {m}"),
+            ));
         }
         route.max_regions = m;
     }
@@ -317,6 +330,15 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     }
     if let Some(k) = r.safe_set {
         route.safe_set = k;
+    }
+    if let Some(c) = r.grid_cells {
+        if !(4..=20_000).contains(&c) {
+            return Err(Error::invalid(
+                "regions.grid_cells",
+                format!("must be between 4 and 20000, got {c}"),
+            ));
+        }
+        route.grid_cells = c;
     }
     let seeds = match &r.seeds {
         None => None,
@@ -333,7 +355,11 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         }
     };
     let sim = file.controller;
+    let joint_names = (1..=robot.joint_count())
+        .map(|j| format!("theta_{j}"))
+        .collect();
     Ok(Problem {
+        joint_names,
         name: file.name.clone(),
         scene,
         verify_obstacles,

@@ -44,6 +44,7 @@ fn aabb<const D: usize>(v: &[Vector<D>]) -> (Vector<D>, Vector<D>) {
 impl<const D: usize> Scene<D> {
     /// An empty workspace `[lower, upper]` (non-empty in every axis).
     pub fn new(lower: Vector<D>, upper: Vector<D>) -> Result<Self> {
+        const { assert!(D == 2 || D == 3, "scenes are 2D or 3D") };
         for k in 0..D {
             if !lower[k].is_finite() || !upper[k].is_finite() {
                 return Err(Error::invalid("workspace", "bounds must be finite numbers"));
@@ -160,6 +161,66 @@ impl<const D: usize> Scene<D> {
             Ok(Status::Optimal) => (Vector::<D>::from_column_slice(&y[..D]) - x).norm(),
             _ => 0.0,
         }
+    }
+
+    /// Whether the capsule of `radius` around the segment `[a, b]` is inside the workspace and
+    /// clear of every obstacle (exact: the segment-to-polytope distance by a small QP).
+    pub fn segment_is_free(&self, a: &Vector<D>, b: &Vector<D>, radius: f64) -> bool {
+        for k in 0..D {
+            let (lo, hi) = (a[k].min(b[k]), a[k].max(b[k]));
+            if lo - radius < self.lower[k] || hi + radius > self.upper[k] {
+                return false;
+            }
+        }
+        let d = b - a;
+        let mut qp = QpWorkspace::new(D + 1, 2 * D + 2);
+        let mut rows = Vec::new();
+        let mut rhs = Vec::new();
+        for ob in &self.obstacles {
+            // bounding boxes farther apart than the radius: clear
+            let gap = (0..D)
+                .map(|k| {
+                    let g = (ob.lower[k] - a[k].max(b[k])).max(a[k].min(b[k]) - ob.upper[k]);
+                    g.max(0.0)
+                })
+                .map(|g| g * g)
+                .sum::<f64>()
+                .sqrt();
+            if gap > radius {
+                continue;
+            }
+            // variables (t, z) with the obstacle point y = z + t d: min |a - z|^2 (+ eps t^2)
+            // s.t. A (z + t d) <= b_o, 0 <= t <= 1; the distance is |a - z|
+            rows.clear();
+            rhs.clear();
+            for (n, off) in ob.polytope.normals.iter().zip(&ob.polytope.offsets) {
+                rows.push(-n.dot(&d));
+                rows.extend(n.iter().map(|v| -v));
+                rhs.push(-off);
+            }
+            let mut target = [0.0; 4];
+            let mut w = [1.0; 4];
+            w[0] = 1e-12;
+            target[1..=D].copy_from_slice(a.as_slice());
+            let (lo, hi) = (
+                [0.0, f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY],
+                [1.0, f64::INFINITY, f64::INFINITY, f64::INFINITY],
+            );
+            let mut x = [0.0; 4];
+            let p = Problem::new(&target[..=D], &rows, &rhs)
+                .with_weights(&w[..=D])
+                .with_bounds(&lo[..=D], &hi[..=D]);
+            match qp.solve(&p, &mut x[..=D]) {
+                Ok(Status::Optimal) => {
+                    let z = Vector::<D>::from_column_slice(&x[1..=D]);
+                    if (a - z).norm() <= radius {
+                        return false;
+                    }
+                }
+                _ => return false,
+            }
+        }
+        true
     }
 
     /// Whether the ball of `radius` around `x` is inside the workspace and clear of every

@@ -16,8 +16,7 @@
 //! feasible, so the result is always a certified transition state. Failure is reported with the
 //! best barrier value reached, never hidden.
 
-use crate::error::{Error, Result};
-use crate::geometry::{Ellipsoid, SafeSet};
+use crate::geometry::SafeSet;
 use crate::kinematics::{Config, KinState, Kinematics, wrap_angle};
 use mra_qp::{Problem, QpWorkspace, Status};
 
@@ -262,30 +261,4 @@ impl<const D: usize> TransitionSolver<D> {
         }
         Ok(q)
     }
-}
-
-/// Checks that `q` is inside every ellipsoid by `margin`, as a library error naming `what`.
-pub fn check_inside<const D: usize>(
-    robot: &impl Kinematics<D>,
-    q: &Config<D>,
-    ell: &Ellipsoid<D>,
-    margin: f64,
-    what: &str,
-) -> Result<()> {
-    let mut pts = vec![crate::geometry::Vector::<D>::zeros(); robot.edge_points()];
-    robot.positions(q, &mut pts);
-    for (i, p) in pts.iter().enumerate() {
-        let h = ell.barrier(p);
-        if h < margin {
-            return Err(Error::planning(
-                "transition",
-                format!(
-                    "{what}: edge point {} at {:?} is outside its region (H = {h:.4})",
-                    i + 1,
-                    p.as_slice()
-                ),
-            ));
-        }
-    }
-    Ok(())
 }

@@ -1,0 +1,262 @@
+//! What a run reports, as data and text (no I/O): `summary.json`, `trajectory.csv`,
+//! `regions.json`. The CLI writes them; the Python package returns them.
+
+use crate::geometry::Vector;
+use crate::kinematics::Config;
+use crate::pipeline::Outcome;
+use crate::route::Plan;
+use crate::scenario::Problem;
+use crate::sim::Trajectory;
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use std::fmt::Write as _;
+
+/// Longest scenario name kept in reports and figure captions (characters).
+pub const MAX_NAME: usize = 80;
+
+/// The scenario name for reports: control characters replaced, at most [`MAX_NAME`]
+/// characters.
+pub fn display_name(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| if c.is_control() { '?' } else { c })
+        .take(MAX_NAME)
+        .collect();
+    if name.chars().count() > MAX_NAME {
+        s.push('…');
+    }
+    s
+}
+
+/// The scenario's name as one directory name, never a path.
+pub fn dir_name(name: &str) -> String {
+    let safe: String = name
+        .chars()
+        .take(MAX_NAME)
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if safe.is_empty() || safe.chars().all(|c| c == '.') {
+        "scenario".to_string()
+    } else {
+        safe
+    }
+}
+
+/// A number for JSON: `null` when it is not finite (no obstacle: no clearance).
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+/// QP statistics of a run.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Qp {
+    /// Median filter time per step (µs).
+    pub median_us: f64,
+    /// Largest (µs).
+    pub max_us: f64,
+    /// Steps whose QP was infeasible (the arm stopped).
+    pub infeasible: usize,
+}
+
+/// `summary.json`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Summary {
+    /// Scenario name (control characters replaced, capped).
+    pub scenario: String,
+    /// `ellipsoid` or `polytope`.
+    pub safe_set: String,
+    /// With `auto`: why the ellipsoid plan failed, when polytopes were used.
+    pub fallback_reason: Option<String>,
+    /// Whether every edge point reached the goal.
+    pub reached_goal: bool,
+    /// Control steps.
+    pub steps: usize,
+    /// Simulated time (s).
+    pub sim_time_s: f64,
+    /// Route regions.
+    pub regions: usize,
+    /// Regions built.
+    pub regions_built: usize,
+    /// Smallest barrier value against the region in force.
+    pub min_barrier: Option<f64>,
+    /// A lower bound on the smallest clearance over the continuous motion (m); `null`
+    /// without obstacles.
+    pub min_clearance: Option<f64>,
+    /// The smallest clearance at the recorded samples (m).
+    pub min_clearance_at_samples: Option<f64>,
+    /// Samples with a collision (independent check).
+    pub collisions: usize,
+    /// The filter's timing.
+    pub qp: Qp,
+    /// Steps the sampled-data guard scaled.
+    pub guard_scaled_steps: usize,
+    /// Steps the guard stopped.
+    pub guard_stopped_steps: usize,
+    /// Stalls detected.
+    pub stalls: usize,
+    /// Stalls recovered from.
+    pub recoveries: usize,
+    /// Every how many steps `trajectory.csv` has a row (1 unless the run was very long).
+    pub recorded_every: usize,
+    /// Wall time of planning (s).
+    pub plan_time_s: f64,
+    /// Wall time of simulation and verification (s).
+    pub sim_wall_time_s: f64,
+    /// Total wall time (s).
+    pub wall_time_s: f64,
+    /// What happened.
+    pub message: String,
+}
+
+impl Summary {
+    /// Whether the run succeeded: goal reached, no collision.
+    pub fn ok(&self) -> bool {
+        self.reached_goal && self.collisions == 0
+    }
+}
+
+/// The summary of one run.
+pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f64) -> Summary {
+    Summary {
+        scenario: display_name(&p.name),
+        safe_set: o.plan.safe_set.name().into(),
+        fallback_reason: o.plan.fallback.as_ref().map(|e| e.to_string()),
+        reached_goal: o.report.reached_goal(),
+        steps: o.report.steps,
+        sim_time_s: o.report.sim_time_s,
+        regions: o.plan.route.len(),
+        regions_built: o.plan.regions.len(),
+        min_barrier: finite(o.report.min_barrier),
+        min_clearance: finite(o.verdict.min_clearance_continuous),
+        min_clearance_at_samples: finite(o.verdict.min_clearance),
+        collisions: o.verdict.colliding_steps,
+        qp: Qp {
+            median_us: o.report.qp_median_us,
+            max_us: o.report.qp_max_us,
+            infeasible: o.report.qp_infeasible,
+        },
+        guard_scaled_steps: o.report.guard_scaled,
+        guard_stopped_steps: o.report.guard_stopped,
+        stalls: o.report.stalls,
+        recoveries: o.report.recoveries,
+        recorded_every: o.trajectory.stride(),
+        plan_time_s: o.plan_time_s,
+        sim_wall_time_s: o.sim_time_s,
+        wall_time_s,
+        message: o.report.message(),
+    }
+}
+
+fn vec_json<const D: usize>(v: &Vector<D>) -> Value {
+    json!(v.as_slice())
+}
+
+fn config_json<const D: usize>(c: &Config<D>) -> Value {
+    json!({"base": c.base.as_slice(), "angles": c.joints})
+}
+
+/// The `regions.json` document.
+pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
+    let regions: Vec<Value> = plan
+        .regions
+        .iter()
+        .map(|r| {
+            let m = r.ellipsoid.matrix();
+            json!({
+                "seed": r.seed.iter().map(vec_json).collect::<Vec<_>>(),
+                "halfspaces": {
+                    "a": r.polytope.normals.iter().map(vec_json).collect::<Vec<_>>(),
+                    "b": r.polytope.offsets,
+                },
+                "ellipsoid": {
+                    "center": r.ellipsoid.center().as_slice(),
+                    "matrix": (0..D).map(|i| (0..D).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+                },
+                "time_ms": r.time_ms,
+                "iterations": r.iterations,
+                "mvie_gap": r.mvie_gap,
+            })
+        })
+        .collect();
+    json!({
+        "dim": D,
+        "safe_set": plan.safe_set.name(),
+        "regions": regions,
+        "edges": plan.edges,
+        "route": plan.route,
+        "waypoints": plan.waypoints.iter().map(config_json).collect::<Vec<_>>(),
+    })
+}
+
+/// Column names of the configuration in `trajectory.csv`: `base_<axis>` then one per joint.
+pub fn config_columns<const D: usize>(p: &Problem<D>) -> Vec<String> {
+    let mut cols: Vec<String> = (0..D).map(|k| format!("base_{k}")).collect();
+    cols.extend(p.joint_names.iter().cloned());
+    cols
+}
+
+/// `trajectory.csv`.
+pub fn trajectory_csv<const D: usize>(p: &Problem<D>, traj: &Trajectory<D>) -> String {
+    let (n, m) = (traj.n_ep, traj.m);
+    let mut s = String::with_capacity(traj.len() * (n * 40 + 100));
+    s.push_str("step,t,region");
+    for c in config_columns(p) {
+        let _ = write!(s, ",{c}");
+    }
+    for i in 1..=n {
+        for k in 0..D {
+            let _ = write!(s, ",x{i}_{k}");
+        }
+    }
+    for j in 0..m {
+        let _ = write!(s, ",u_{j}");
+    }
+    for j in 0..m {
+        let _ = write!(s, ",nominal_{j}");
+    }
+    for i in 1..=n {
+        let _ = write!(s, ",H_{i}");
+    }
+    for i in 1..=n {
+        let _ = write!(s, ",dist_{i}");
+    }
+    s.push_str(",qp_us,active\n");
+    for st in 0..traj.len() {
+        let _ = write!(s, "{},{:.6},{}", traj.step[st], traj.t[st], traj.region[st]);
+        for k in 0..D {
+            let _ = write!(s, ",{:.9}", traj.base[st][k]);
+        }
+        for v in traj.joints_at(st) {
+            let _ = write!(s, ",{v:.9}");
+        }
+        for p in traj.points_at(st) {
+            for k in 0..D {
+                let _ = write!(s, ",{:.9}", p[k]);
+            }
+        }
+        for v in &traj.u[st * m..(st + 1) * m] {
+            let _ = write!(s, ",{v:.9}");
+        }
+        for v in &traj.nominal[st * m..(st + 1) * m] {
+            let _ = write!(s, ",{v:.9}");
+        }
+        for v in &traj.barrier[st * n..(st + 1) * n] {
+            let _ = write!(s, ",{v:.9}");
+        }
+        for v in &traj.distance[st * n..(st + 1) * n] {
+            let _ = write!(s, ",{v:.9}");
+        }
+        let act: Vec<String> = (0..n)
+            .filter(|&i| traj.active[st * n + i])
+            .map(|i| (i + 1).to_string())
+            .collect();
+        let _ = writeln!(s, ",{:.3},{}", traj.qp_us[st], act.join(" "));
+    }
+    s
+}
