@@ -4,6 +4,8 @@
 //! planning stage that cannot succeed (the message names the problem).
 
 #![allow(clippy::needless_range_loop)]
+// `!(x > 0.0)` is deliberate: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod commands;
 #[cfg(feature = "daqp")]
@@ -32,7 +34,7 @@ enum Command {
     Run {
         /// Scenario file or built-in name.
         scenario: Option<String>,
-        /// Output directory (default out/<name>).
+        /// Output directory (default `out/<name>`).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Edge points for the built-in mra3d (2 to 8).

@@ -23,8 +23,15 @@ fn a_stalled_rod_recovers_and_reaches_the_goal() {
         max_steps_per_region: 20000,
         ..Default::default()
     };
-    let (traj, rep) =
-        simulate(&robot, &[ell.clone()], &[goal], &start, &settings, &mut ()).unwrap();
+    let (traj, rep) = simulate(
+        &robot,
+        std::slice::from_ref(&ell),
+        &[goal],
+        &start,
+        &settings,
+        &mut (),
+    )
+    .unwrap();
     assert!(rep.stalls >= 1, "no stall: {rep:?}");
     assert!(rep.recoveries >= 1, "no recovery: {rep:?}");
     assert!(rep.reached_goal(), "{}", rep.message());

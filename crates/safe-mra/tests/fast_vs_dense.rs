@@ -6,7 +6,7 @@
 
 use nalgebra::{Rotation3, Vector2, Vector3};
 use safe_mra::control::{DenseFilter, FilterParams, FilterStatus, SafetyFilter};
-use safe_mra::geometry::{Ellipsoid, Polytope, SafeSet, Vector};
+use safe_mra::geometry::{Polytope, SafeSet, Vector};
 use safe_mra::kinematics::{
     Config, JointKind, Kinematics, Mra, Robot, Rod, Serial, SerialJoint, SerialPoint,
 };

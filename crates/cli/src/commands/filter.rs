@@ -110,7 +110,7 @@ fn parse_polytope<const D: usize>(p: &PolytopeSpec) -> Result<Polytope<D>, Error
         check_len(&format!("polytope.a[{i}]"), row.len(), D)?;
         check_finite(&format!("polytope.a[{i}]"), row)?;
         let a = Vector::<D>::from_column_slice(row);
-        if !(a.norm() > 0.0) {
+        if a.norm() == 0.0 || !a.norm().is_finite() {
             return Err(Error::invalid(
                 format!("polytope.a[{i}]"),
                 "must be non-zero",

@@ -8,6 +8,9 @@
 //! `|x| > 1e5` it defers to the standard library. The test checks it against `f64::sin_cos`
 //! to 2.3e-16 absolute on a million arguments.
 
+// fdlibm's published coefficients, kept digit for digit
+#![allow(clippy::excessive_precision)]
+
 const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
 // pi/2 = P1 + P2 + P3, P1 and P2 with 33 significant bits (fdlibm's pio2_1, pio2_2, pio2_2t)
 const P1: f64 = 1.570_796_326_734_125_614_17e0;

@@ -3,7 +3,7 @@
 //! Nodes are regions. Two regions are joined when a transition state exists in the intersection
 //! of their safe sets: a whole-arm configuration with every edge point inside both with a
 //! margin (found by [`transition`](crate::transition)); the configuration found is kept as the
-//! edge's witness ([`graph`]). The route is the shortest path (by distance between ellipsoid
+//! edge's witness (`graph.rs`). The route is the shortest path (by distance between ellipsoid
 //! centres, a proxy for base travel) from the region built around the start configuration to
 //! the one built around the goal configuration ([`arm_region`]); its transition states are then
 //! solved in order by eq. 8, each closest to the previous one, and the goal configuration

@@ -341,10 +341,11 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
             }
             let b = Vector::<D>::from_fn(|k, _| rng.range(lo[k], hi[k].max(lo[k])));
             let before = self.graph.regions.len();
-            if self.region_at(&b).is_some() && self.graph.regions.len() > before {
-                if let Some(route) = self.graph.shortest() {
-                    return Ok(Some(route));
-                }
+            if self.region_at(&b).is_some()
+                && self.graph.regions.len() > before
+                && let Some(route) = self.graph.shortest()
+            {
+                return Ok(Some(route));
             }
         }
         Ok(None)

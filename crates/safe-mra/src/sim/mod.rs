@@ -6,8 +6,8 @@
 //! `C_{k+1}`); stop when every edge point is within `delta_1` of the goal's, or after `I` steps in
 //! one region. Distances `|X - Y|` are the largest edge-point distance, in metres.
 //!
-//! The step loop ([`simulate`]) is split from region switching ([`Route`] keeps the targets)
-//! and deadlock recovery ([`recovery`]). Every step is handed to an [`Observer`] (the
+//! The step loop ([`simulate`]) is split from region switching (`Route` keeps the targets)
+//! and deadlock recovery (`recovery.rs`). Every step is handed to an [`Observer`] (the
 //! independent verifier in [`pipeline`](crate::pipeline)) before the bounded
 //! [`Trajectory`] decides whether to keep it, so safety checks see every step of a run of any
 //! length.

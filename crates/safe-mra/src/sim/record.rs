@@ -131,7 +131,7 @@ impl<const D: usize> Trajectory<D> {
 
     /// Keeps the step if the stride says so (`force`: always, for the last step).
     pub(crate) fn offer(&mut self, r: &StepRecord<'_, D>, force: bool) {
-        if !force && r.step % self.stride != 0 {
+        if !force && !r.step.is_multiple_of(self.stride) {
             return;
         }
         if self.step.last() == Some(&r.step) {
@@ -139,7 +139,7 @@ impl<const D: usize> Trajectory<D> {
         }
         if self.len() >= self.capacity {
             self.decimate();
-            if !force && r.step % self.stride != 0 {
+            if !force && !r.step.is_multiple_of(self.stride) {
                 return;
             }
         }
