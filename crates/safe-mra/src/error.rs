@@ -38,6 +38,9 @@ pub enum FilterError {
     /// `alpha` is not a positive finite number.
     #[error("alpha: must be a positive finite number, got {0}")]
     Alpha(f64),
+    /// The barrier margin is negative or not finite.
+    #[error("margin: must be a finite number >= 0, got {0}")]
+    Margin(f64),
     /// A weight is not a positive finite number.
     #[error("weights[{0}]: must be a positive finite number")]
     Weight(usize),

@@ -70,7 +70,37 @@ fn compare<const D: usize, S: SafeSet<D>>(
     let (fu, fs, fa) = (f.u.to_vec(), f.status, f.active.to_vec());
     let d = dense.filter(robot, q, set, nominal, params).unwrap();
     let same_kind = std::mem::discriminant(&fs) == std::mem::discriminant(&d.status);
-    assert!(same_kind, "{what}: fast {fs:?} vs dense {:?}", d.status);
+    if !same_kind {
+        // which one is right: the worst violation of the fast answer in the dense rows
+        let dstatus = d.status;
+        let (a, b) = dense.constraints();
+        let m = fu.len();
+        let mut worst: f64 = 0.0;
+        for (r, bi) in b.iter().enumerate() {
+            let au: f64 = (0..m).map(|j| a[r * m + j] * fu[j]).sum();
+            if au - bi < worst {
+                eprintln!("row {r}: a.u {au} b {bi}");
+            }
+            worst = worst.min(au - bi);
+        }
+        eprintln!(
+            "lower {:?} upper {:?} weights {:?} margin {}",
+            params.lower, params.upper, params.weights, params.margin
+        );
+        for j in 0..m {
+            if let Some(lo) = params.lower {
+                worst = worst.min(fu[j] - lo[j]);
+            }
+            if let Some(hi) = params.upper {
+                worst = worst.min(hi[j] - fu[j]);
+            }
+        }
+        fast.reset_warm_start();
+        let cold = fast.filter(robot, q, set, nominal, params).unwrap().status;
+        panic!(
+            "{what}: fast {fs:?} (cold: {cold:?}) vs dense {dstatus:?}; fast u {fu:?} violates the dense rows by {worst:e}"
+        );
+    }
     match fs {
         FilterStatus::Optimal => {
             counts.optimal += 1;
@@ -134,6 +164,12 @@ fn random_params<'a>(
         weights: weighted.then_some(&w[..]),
         lower: boxed.then_some(&lo[..]),
         upper: boxed.then_some(&hi[..]),
+        // the sampled-data margin some of the time (the rows shift by alpha * margin)
+        margin: if rng.uniform() < 0.3 {
+            rng.range(0.0, 0.01)
+        } else {
+            0.0
+        },
     }
 }
 

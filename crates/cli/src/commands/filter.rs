@@ -38,6 +38,8 @@ struct Request {
     lower: Option<Vec<f64>>,
     #[serde(default)]
     upper: Option<Vec<f64>>,
+    #[serde(default)]
+    margin: f64,
 }
 
 fn one() -> f64 {
@@ -204,6 +206,7 @@ fn solve<const D: usize>(
         weights: req.weights.as_deref(),
         lower: req.lower.as_deref(),
         upper: req.upper.as_deref(),
+        margin: req.margin,
     };
     let out = match (&req.ellipsoid, &req.polytope) {
         (Some(e), None) => {

@@ -23,6 +23,10 @@
 //! the same 1-2 edge points stay active, the first velocity pass then usually finds nothing
 //! violated.
 
+/// Multipliers (as forces `lambda |a|_W`) above this many times the data's scale prove
+/// infeasibility numerically.
+const MULTIPLIER_BOUND: f64 = 1e10;
+
 /// What the solver needs to know about the constraints.
 pub(crate) trait Oracle {
     /// A constraint's identity (stable across solves, for the warm start).
@@ -56,6 +60,7 @@ pub(crate) struct ActiveSet<I> {
     wrows: Vec<f64>,
     rhs: Vec<f64>,
     lam: Vec<f64>,
+    lam0: Vec<f64>,
     gram: Vec<f64>,
     chol: Vec<f64>,
     c: Vec<f64>,
@@ -65,6 +70,8 @@ pub(crate) struct ActiveSet<I> {
     apw: Vec<f64>,
     winv: Vec<f64>,
     iterations: usize,
+    /// `lam0` belongs to the current active set.
+    lam0_valid: bool,
     /// Relative tolerance of the dependence test `a_p^T W^{-1} a_p - c^T G^{-1} c`.
     pub dependence_tol: f64,
 }
@@ -80,6 +87,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             wrows: vec![0.0; n * n],
             rhs: vec![0.0; n],
             lam: vec![0.0; n],
+            lam0: vec![0.0; n],
             gram: vec![0.0; n * n],
             chol: vec![0.0; n * n],
             c: vec![0.0; n],
@@ -89,6 +97,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             apw: vec![0.0; n],
             winv: vec![1.0; n],
             iterations: 0,
+            lam0_valid: false,
             dependence_tol: 1e-12,
         }
     }
@@ -175,6 +184,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         self.rhs[k] = b;
         self.lam[k] = mu;
         self.k = k + 1;
+        self.lam0_valid = false;
     }
 
     /// Removes active constraint `pos` and refactors.
@@ -199,6 +209,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             }
         }
         self.k = k - 1;
+        self.lam0_valid = false;
         self.factor()
     }
 
@@ -244,10 +255,8 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             if k == 0 {
                 return true;
             }
-            for s in 0..k {
-                self.lam[s] = self.rhs[s] - Self::dot(&self.rows[s * n..(s + 1) * n], &target[..n]);
-            }
-            Self::chol_solve(&self.chol, n, k, &mut self.lam);
+            self.face_multipliers(target);
+            self.lam[..k].copy_from_slice(&self.lam0[..k]);
             let (pos, min) = (0..k)
                 .map(|s| (s, self.lam[s]))
                 .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
@@ -284,12 +293,13 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         self.k = 0;
         self.ids.clear();
         self.iterations = 0;
+        self.lam0_valid = false;
         if !self.prev.is_empty() && !self.warm_start(oracle, target) {
             self.k = 0;
             self.ids.clear();
         }
         self.primal(target, u);
-        let out = self.iterate(oracle, u);
+        let out = self.iterate(oracle, target, u);
         self.prev.clear();
         if out == Outcome::Optimal {
             self.prev.extend_from_slice(&self.ids);
@@ -297,9 +307,39 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         out
     }
 
-    fn iterate<O: Oracle<Id = I>>(&mut self, oracle: &mut O, u: &mut [f64]) -> Outcome<I> {
+    /// `lambda0 = G^{-1} (b_S - A_S K)`: the multipliers of the face of the active set, solved
+    /// afresh (no drift from incremental updates).
+    fn face_multipliers(&mut self, target: &[f64]) {
+        if self.lam0_valid {
+            return;
+        }
+        self.lam0_valid = true;
+        let (n, k) = (self.n, self.k);
+        for s in 0..k {
+            self.lam0[s] = self.rhs[s] - Self::dot(&self.rows[s * n..(s + 1) * n], &target[..n]);
+        }
+        Self::chol_solve(&self.chol, n, k, &mut self.lam0);
+    }
+
+    /// The Goldfarb-Idnani iteration. Every primal point is recomputed from the active set and
+    /// the multiplier `mu` of the constraint being added (`u = K + W^{-1} (A_S^T lambda +
+    /// mu a_p)` with `lambda = lambda0 - mu r`), never accumulated step by step, so rounding
+    /// cannot make the active constraints drift off their face when the Gram matrix is badly
+    /// conditioned.
+    fn iterate<O: Oracle<Id = I>>(
+        &mut self,
+        oracle: &mut O,
+        target: &[f64],
+        u: &mut [f64],
+    ) -> Outcome<I> {
         let n = self.n;
         let max_iter = 50 * n + 100;
+        // |K|_W: forces of feasible problems stay far below `scale`
+        let knorm: f64 = (0..n)
+            .map(|j| target[j] * target[j] / self.winv[j])
+            .sum::<f64>()
+            .sqrt();
+        let mut scale = MULTIPLIER_BOUND * (1.0 + knorm);
         loop {
             let Some((p, _)) = oracle.most_violated(u, &self.ids) else {
                 return Outcome::Optimal;
@@ -315,7 +355,10 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 // a zero row that is violated: 0 >= b > 0
                 return Outcome::Infeasible(p);
             }
+            // a constraint far from K legitimately needs a large force
+            scale = scale.max(MULTIPLIER_BOUND * bp.abs() / app.sqrt());
             let mut mu = 0.0; // multiplier of p so far
+            let mut u_on_face = true; // u is the primal point of the current face
             let mut force_dependent = false; // the Gram factor rejected p as numerically dependent
             loop {
                 self.iterations += 1;
@@ -323,12 +366,23 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     return Outcome::IterationLimit;
                 }
                 let k = self.k;
+                self.face_multipliers(target);
                 // c = A_S W^{-1} a_p, r = G^{-1} c, z = W^{-1} (a_p - A_S^T r)
                 for s in 0..k {
                     self.c[s] = Self::dot(&self.rows[s * n..(s + 1) * n], &self.apw[..n]);
                     self.r[s] = self.c[s];
                 }
                 Self::chol_solve(&self.chol, n, k, &mut self.r);
+                for s in 0..k {
+                    self.lam[s] = self.lam0[s] - mu * self.r[s];
+                }
+                // a multiplier beyond any force the data can explain: the dual is running off to
+                // infinity, i.e. the problem is infeasible (rounding hides the exact dependence)
+                if (0..k).any(|s| self.lam[s] * self.gram[s * n + s].sqrt() > scale)
+                    || mu * app.sqrt() > scale
+                {
+                    return Outcome::Infeasible(p);
+                }
                 self.z[..n].copy_from_slice(&self.apw[..n]);
                 for s in 0..k {
                     let rs = self.r[s];
@@ -342,7 +396,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 let mut drop = usize::MAX;
                 for s in 0..k {
                     if self.r[s] > 0.0 {
-                        let t = self.lam[s] / self.r[s];
+                        let t = self.lam[s].max(0.0) / self.r[s];
                         if t < t1 {
                             t1 = t;
                             drop = s;
@@ -354,6 +408,12 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 let t2 = if dependent {
                     f64::INFINITY
                 } else {
+                    // the current point on the face, and p's slack there (u already is it
+                    // before the first step of this constraint)
+                    if mu != 0.0 || !u_on_face {
+                        self.primal_with(target, mu, u);
+                    }
+                    u_on_face = mu == 0.0;
                     let slack = Self::dot(&self.ap[..n], &u[..n]) - bp;
                     (-slack / curv).max(0.0)
                 };
@@ -361,44 +421,43 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     return Outcome::Infeasible(p);
                 }
                 let t = t1.min(t2);
-                if !dependent {
-                    for (uj, zj) in u.iter_mut().zip(&self.z[..n]) {
-                        *uj += t * zj;
-                    }
-                }
-                for s in 0..k {
-                    self.lam[s] -= t * self.r[s];
-                }
-                mu += t;
                 if t2 <= t1 {
-                    self.push(p, bp, mu);
+                    self.push(p, bp, mu + t);
                     if self.factor() {
                         break;
                     }
-                    // undo the step and treat p as dependent
+                    // numerically dependent after all: undo and take the dual step instead
                     self.ids.pop();
                     self.k -= 1;
+                    self.lam0_valid = false;
                     if !self.factor() {
                         return Outcome::NumericalFailure;
                     }
-                    for (uj, zj) in u.iter_mut().zip(&self.z[..n]) {
-                        *uj -= t * zj;
-                    }
-                    for s in 0..self.k {
-                        self.lam[s] += t * self.r[s];
-                    }
-                    mu -= t;
                     force_dependent = true;
                     continue;
                 }
-                self.lam[drop] = 0.0;
+                mu += t;
+                u_on_face = false;
                 if !self.remove(drop) {
                     return Outcome::NumericalFailure;
                 }
             }
+            // the new face: multipliers and primal point afresh
+            self.face_multipliers(target);
+            let k = self.k;
+            self.lam[..k].copy_from_slice(&self.lam0[..k]);
+            self.primal(target, u);
             if u[..n].iter().any(|v| !v.is_finite()) {
                 return Outcome::NumericalFailure;
             }
+        }
+    }
+
+    /// `u = K + W^{-1} (A_S^T lambda + mu a_p)` with the current `lambda` and `p` in `apw`.
+    fn primal_with(&self, target: &[f64], mu: f64, u: &mut [f64]) {
+        self.primal(target, u);
+        for (uj, w) in u.iter_mut().zip(&self.apw[..self.n]) {
+            *uj += mu * w;
         }
     }
 }

@@ -110,7 +110,7 @@ impl<const D: usize> DenseFilter<D> {
                     }
                     self.a.push(v);
                 }
-                self.b.push(-params.alpha * h * inv);
+                self.b.push(-params.alpha * (h - params.margin) * inv);
                 self.ids.push(FilterConstraint::Barrier {
                     point: i,
                     barrier: j,

@@ -52,6 +52,11 @@ pub struct FilterParams<'a> {
     pub lower: Option<&'a [f64]>,
     /// Input upper bounds (length m, may be `+inf`), or `None`.
     pub upper: Option<&'a [f64]>,
+    /// Barrier margin `h0 >= 0`: the CBF rows become `grad H . v >= -alpha (H - h0)`, so the arm
+    /// settles at `H = h0` instead of on the boundary (default 0, the paper's eq. 12). A sampled
+    /// controller needs a little: on the boundary of a strictly convex set every tangential
+    /// step leaves it, so the step guard would stop the arm there for good.
+    pub margin: f64,
 }
 
 impl Default for FilterParams<'_> {
@@ -61,6 +66,7 @@ impl Default for FilterParams<'_> {
             weights: None,
             lower: None,
             upper: None,
+            margin: 0.0,
         }
     }
 }
@@ -178,6 +184,9 @@ pub(crate) fn check_call<const D: usize>(
     finite("base", q.base.as_slice())?;
     if !(params.alpha > 0.0) || !params.alpha.is_finite() {
         return Err(FilterError::Alpha(params.alpha));
+    }
+    if !(params.margin >= 0.0) || !params.margin.is_finite() {
+        return Err(FilterError::Margin(params.margin));
     }
     if let Some(w) = params.weights {
         len("weights", w.len(), m)?;
@@ -476,7 +485,7 @@ impl<const D: usize> SafetyFilter<D> {
         let inv = 1.0 / scale;
         let b_of_h = -params.alpha * inv;
         for v in self.h[..n * k].iter_mut() {
-            *v *= b_of_h;
+            *v = (*v - params.margin) * b_of_h;
         }
         for j in 0..m {
             self.target[j] = nominal[j] * inv;

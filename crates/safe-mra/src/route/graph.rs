@@ -221,7 +221,7 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
 
     /// The route's transition states by eq. 8, each closest to the previous one (falling back
     /// to the edge's witness as the starting guess), then the goal.
-    pub fn waypoints(&mut self, route: &[usize]) -> Result<Vec<Config<D>>> {
+    fn waypoints(&mut self, route: &[usize]) -> Result<Vec<Config<D>>> {
         let mut out = Vec::with_capacity(route.len());
         let mut prev = self.start.clone();
         for k in 0..route.len().saturating_sub(1) {
@@ -241,7 +241,12 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
         Ok(out)
     }
 
-    /// The plan along `route`.
+    /// The shortest route, if one exists.
+    pub fn found(&mut self) -> Option<Vec<usize>> {
+        self.shortest()
+    }
+
+    /// The plan along `route`, which [`found`](Self::found) returned.
     pub fn finish(mut self, route: Vec<usize>) -> Result<Plan<D>> {
         let waypoints = self.waypoints(&route)?;
         let mut edges = Vec::new();

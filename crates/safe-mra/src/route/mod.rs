@@ -231,7 +231,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
             })?;
             g.add_region(r);
         }
-        let route = g.shortest().ok_or_else(|| {
+        let route = g.found().ok_or_else(|| {
             let reached = g.reachable().iter().filter(|r| **r).count();
             PlanError::NoRoute {
                 reached,

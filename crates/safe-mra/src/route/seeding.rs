@@ -254,13 +254,13 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
         for b in bases {
             let idx = self.region_at(&b);
             chain.push((b, idx));
-            if let Some(route) = self.graph.shortest() {
+            if let Some(route) = self.graph.found() {
                 return Ok(route);
             }
         }
         let mut widened: Vec<usize> = Vec::new();
         loop {
-            if let Some(route) = self.graph.shortest() {
+            if let Some(route) = self.graph.found() {
                 return Ok(route);
             }
             let reach = self.graph.reachable();
@@ -343,7 +343,7 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
             let before = self.graph.regions.len();
             if self.region_at(&b).is_some()
                 && self.graph.regions.len() > before
-                && let Some(route) = self.graph.shortest()
+                && let Some(route) = self.graph.found()
             {
                 return Ok(Some(route));
             }

@@ -239,9 +239,94 @@ fn positive(v: f64, field: &str) -> Result<f64> {
     Ok(v)
 }
 
+/// Workspace coordinates are at most this large (metres): geometry in single QPs stays well
+/// conditioned, and a typo like `1e308` is caught here instead of deep inside a solver.
+pub const MAX_COORDINATE: f64 = 1e6;
+/// The workspace is at least this large along every axis (metres).
+pub const MIN_EXTENT: f64 = 1e-6;
+/// Obstacles at most (boxes and polytopes; point clouds and maps count their boxes).
+pub const MAX_OBSTACLES: usize = 200_000;
+/// Longest scenario name (bytes): names end up in directory names and figure captions.
+pub const MAX_NAME_BYTES: usize = 4096;
+
+fn workspace<const D: usize>(w: &WorkspaceSpec) -> Result<(Vector<D>, Vector<D>)> {
+    let lo = vector::<D>(&w.min, "workspace.min")?;
+    let hi = vector::<D>(&w.max, "workspace.max")?;
+    for (v, what) in [(&lo, "workspace.min"), (&hi, "workspace.max")] {
+        if let Some(k) = (0..D).find(|&k| v[k].abs() > MAX_COORDINATE) {
+            return Err(Error::invalid(
+                format!("{what}[{k}]"),
+                format!(
+                    "{} is beyond the supported range of +-{MAX_COORDINATE} m",
+                    v[k]
+                ),
+            ));
+        }
+    }
+    if let Some(k) = (0..D).find(|&k| hi[k] - lo[k] < MIN_EXTENT) {
+        return Err(Error::invalid(
+            format!("workspace.max[{k}]"),
+            format!(
+                "the workspace must extend at least {MIN_EXTENT} m along every axis (got [{}, {}])",
+                lo[k], hi[k]
+            ),
+        ));
+    }
+    Ok((lo, hi))
+}
+
+/// Wraps the unbounded angles of `q` into `(-pi, pi]` (an angle of `1e300` is a legal but
+/// useless way to write some angle; wrapped, the controller turns the joint the short way).
+fn wrap_unbounded<const D: usize>(robot: &Robot<D>, q: &mut Config<D>) {
+    for (j, v) in q.joints.iter_mut().enumerate() {
+        if robot.joint_wraps(j) {
+            *v = crate::kinematics::wrap_angle(*v);
+        }
+    }
+}
+
+/// Tolerances are in metres; one larger than a tenth of the arm's reach would accept a goal
+/// the arm is nowhere near.
+fn check_tolerances<const D: usize>(sim: &SimSettings, robot: &Robot<D>) -> Result<()> {
+    let reach = robot.reach();
+    for (v, field) in [
+        (sim.goal_tolerance, "controller.goal_tolerance"),
+        (sim.waypoint_tolerance, "controller.waypoint_tolerance"),
+    ] {
+        if v > 0.1 * reach {
+            return Err(Error::invalid(
+                field,
+                format!(
+                    "{v} m is more than a tenth of the arm's reach ({reach} m): every edge point \
+                     would count as arrived far from its target; set it below {:.3e}",
+                    0.1 * reach
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
-    let lo = vector::<D>(&file.workspace.min, "workspace.min")?;
-    let hi = vector::<D>(&file.workspace.max, "workspace.max")?;
+    if file.name.len() > MAX_NAME_BYTES {
+        return Err(Error::invalid(
+            "name",
+            format!(
+                "is {} bytes long; at most {MAX_NAME_BYTES}",
+                file.name.len()
+            ),
+        ));
+    }
+    if file.obstacles.len() > MAX_OBSTACLES {
+        return Err(Error::invalid(
+            "obstacles",
+            format!(
+                "{} obstacles; at most {MAX_OBSTACLES}",
+                file.obstacles.len()
+            ),
+        ));
+    }
+    let (lo, hi) = workspace::<D>(&file.workspace)?;
     let mut scene = Scene::new(lo, hi)?;
     let mut verify_obstacles = Vec::new();
     for (i, o) in file.obstacles.iter().enumerate() {
@@ -287,8 +372,21 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         check_finite(&format!("{what}.angles"), &c.angles)?;
         Ok(Config::new(base, c.angles.clone()))
     };
-    let start = config(&file.start, "start")?;
-    let goal = config(&file.goal, "goal")?;
+    let mut start = config(&file.start, "start")?;
+    let mut goal = config(&file.goal, "goal")?;
+    wrap_unbounded(&robot, &mut start);
+    wrap_unbounded(&robot, &mut goal);
+    for (q, what) in [(&start, "start"), (&goal, "goal")] {
+        for j in 0..robot.joint_count() {
+            let [lo, hi] = robot.joint_limits(j);
+            if !(lo..=hi).contains(&q.joints[j]) {
+                return Err(Error::invalid(
+                    format!("{what}.angles[{j}]"),
+                    format!("{} is outside the joint's limits [{lo}, {hi}]", q.joints[j]),
+                ));
+            }
+        }
+    }
     // a base axis the robot cannot drive must agree between start and goal
     for k in 0..D {
         if !robot.base_axes().contains(&k) && (start.base[k] - goal.base[k]).abs() > 1e-12 {
@@ -302,6 +400,7 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         check_free(&scene, &verify_obstacles, &robot, radius, q, what)?;
     }
     file.controller.validate()?;
+    check_tolerances(&file.controller, &robot)?;
     let r = &file.regions;
     let mut route = RouteSettings {
         iris: IrisSettings {
@@ -385,13 +484,25 @@ fn check_free<const D: usize>(
 ) -> Result<()> {
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
+    // strictly inside: a region needs room around every edge point
+    let tol = 1e-6 * scene.extent();
     for (i, p) in pts.iter().enumerate() {
         for k in 0..D {
             if p[k] - radius < scene.lower[k] || p[k] + radius > scene.upper[k] {
                 return Err(Error::invalid(
                     what,
                     format!(
-                        "edge point {} at {:?} is outside the workspace",
+                        "edge point {} at {:?} is outside the workspace (with the link radius {radius})",
+                        i + 1,
+                        p.as_slice()
+                    ),
+                ));
+            }
+            if p[k] - radius < scene.lower[k] + tol || p[k] + radius > scene.upper[k] - tol {
+                return Err(Error::invalid(
+                    what,
+                    format!(
+                        "edge point {} at {:?} touches the workspace boundary along axis {k}; move it inside",
                         i + 1,
                         p.as_slice()
                     ),

@@ -58,6 +58,10 @@ pub struct SimSettings {
     /// Bound on each joint rate (rad/s or m/s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_joint_rate: Option<f64>,
+    /// Barrier margin `h0` of the CBF rows ([`FilterParams::margin`]): the arm settles at
+    /// `H = h0` rather than on the boundary, where the step guard would have to stop it. Must be
+    /// below the transition margin (`[regions] margin`, 0.02).
+    pub barrier_margin: f64,
 }
 
 impl Default for SimSettings {
@@ -71,6 +75,7 @@ impl Default for SimSettings {
             max_steps_per_region: 5000,
             max_base_speed: None,
             max_joint_rate: None,
+            barrier_margin: 0.002,
         }
     }
 }
@@ -108,6 +113,15 @@ impl SimSettings {
         }
         if let Some(v) = self.max_joint_rate {
             positive(v, "controller.max_joint_rate")?;
+        }
+        if !(0.0..0.02).contains(&self.barrier_margin) {
+            return Err(Error::invalid(
+                "controller.barrier_margin",
+                format!(
+                    "must be in [0, 0.02) (below the transition margin), got {}",
+                    self.barrier_margin
+                ),
+            ));
         }
         Ok(())
     }
@@ -357,6 +371,13 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         weights: None,
         lower: limits.then_some(&lo[..]),
         upper: limits.then_some(&hi[..]),
+        margin: settings.barrier_margin,
+    };
+    // where the margin makes the QP infeasible (a point already inside it with no room to
+    // move in), the paper's rows without it
+    let plain = FilterParams {
+        margin: 0.0,
+        ..params
     };
     let route = Route::new(robot, waypoints);
     let mut traj = Trajectory::<D>::new(n, nj, m, RECORD_BUDGET_BYTES);
@@ -394,7 +415,8 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     prev_pts.copy_from_slice(&pts);
     let mut region = 0;
     let mut stall = Stall::new(window);
-    let mut aim: Option<Config<D>> = None; // a detour, when recovering from a stall
+    // a detour, when recovering from a stall: the configurations still to visit, the next last
+    let mut aims: Vec<Config<D>> = Vec::new();
     let mut steps_here = 0;
     observer.on_region(0, nreg);
     rep.regions_visited = 1;
@@ -466,27 +488,32 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
             region += 1;
             rep.regions_visited = region + 1;
             observer.on_region(region, nreg);
-            aim = None;
+            aims.clear();
             stall.reset();
             steps_here = 0;
             continue;
         }
         // deadlock detection and recovery
-        let d_aim = match &aim {
+        let d_aim = match aims.last() {
             Some(a) => {
                 robot.positions(a, &mut aim_pts);
                 Route::distance(&pts, &aim_pts)
             }
             None => d_target,
         };
-        if aim.is_some() && d_aim <= 5.0 * settings.waypoint_tolerance {
-            aim = None;
+        if !aims.is_empty() && d_aim <= 5.0 * settings.waypoint_tolerance {
+            aims.pop();
             stall.reset();
-            rep.recoveries += 1;
+            if aims.is_empty() {
+                rep.recoveries += 1;
+            }
         } else if stall.update(d_aim) {
             rep.stalls += 1;
             match detour(&mut detour_solver, robot, set, &waypoints[region], &q) {
-                Some(d) => aim = Some(d),
+                Some(mut d) => {
+                    d.reverse();
+                    aims = d;
+                }
                 None => {
                     rep.stop = StopReason::Deadlock {
                         region: region + 1,
@@ -497,10 +524,14 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
             }
         }
         // one control step: nominal, CBF-QP, step guard, integrate
-        let goal_of_step = aim.as_ref().unwrap_or(&waypoints[region]);
+        let goal_of_step = aims.last().unwrap_or(&waypoints[region]);
         proportional(robot, &q, goal_of_step, settings.gain, &mut nominal);
         let t0 = Instant::now();
-        let out = match filter.filter(robot, &q, set, &nominal, &params) {
+        let mut out = filter.filter(robot, &q, set, &nominal, &params);
+        if matches!(&out, Ok(o) if o.status != FilterStatus::Optimal) && params.margin > 0.0 {
+            out = filter.filter(robot, &q, set, &nominal, &plain);
+        }
+        let out = match out {
             Ok(out) => out,
             Err(e) => {
                 rep.stop = StopReason::FilterRejected(e);

@@ -3,20 +3,25 @@
 //! The CBF-QP can block the nominal motion for good (the filter's optimum is a standstill away
 //! from the waypoint). [`Stall`] watches the distance to the current aim; when it has not
 //! improved for a window of steps, the arm is stalled. Recovery then aims at an intermediate
-//! configuration inside the current safe set: a few feasible sequential-QP steps from the
-//! current configuration towards the waypoint (the transition-state solver of eq. 8 with the
-//! current set alone). Each stall and recovery is counted.
+//! configurations inside the current safe set: the feasible iterates of the transition-state
+//! solver (eq. 8 with the current set alone) from the current configuration towards the
+//! waypoint, a path on which every configuration keeps the whole arm inside (the straight
+//! nominal motion may not: the set of arm configurations inside a convex set is not convex).
+//! The arm follows them one after the other. Each stall and recovery is counted.
 
 use crate::geometry::SafeSet;
 use crate::kinematics::{Config, Kinematics};
 use crate::transition::{TransitionSettings, TransitionSolver};
 
-/// Settings of the detour solver: few iterations, small margin.
+/// Settings of the detour solver: a small margin, enough iterations to get round.
 const DETOUR: TransitionSettings = TransitionSettings {
     margin: 0.01,
-    max_iterations: 6,
+    max_iterations: 60,
     trust: 0.3,
 };
+
+/// Detour configurations closer than this (largest coordinate change, m or rad) are merged.
+const DETOUR_SPACING: f64 = 0.05;
 
 /// A detour must move some coordinate by more than this to count (m or rad).
 const MIN_DETOUR: f64 = 1e-3;
@@ -65,26 +70,42 @@ impl Stall {
     }
 }
 
-/// A detour configuration inside `set` towards `target`, or `None` if the solver cannot move
-/// the arm.
+/// Detour configurations inside `set` towards `target`, in the order to follow them (the
+/// last one closest to the target), or `None` if the solver cannot move the arm.
 pub(crate) fn detour<const D: usize, S: SafeSet<D>>(
     solver: &mut TransitionSolver<D>,
     robot: &impl Kinematics<D>,
     set: &S,
     target: &Config<D>,
     q: &Config<D>,
-) -> Option<Config<D>> {
+) -> Option<Vec<Config<D>>> {
     let sets = [set];
-    let d = solver.solve(robot, &sets, target, q, &DETOUR).ok()?;
-    let moved = robot
-        .base_axes()
-        .iter()
-        .any(|&ax| (d.base[ax] - q.base[ax]).abs() > MIN_DETOUR)
-        || d.joints
+    let mut path = Vec::new();
+    let end = solver
+        .solve_path(robot, &sets, target, q, &DETOUR, Some(&mut path))
+        .ok()?;
+    let apart = |a: &Config<D>, b: &Config<D>| {
+        robot
+            .base_axes()
             .iter()
-            .zip(&q.joints)
-            .any(|(a, b)| (a - b).abs() > MIN_DETOUR);
-    moved.then_some(d)
+            .map(|&ax| (a.base[ax] - b.base[ax]).abs())
+            .chain(a.joints.iter().zip(&b.joints).map(|(x, y)| (x - y).abs()))
+            .fold(0.0, f64::max)
+    };
+    if apart(&end, q) <= MIN_DETOUR {
+        return None;
+    }
+    let mut out: Vec<Config<D>> = Vec::new();
+    for c in path {
+        let last = out.last().unwrap_or(q);
+        if apart(&c, last) >= DETOUR_SPACING {
+            out.push(c);
+        }
+    }
+    if out.last().is_none_or(|l| apart(l, &end) > 1e-12) {
+        out.push(end);
+    }
+    Some(out)
 }
 
 #[cfg(test)]

@@ -160,6 +160,22 @@ impl<const D: usize> TransitionSolver<D> {
         init: &Config<D>,
         settings: &TransitionSettings,
     ) -> std::result::Result<Config<D>, NoTransition> {
+        self.solve_path(robot, ells, reference, init, settings, None)
+    }
+
+    /// [`solve`](Self::solve), also recording every accepted iterate of the second phase into
+    /// `path`: consecutive iterates are feasible and a trust region apart, so the list is a
+    /// feasible path from the first feasible configuration towards `reference` (what deadlock
+    /// recovery follows).
+    pub fn solve_path<S: SafeSet<D>>(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        ells: &[&S],
+        reference: &Config<D>,
+        init: &Config<D>,
+        settings: &TransitionSettings,
+        mut path: Option<&mut Vec<Config<D>>>,
+    ) -> std::result::Result<Config<D>, NoTransition> {
         let m = robot.inputs();
         let n1 = m - robot.joint_count();
         let mut q = init.clone();
@@ -254,6 +270,9 @@ impl<const D: usize> TransitionSolver<D> {
             robot.integrate(&mut trial, &self.step[..m], 1.0);
             if self.min_barrier(robot, &trial, ells) >= margin {
                 q.copy_from(&trial);
+                if let Some(p) = path.as_deref_mut() {
+                    p.push(q.clone());
+                }
                 trust = (trust * 1.5).min(10.0 * settings.trust);
             } else {
                 trust *= 0.3;
