@@ -601,12 +601,18 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
     name: &str,
     traj: &Trajectory<D>,
     width: u32,
-) -> Result<(), String> {
+) -> Result<(i32, i32), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let n = traj.n_ep;
     let tmax = traj.t.last().copied().unwrap_or(1.0).max(1e-6);
-    let dmax = traj.distance.iter().copied().fold(0.0, f64::max).max(1e-3);
-    let dmin = traj.distance.iter().copied().fold(0.0, f64::min);
+    let dmax_data = traj
+        .distance
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let dmin_data = traj.distance.iter().copied().fold(f64::INFINITY, f64::min);
+    let dmax = dmax_data.max(1e-3);
+    let dmin = dmin_data.min(0.0);
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!("{name}: distance of each edge point to the current safe-set boundary"),
@@ -647,7 +653,13 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-    root.present().map_err(chart_err)
+    // the pixel rows of the data's largest and smallest distance (for the raster test)
+    let rows = (
+        chart.backend_coord(&(0.0, dmax_data)).1,
+        chart.backend_coord(&(0.0, dmin_data)).1,
+    );
+    root.present().map_err(chart_err)?;
+    Ok(rows)
 }
 
 /// Writes every figure as SVG and PNG into `dir`.
@@ -694,7 +706,8 @@ pub fn write_all<const D: usize>(
                         &name,
                         traj,
                         $line_width,
-                    ),
+                    )
+                    .map(|_| ()),
                     &f3.display().to_string(),
                 )?;
             }};
@@ -711,4 +724,92 @@ pub fn write_all<const D: usize>(
         }
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use safe_mra::sim::Trajectory;
+
+    #[test]
+    fn the_envelope_keeps_every_extreme() {
+        let t: Vec<f64> = (0..100_000).map(|k| k as f64 * 1e-3).collect();
+        let v = |k: usize| {
+            if k == 51_234 {
+                5.0
+            } else if k == 7_777 {
+                -2.0
+            } else {
+                (k as f64 * 1e-3).sin()
+            }
+        };
+        let e = envelope(&t, v, 0.0, 100.0, 900);
+        assert!(e.len() <= 4 * 901);
+        assert!(e.iter().any(|p| p.1 == 5.0) && e.iter().any(|p| p.1 == -2.0));
+        assert!(e.windows(2).all(|w| w[0].0 <= w[1].0));
+    }
+
+    /// The PNG distance plot against its data: every pixel of the curve lies between the data's
+    /// extremes (no spike the data does not have), and the extremes are drawn.
+    #[test]
+    fn the_rasterised_distance_curve_is_the_data() {
+        register_font();
+        let n = 40_000;
+        let mut traj = Trajectory::<2>::new(1, 0, 2, 1 << 30);
+        traj.n_ep = 1;
+        for k in 0..n {
+            let t = k as f64 * 0.01;
+            // a smooth curve with a narrow dip and a narrow peak, and sharp turns
+            let mut d = 0.3 + 0.1 * (t * 0.7).sin() + 0.05 * ((t * 9.0).sin()).signum();
+            if k == 17_001 {
+                d = 0.004;
+            }
+            if k == 9_999 {
+                d = 0.61;
+            }
+            traj.t.push(t);
+            traj.distance.push(d);
+        }
+        let (w, h) = (1000u32, 500u32);
+        let mut buf = vec![0u8; (w * h * 3) as usize];
+        let rows = {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            barrier_distance(root, "test", &traj, 1).unwrap()
+        };
+        let (top, bottom) = rows;
+        let c = color(0);
+        let mut curve_rows = Vec::new();
+        for y in 0..h as i32 {
+            for x in 0..w as i32 {
+                let i = ((y as u32 * w + x as u32) * 3) as usize;
+                if buf[i] == c.0 && buf[i + 1] == c.1 && buf[i + 2] == c.2 {
+                    curve_rows.push((x, y));
+                }
+            }
+        }
+        // the legend's sample line is in the upper right corner: leave it out
+        let plot: Vec<i32> = curve_rows
+            .iter()
+            .filter(|(x, y)| !(*x > 700 && *y < 150))
+            .map(|p| p.1)
+            .collect();
+        assert!(!plot.is_empty());
+        let (ymin, ymax) = (plot.iter().min().unwrap(), plot.iter().max().unwrap());
+        assert!(
+            *ymin >= top - 1,
+            "the curve rises above the data's maximum: row {ymin} < {top}"
+        );
+        assert!(
+            *ymax <= bottom + 1,
+            "the curve falls below the data's minimum: row {ymax} > {bottom}"
+        );
+        assert!(
+            (*ymin - top).abs() <= 1,
+            "the peak is not drawn ({ymin} vs {top})"
+        );
+        assert!(
+            (*ymax - bottom).abs() <= 1,
+            "the dip is not drawn ({ymax} vs {bottom})"
+        );
+    }
 }
