@@ -10,7 +10,6 @@
 mod commands;
 #[cfg(feature = "daqp")]
 mod daqp;
-mod figures;
 mod io;
 
 use clap::{Parser, Subcommand};

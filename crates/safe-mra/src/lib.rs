@@ -18,6 +18,8 @@
 
 pub mod control;
 pub mod error;
+#[cfg(feature = "figures")]
+pub mod figures;
 pub mod geometry;
 pub mod kinematics;
 pub mod pipeline;

@@ -9,6 +9,7 @@
 
 use crate::io::{CliError, CliResult, to_json, write_file};
 use safe_mra::control::{DenseFilter, FilterParams, SafetyFilter};
+#[cfg(feature = "clarabel")]
 use safe_mra::mra_qp::{Problem, reference};
 use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra};
 use serde::Serialize;
@@ -24,10 +25,16 @@ struct Row {
     daqp_us: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     daqp_oneshot_us: Option<f64>,
+    #[serde(skip_serializing_if = "is_nan")]
     clarabel_us: f64,
+    #[serde(skip_serializing_if = "is_nan")]
     ratio_clarabel: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     ratio_daqp: Option<f64>,
+}
+
+fn is_nan(v: &f64) -> bool {
+    v.is_nan()
 }
 
 #[derive(Serialize)]
@@ -113,7 +120,14 @@ fn dense_qps(instances: &[FilterInstance<3>]) -> Vec<(Vec<f64>, Vec<f64>, Vec<f6
 }
 
 /// Median Clarabel time (microseconds) on the same QPs (setup included, as a per-step user
-/// pays it; Clarabel's default tolerances tightened to 1e-11, see `mra_qp::reference`).
+/// pays it; Clarabel's default tolerances tightened to 1e-11, see `mra_qp::reference`), with
+/// the `clarabel` feature.
+#[cfg(not(feature = "clarabel"))]
+fn time_clarabel(_: &[(Vec<f64>, Vec<f64>, Vec<f64>)], _: usize) -> f64 {
+    f64::NAN
+}
+
+#[cfg(feature = "clarabel")]
 fn time_clarabel(qps: &[(Vec<f64>, Vec<f64>, Vec<f64>)], solves: usize) -> f64 {
     let mut samples = Vec::with_capacity(solves);
     for s in 0..solves {

@@ -1,7 +1,7 @@
 //! `safe-mra run`: Algorithm 1 end to end — plan, simulate, verify independently, report.
 
-use crate::figures;
 use crate::io::{CliError, CliResult, read_input, to_json, write_file};
+use safe_mra::figures;
 use safe_mra::pipeline::{Outcome, execute};
 use safe_mra::report::{Summary, dir_name, regions_json, summary_of, trajectory_csv};
 use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse};

@@ -1,19 +1,20 @@
-//! The paper's figures, drawn with plotters (pure Rust; the font ships in `assets/`).
+//! The paper's figures, drawn with plotters (pure Rust; the font ships in the crate's
+//! `assets/`). Only with the `figures` feature: the control core never depends on drawing.
 //! 2D scenes are drawn as they are; 3D scenes in a fixed oblique projection.
 //!
 //! - `scene_regions`: obstacles, regions (ellipse outlines) and transition states (Fig. 2, 6)
 //! - `motion`: the arm along the way and the paths of the edge points (Fig. 3, 7)
 //! - `barrier_distance`: each edge point's distance to the current safe set boundary (Fig. 5)
 
-use crate::io::{CliError, CliResult};
+use crate::error::{Error, Result};
+use crate::geometry::{Matrix, Vector, linalg::sym_eigen};
+use crate::kinematics::{Config, Kinematics};
+use crate::regions::Region;
+use crate::route::Plan;
+use crate::scenario::Problem;
+use crate::sim::Trajectory;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use safe_mra::geometry::{Matrix, Vector, linalg::sym_eigen};
-use safe_mra::kinematics::{Config, Kinematics};
-use safe_mra::regions::Region;
-use safe_mra::route::Plan;
-use safe_mra::scenario::Problem;
-use safe_mra::sim::Trajectory;
 use std::path::Path;
 use std::sync::Once;
 
@@ -21,7 +22,7 @@ static FONT: Once = Once::new();
 
 fn register_font() {
     FONT.call_once(|| {
-        let bytes: &'static [u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+        let bytes: &'static [u8] = include_bytes!("../assets/DejaVuSans.ttf");
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, bytes);
     });
 }
@@ -142,12 +143,12 @@ impl<const D: usize> View<D> {
 }
 
 /// Vertices of `{x : a x <= b}` (every D faces whose planes meet in a point inside all faces).
-fn polytope_vertices<const D: usize>(p: &safe_mra::geometry::Polytope<D>) -> Vec<Vector<D>> {
+fn polytope_vertices<const D: usize>(p: &crate::geometry::Polytope<D>) -> Vec<Vector<D>> {
     let m = p.len();
     let mut out = Vec::new();
     let mut idx = [0usize; 3];
     fn rec<const D: usize>(
-        p: &safe_mra::geometry::Polytope<D>,
+        p: &crate::geometry::Polytope<D>,
         start: usize,
         depth: usize,
         idx: &mut [usize; 3],
@@ -267,7 +268,7 @@ impl<'a, const D: usize> Scene2<'a, D> {
         &self,
         root: &'b DrawingArea<DB, Shift>,
         title: &str,
-    ) -> Result<Chart<'b, DB>, String> {
+    ) -> std::result::Result<Chart<'b, DB>, String> {
         root.fill(&WHITE).map_err(chart_err)?;
         let ((x0, x1), (y0, y1)) = self.bounds;
         let mut chart = ChartBuilder::on(root)
@@ -290,7 +291,10 @@ impl<'a, const D: usize> Scene2<'a, D> {
     }
 
     /// Obstacles (grey) and the workspace outline.
-    fn draw_scene<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>) -> Result<(), String> {
+    fn draw_scene<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<'_, DB>,
+    ) -> std::result::Result<(), String> {
         let (lo, hi) = (self.problem.scene.lower, self.problem.scene.upper);
         // workspace wireframe (all box edges)
         for mask in 0..(1usize << D) {
@@ -358,7 +362,7 @@ impl<'a, const D: usize> Scene2<'a, D> {
         pts: &[Vector<D>],
         alpha: f64,
         size: u32,
-    ) -> Result<(), String> {
+    ) -> std::result::Result<(), String> {
         let line: Vec<_> = pts.iter().map(|p| self.view.proj(p)).collect();
         chart
             .draw_series(std::iter::once(PathElement::new(
@@ -387,7 +391,7 @@ type Chart<'b, DB> = ChartContext<
 fn legend<'b, DB: DrawingBackend + 'b>(
     chart: &mut Chart<'b, DB>,
     pos: SeriesLabelPosition,
-) -> Result<(), String> {
+) -> std::result::Result<(), String> {
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
@@ -414,7 +418,7 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     route: &[usize],
     waypoints: &[Config<D>],
     polytopes: bool,
-) -> Result<(), String> {
+) -> std::result::Result<(), String> {
     let mut chart = s.chart(
         &root,
         &format!("{}: obstacle-free regions and transition states", s.name),
@@ -521,7 +525,7 @@ fn motion<DB: DrawingBackend, const D: usize>(
     root: DrawingArea<DB, Shift>,
     s: &Scene2<'_, D>,
     traj: &Trajectory<D>,
-) -> Result<(), String> {
+) -> std::result::Result<(), String> {
     let mut chart = s.chart(
         &root,
         &format!("{}: safe motion and edge-point paths", s.name),
@@ -601,7 +605,7 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
     name: &str,
     traj: &Trajectory<D>,
     width: u32,
-) -> Result<(i32, i32), String> {
+) -> std::result::Result<(i32, i32), String> {
     root.fill(&WHITE).map_err(chart_err)?;
     let n = traj.n_ep;
     let tmax = traj.t.last().copied().unwrap_or(1.0).max(1e-6);
@@ -668,16 +672,17 @@ pub fn write_all<const D: usize>(
     problem: &Problem<D>,
     plan: &Plan<D>,
     traj: &Trajectory<D>,
-) -> CliResult<Vec<String>> {
+) -> Result<Vec<String>> {
     register_font();
     let (regions, route, waypoints) = (&plan.regions, &plan.route, &plan.waypoints);
-    let polytopes = plan.safe_set == safe_mra::route::SafeSetKind::Polytope;
-    let name = safe_mra::report::display_name(&problem.name);
+    let polytopes = plan.safe_set == crate::route::SafeSetKind::Polytope;
+    let name = crate::report::display_name(&problem.name);
     let s = Scene2::new(problem, &name);
     let (w, h) = s.size();
     let mut written = Vec::new();
-    let wrap =
-        |r: Result<(), String>, f: &str| r.map_err(|e| CliError(format!("{f}: cannot draw: {e}")));
+    let wrap = |r: std::result::Result<(), String>, f: &str| {
+        r.map_err(|e| Error::invalid(f, format!("cannot draw: {e}")))
+    };
     for ext in ["svg", "png"] {
         let f1 = dir.join(format!("scene_regions.{ext}"));
         let f2 = dir.join(format!("motion.{ext}"));
@@ -729,7 +734,7 @@ pub fn write_all<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use safe_mra::sim::Trajectory;
+    use crate::sim::Trajectory;
 
     #[test]
     fn the_envelope_keeps_every_extreme() {
