@@ -25,7 +25,7 @@ use safe_mra::pipeline::{Outcome, execute, plan_problem};
 use safe_mra::regions::{Inflator, IrisSettings, Region};
 use safe_mra::report::{regions_json, summary_of, trajectory_csv};
 use safe_mra::route::Plan;
-use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with, parse};
+use safe_mra::scenario::{Problem, Scenario, builtin, mra3d_with};
 use safe_mra::scene::Scene;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -649,15 +649,14 @@ impl PyScenario {
 /// Loads and validates a scenario file (TOML).
 #[pyfunction]
 fn load_scenario(path: PathBuf) -> PyResult<PyScenario> {
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        if e.kind() == std::io::ErrorKind::NotFound {
-            PyFileNotFoundError::new_err(format!("{}: no such file", path.display()))
-        } else {
-            PyValueError::new_err(format!("{}: cannot read: {e}", path.display()))
-        }
-    })?;
-    let inner =
-        parse(&text).map_err(|e| PyValueError::new_err(format!("{}: {e}", path.display())))?;
+    if !path.exists() {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "{}: no such file",
+            path.display()
+        )));
+    }
+    let inner = safe_mra::scenario::parse_file(&path)
+        .map_err(|e| PyValueError::new_err(format!("{}: {e}", path.display())))?;
     Ok(PyScenario { inner })
 }
 

@@ -78,7 +78,7 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
 
 /// The robot's collision bodies as the verifier sees them.
 pub fn bodies<const D: usize>(p: &Problem<D>) -> Vec<Body> {
-    Body::chain(p.robot.edge_points(), p.radius)
+    p.bodies.clone()
 }
 
 /// Runs Algorithm 1 on an existing plan and verifies every step.

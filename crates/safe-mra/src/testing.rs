@@ -164,17 +164,24 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
         robot: RobotSpec {
             model: crate::scenario::ModelKind::Rod,
             links: vec![l],
-            radius: 0.0,
+            radius: None,
             base_axes: None,
             joints: vec![],
+            file: None,
+            base_link: None,
+            tip_link: None,
+            base: None,
+            package_dirs: vec![],
         },
         start: ConfigSpec {
             base: base(center(0), a0),
             angles: vec![a0],
+            joints: Default::default(),
         },
         goal: ConfigSpec {
             base: base(center(n - 1), a1),
             angles: vec![a1],
+            joints: Default::default(),
         },
         controller: crate::sim::SimSettings::default(),
         regions: RegionsSpec::default(),
@@ -201,6 +208,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
             let c = ConfigSpec {
                 base: vec![x, rng.range(1.5, 4.5), 0.2],
                 angles: angles(rng),
+                joints: Default::default(),
             };
             let q = Config::new(Vector::<3>::from_column_slice(&c.base), c.angles.clone());
             let mut pts = vec![Vector::<3>::zeros(); n_ep];
@@ -246,9 +254,14 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         robot: RobotSpec {
             model: crate::scenario::ModelKind::Mra,
             links,
-            radius: 0.0,
+            radius: None,
             base_axes: None,
             joints: vec![],
+            file: None,
+            base_link: None,
+            tip_link: None,
+            base: None,
+            package_dirs: vec![],
         },
         start,
         goal,

@@ -4,7 +4,7 @@ use crate::io::{CliError, CliResult, read_input, to_json, write_file};
 use safe_mra::figures;
 use safe_mra::pipeline::{Outcome, execute};
 use safe_mra::report::{Summary, dir_name, regions_json, summary_of, trajectory_csv};
-use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse};
+use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse, parse_file};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -31,8 +31,17 @@ pub fn load(scenario: Option<&str>, n_ep: Option<usize>) -> CliResult<Scenario> 
             names.join(", ")
         )));
     }
-    let text = read_input(name)?;
-    parse(&text).map_err(|e| CliError(format!("{name}: {e}")))
+    if name == "-" {
+        let text = read_input(name)?;
+        return parse(&text).map_err(|e| CliError(format!("<stdin>: {e}")));
+    }
+    parse_file(Path::new(name)).map_err(|e| match e {
+        // the file's own errors already name it
+        safe_mra::Error::Invalid { ref field, .. } if field.starts_with(name) => {
+            CliError(e.to_string())
+        }
+        e => CliError(format!("{name}: {e}")),
+    })
 }
 
 /// Plans, simulates and verifies `p`, with a progress bar on stderr when `progress`.

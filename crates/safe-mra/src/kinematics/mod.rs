@@ -30,14 +30,17 @@
 //! model is safe between samples exactly when this bound is right; `tests.rs` checks it against
 //! the true motion of every model.
 
+pub mod mesh;
 mod mra;
 mod rod;
 mod serial;
 pub mod trig;
+pub mod urdf;
 
 pub use mra::Mra;
 pub use rod::Rod;
 pub use serial::{Joint, JointKind, Serial, SerialJoint, SerialPoint};
+pub use urdf::{BaseModel, CollisionBody, UrdfOptions, UrdfRobot};
 
 use crate::error::{Error, Result};
 use crate::geometry::Vector;
@@ -161,6 +164,12 @@ pub trait Kinematics<const D: usize> {
     fn joint_limits(&self, j: usize) -> [f64; 2] {
         let _ = j;
         [f64::NEG_INFINITY, f64::INFINITY]
+    }
+    /// The largest rate `|q_dot_j|` joint `j` allows (URDF `<limit velocity>`; infinite where
+    /// there is none). The simulator's input box uses it.
+    fn joint_rate_limit(&self, j: usize) -> f64 {
+        let _ = j;
+        f64::INFINITY
     }
     /// Whether any joint has a finite position limit (lets the control step skip the limit
     /// rows of models that have none).
@@ -307,6 +316,7 @@ pub(crate) trait AnyDim<const D: usize> {
     fn joint_wraps(&self, j: usize) -> bool;
     fn joint_limits(&self, j: usize) -> [f64; 2];
     fn has_joint_limits(&self) -> bool;
+    fn joint_rate_limit(&self, j: usize) -> f64;
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
     fn forward(&self, q: &Config<D>, state: &mut KinState<D>);
     fn prepare(&self, q: &Config<D>, state: &mut KinState<D>);
@@ -338,6 +348,9 @@ macro_rules! kinematics_via_any_dim {
             }
             fn has_joint_limits(&self) -> bool {
                 AnyDim::<$d>::has_joint_limits(self)
+            }
+            fn joint_rate_limit(&self, j: usize) -> f64 {
+                AnyDim::<$d>::joint_rate_limit(self, j)
             }
             fn positions(&self, q: &Config<$d>, p: &mut [Vector<$d>]) {
                 AnyDim::<$d>::positions(self, q, p)
@@ -393,6 +406,9 @@ impl<const D: usize> Kinematics<D> for Robot<D> {
     }
     fn has_joint_limits(&self) -> bool {
         dispatch!(self, r => AnyDim::<D>::has_joint_limits(r))
+    }
+    fn joint_rate_limit(&self, j: usize) -> f64 {
+        dispatch!(self, r => AnyDim::<D>::joint_rate_limit(r, j))
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         dispatch!(self, r => AnyDim::<D>::positions(r, q, points))

@@ -116,6 +116,9 @@ impl<const D: usize> AnyDim<D> for Mra {
     fn has_joint_limits(&self) -> bool {
         false
     }
+    fn joint_rate_limit(&self, _j: usize) -> f64 {
+        f64::INFINITY
+    }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         let (s1, c1) = super::trig::sin_cos(q.joints[0]);
         points[0] = q.base;

@@ -61,6 +61,9 @@ impl<const D: usize> AnyDim<D> for Rod {
     fn has_joint_limits(&self) -> bool {
         false
     }
+    fn joint_rate_limit(&self, _j: usize) -> f64 {
+        f64::INFINITY
+    }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         let (s, c) = super::trig::sin_cos(q.joints[0]);
         points[0] = q.base;

@@ -106,6 +106,8 @@ pub struct Serial {
     outer: Vec<Matrix3<f64>>,
     skew: Vec<Matrix3<f64>>,
     reach: f64,
+    /// `|q_dot_j|` at most (empty: none).
+    rate_limits: Vec<f64>,
 }
 
 fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -233,7 +235,30 @@ impl Serial {
             outer,
             skew: skews,
             reach,
+            rate_limits: Vec::new(),
         })
+    }
+
+    /// The same chain with joint rate limits `|q_dot_j| <= limits[j]` (infinite for none).
+    pub fn with_rate_limits(mut self, limits: Vec<f64>) -> Result<Self> {
+        if limits.len() != self.joints.len() {
+            return Err(Error::invalid(
+                "robot.joints",
+                format!(
+                    "{} rate limits for {} joints",
+                    limits.len(),
+                    self.joints.len()
+                ),
+            ));
+        }
+        if let Some(i) = limits.iter().position(|v| !(*v > 0.0)) {
+            return Err(Error::invalid(
+                format!("robot.joints[{i}]"),
+                "a rate limit must be positive",
+            ));
+        }
+        self.rate_limits = limits;
+        Ok(self)
     }
 
     /// The legacy `chain`: revolute joints, each followed by its link; edge points at the base
@@ -389,6 +414,9 @@ impl<const D: usize> AnyDim<D> for Serial {
     }
     fn has_joint_limits(&self) -> bool {
         self.joints.iter().any(|j| j.limits.is_some())
+    }
+    fn joint_rate_limit(&self, j: usize) -> f64 {
+        self.rate_limits.get(j).copied().unwrap_or(f64::INFINITY)
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         self.walk(q, |_, _, _, _| {}, |i, x| points[i] = from3(x));

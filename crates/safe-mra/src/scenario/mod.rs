@@ -98,10 +98,15 @@ pub struct ObstacleSpec {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConfigSpec {
-    /// Edge point 1 (the base); for `mra` its z stays fixed.
+    /// Edge point 1 (the base); for `mra` its z stays fixed. A `urdf` robot gives x, y, z of
+    /// `base_link`, and its yaw unless `base = "holonomic"` or `"fixed"`.
     pub base: Vec<f64>,
-    /// `theta_1 .. theta_{N_ep-1}` in radians.
+    /// `theta_1 .. theta_{N_ep-1}` in radians (`rod`, `mra`, `chain`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub angles: Vec<f64>,
+    /// A `urdf` robot's joints by URDF name (the others start at 0, clamped into their limits).
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub joints: std::collections::BTreeMap<String, f64>,
 }
 
 /// `[regions]`; every key optional.
@@ -148,8 +153,10 @@ pub struct Problem<const D: usize> {
     /// Explicit seeds, if any.
     pub seeds: Option<Vec<Vec<Vector<D>>>>,
     /// Column name of each joint coordinate in `trajectory.csv` (`theta_1 ..` for the rod, mra
-    /// and chain).
+    /// and chain; `base_yaw`, `q_<joint>` for a urdf robot).
     pub joint_names: Vec<String>,
+    /// The collision bodies the verifier checks (capsules between edge points, spheres).
+    pub bodies: Vec<crate::verify::Body>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -177,9 +184,17 @@ impl Scenario {
     }
 }
 
-/// Parses and validates scenario text. Errors name the key (TOML errors also the line).
-pub fn parse(text: &str) -> Result<Scenario> {
-    let file: ScenarioFile = toml::from_str(text).map_err(|e| {
+/// Reads, parses and validates a scenario file; files it names (a URDF) are relative to its
+/// folder. Errors name the key (TOML errors also the line).
+pub fn parse_file(path: &std::path::Path) -> Result<Scenario> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::invalid(path.display().to_string(), format!("cannot read: {e}")))?;
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+    from_file_in(toml_file(&text)?, dir.or(Some(std::path::Path::new("."))))
+}
+
+fn toml_file(text: &str) -> Result<ScenarioFile> {
+    toml::from_str(text).map_err(|e| {
         let msg = e.message().to_string();
         let loc = e.span().map(|s| {
             let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
@@ -189,12 +204,22 @@ pub fn parse(text: &str) -> Result<Scenario> {
             loc.unwrap_or_else(|| "file".into()),
             format!("malformed scenario: {msg}"),
         )
-    })?;
-    from_file(file)
+    })
 }
 
-/// Validates a parsed file.
+/// Parses and validates scenario text (files it names are relative to the current folder).
+/// Errors name the key (TOML errors also the line).
+pub fn parse(text: &str) -> Result<Scenario> {
+    from_file(toml_file(text)?)
+}
+
+/// Validates a parsed file (files it names relative to the current folder).
 pub fn from_file(file: ScenarioFile) -> Result<Scenario> {
+    from_file_in(file, None)
+}
+
+/// Validates a parsed file whose named files are relative to `dir`.
+pub fn from_file_in(file: ScenarioFile, dir: Option<&std::path::Path>) -> Result<Scenario> {
     let dim = file.workspace.min.len();
     if file.workspace.max.len() != dim {
         return Err(Error::invalid(
@@ -206,8 +231,8 @@ pub fn from_file(file: ScenarioFile) -> Result<Scenario> {
         ));
     }
     match dim {
-        2 => Ok(Scenario::D2(Box::new(build::<2>(file)?))),
-        3 => Ok(Scenario::D3(Box::new(build::<3>(file)?))),
+        2 => Ok(Scenario::D2(Box::new(build::<2>(file, dir)?))),
+        3 => Ok(Scenario::D3(Box::new(build::<3>(file, dir)?))),
         d => Err(Error::invalid(
             "workspace.min",
             format!("a {d}D workspace; only 2D and 3D are supported"),
@@ -307,7 +332,7 @@ fn check_tolerances<const D: usize>(sim: &SimSettings, robot: &Robot<D>) -> Resu
     Ok(())
 }
 
-fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
+fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> Result<Problem<D>> {
     if file.name.len() > MAX_NAME_BYTES {
         return Err(Error::invalid(
             "name",
@@ -355,22 +380,78 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
             }
         }
     }
-    let robot = file.robot.build::<D>()?;
-    let radius = file.robot.radius;
+    let built = file.robot.build_robot::<D>(dir)?;
+    let robot = built.robot.clone();
+    let radius = built.radius;
     let config = |c: &ConfigSpec, what: &str| -> Result<Config<D>> {
-        let base = vector::<D>(&c.base, &format!("{what}.base"))?;
         let nj = robot.joint_count();
-        if c.angles.len() != nj {
+        let Some(base_kind) = built.base else {
+            let base = vector::<D>(&c.base, &format!("{what}.base"))?;
+            if !c.joints.is_empty() {
+                return Err(Error::invalid(
+                    format!("{what}.joints"),
+                    "only a urdf robot names its joints; give `angles`",
+                ));
+            }
+            if c.angles.len() != nj {
+                return Err(Error::invalid(
+                    format!("{what}.angles"),
+                    format!(
+                        "has {} entries, expected {nj} (one per joint)",
+                        c.angles.len()
+                    ),
+                ));
+            }
+            check_finite(&format!("{what}.angles"), &c.angles)?;
+            return Ok(Config::new(base, c.angles.clone()));
+        };
+        // a urdf robot: x, y, z (and yaw) of base_link, joints by name
+        let yaw = base_kind == crate::kinematics::BaseModel::HolonomicYaw;
+        let want = if yaw { D + 1 } else { D };
+        if c.base.len() != want {
             return Err(Error::invalid(
-                format!("{what}.angles"),
+                format!("{what}.base"),
                 format!(
-                    "has {} entries, expected {nj} (one per joint)",
-                    c.angles.len(),
+                    "has {} entries, expected {want} (x, y, z of base_link{})",
+                    c.base.len(),
+                    if yaw { ", then its yaw" } else { "" }
                 ),
             ));
         }
-        check_finite(&format!("{what}.angles"), &c.angles)?;
-        Ok(Config::new(base, c.angles.clone()))
+        check_finite(&format!("{what}.base"), &c.base)?;
+        if !c.angles.is_empty() {
+            return Err(Error::invalid(
+                format!("{what}.angles"),
+                "a urdf robot names its joints: give `joints = { name = value }`",
+            ));
+        }
+        let mut q = vec![0.0; nj];
+        for (j, v) in q.iter_mut().enumerate() {
+            let [lo, hi] = robot.joint_limits(j);
+            *v = 0.0f64.clamp(lo, hi);
+        }
+        if yaw {
+            q[0] = c.base[D];
+        }
+        for (name, v) in &c.joints {
+            let Some(j) = built.urdf_names.iter().position(|n| n == name) else {
+                return Err(Error::invalid(
+                    format!("{what}.joints.{name}"),
+                    format!(
+                        "no actuated joint of that name on the chain (joints: {})",
+                        built.urdf_names.join(", ")
+                    ),
+                ));
+            };
+            if !v.is_finite() {
+                return Err(Error::invalid(
+                    format!("{what}.joints.{name}"),
+                    "must be finite",
+                ));
+            }
+            q[j] = *v;
+        }
+        Ok(Config::new(Vector::<D>::from_column_slice(&c.base[..D]), q))
     };
     let mut start = config(&file.start, "start")?;
     let mut goal = config(&file.goal, "goal")?;
@@ -396,8 +477,17 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
             ));
         }
     }
+    let bodies: Vec<crate::verify::Body> = built
+        .bodies
+        .iter()
+        .map(|b| crate::verify::Body {
+            a: b.a,
+            b: b.b,
+            radius: b.radius,
+        })
+        .collect();
     for (q, what) in [(&start, "start"), (&goal, "goal")] {
-        check_free(&scene, &verify_obstacles, &robot, radius, q, what)?;
+        check_free(&scene, &verify_obstacles, &robot, &bodies, q, what)?;
     }
     file.controller.validate()?;
     check_tolerances(&file.controller, &robot)?;
@@ -454,11 +544,10 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
         }
     };
     let sim = file.controller;
-    let joint_names = (1..=robot.joint_count())
-        .map(|j| format!("theta_{j}"))
-        .collect();
+    let joint_names = built.joint_names;
     Ok(Problem {
         joint_names,
+        bodies,
         name: file.name.clone(),
         scene,
         verify_obstacles,
@@ -473,52 +562,59 @@ fn build<const D: usize>(file: ScenarioFile) -> Result<Problem<D>> {
     })
 }
 
-/// The configuration must lie in the workspace and clear of every obstacle.
+/// The configuration must lie strictly inside the workspace and every body clear of every
+/// obstacle.
 fn check_free<const D: usize>(
     scene: &Scene<D>,
     obstacles: &[VerifyObstacle<D>],
     robot: &Robot<D>,
-    radius: f64,
+    bodies: &[crate::verify::Body],
     q: &Config<D>,
     what: &str,
 ) -> Result<()> {
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
-    // strictly inside: a region needs room around every edge point
     let tol = 1e-6 * scene.extent();
-    for (i, p) in pts.iter().enumerate() {
-        for k in 0..D {
-            if p[k] - radius < scene.lower[k] || p[k] + radius > scene.upper[k] {
-                return Err(Error::invalid(
-                    what,
-                    format!(
-                        "edge point {} at {:?} is outside the workspace (with the link radius {radius})",
-                        i + 1,
-                        p.as_slice()
-                    ),
-                ));
-            }
-            if p[k] - radius < scene.lower[k] + tol || p[k] + radius > scene.upper[k] - tol {
-                return Err(Error::invalid(
-                    what,
-                    format!(
-                        "edge point {} at {:?} touches the workspace boundary along axis {k}; move it inside",
-                        i + 1,
-                        p.as_slice()
-                    ),
-                ));
+    for b in bodies {
+        for i in [b.a, b.b] {
+            let p = pts[i];
+            for k in 0..D {
+                if p[k] - b.radius < scene.lower[k] || p[k] + b.radius > scene.upper[k] {
+                    return Err(Error::invalid(
+                        what,
+                        format!(
+                            "edge point {} at {:?} is outside the workspace (with the body radius {})",
+                            i + 1,
+                            p.as_slice(),
+                            b.radius
+                        ),
+                    ));
+                }
+                if p[k] - b.radius < scene.lower[k] + tol || p[k] + b.radius > scene.upper[k] - tol
+                {
+                    return Err(Error::invalid(
+                        what,
+                        format!(
+                            "edge point {} at {:?} touches the workspace boundary along axis {k}; move it inside",
+                            i + 1,
+                            p.as_slice()
+                        ),
+                    ));
+                }
             }
         }
     }
-    for l in 0..pts.len() - 1 {
+    for (l, b) in bodies.iter().enumerate() {
         for (o, ob) in obstacles.iter().enumerate() {
-            let c = segment_clearance(&pts[l], &pts[l + 1], radius, ob);
+            let c = segment_clearance(&pts[b.a], &pts[b.b], b.radius, ob);
             if c <= 0.0 {
                 return Err(Error::invalid(
                     what,
                     format!(
-                        "the {what} configuration is in collision: link {} hits obstacle {o} (clearance {c:.4})",
-                        l + 1
+                        "the {what} configuration is in collision: body {} (edge points {} to {}) hits obstacle {o} (clearance {c:.4})",
+                        l + 1,
+                        b.a + 1,
+                        b.b + 1
                     ),
                 ));
             }

@@ -1,9 +1,12 @@
 //! The `robot` table of scenario files and of `safe-mra filter` input.
 
 use crate::error::{Error, Result, check_finite};
-use crate::kinematics::{Joint, Model, Mra, Robot, Rod, Serial};
+use crate::kinematics::{
+    BaseModel, CollisionBody, Joint, Kinematics, Model, Mra, Robot, Rod, Serial, UrdfOptions, urdf,
+};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
 
 /// The most edge points (and joints) a robot may have: the dense reference path and the
 /// planner's per-link work grow with the square of it, and a 256-point arm already plans in
@@ -20,6 +23,8 @@ pub enum ModelKind {
     Mra,
     /// A serial chain of revolute joints given by axes and links.
     Chain,
+    /// A URDF robot's chain from `base_link` to `tip_link`.
+    Urdf,
 }
 
 /// A robot as written in a scenario file.
@@ -41,15 +46,50 @@ pub struct RobotSpec {
     /// Link lengths (rod: exactly one; mra: one or more). Not used by `chain`.
     #[serde(default)]
     pub links: Vec<f64>,
-    /// Link radius in metres (default 0).
-    #[serde(default)]
-    pub radius: f64,
+    /// Link radius in metres (default 0; for `urdf` it replaces the collision bodies fitted
+    /// to the file's geometry).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
     /// Chain only: workspace axes the base translates along (default `[0, 1]`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub base_axes: Option<Vec<usize>>,
     /// Chain only: the joints.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub joints: Vec<JointSpec>,
+    /// Urdf only: the URDF file, relative to the scenario file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// Urdf only: the link the mobile base moves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base_link: Option<String>,
+    /// Urdf only: the end of the actuated chain.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_link: Option<String>,
+    /// Urdf only: `fixed`, `holonomic` (x, y) or `holonomic_yaw` (x, y, yaw; default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<BaseModel>,
+    /// Urdf only: folders holding package folders for `package://` mesh paths, relative to the
+    /// scenario file.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub package_dirs: Vec<String>,
+}
+
+/// A robot built from its spec, with what the rest of the scenario needs to know about it.
+#[derive(Clone, Debug)]
+pub struct BuiltRobot<const D: usize> {
+    /// The kinematic model.
+    pub robot: Robot<D>,
+    /// The name of each joint coordinate (`theta_1 ..`, or `q_<URDF name>`), for
+    /// `trajectory.csv`.
+    pub joint_names: Vec<String>,
+    /// URDF joint names as the file spells them (empty for the other models).
+    pub urdf_names: Vec<String>,
+    /// The collision bodies.
+    pub bodies: Vec<CollisionBody>,
+    /// The largest body radius: every region keeps this far from obstacles.
+    pub radius: f64,
+    /// The URDF base model, if any.
+    pub base: Option<BaseModel>,
 }
 
 /// One joint of a `chain`.
@@ -67,14 +107,107 @@ impl RobotSpec {
     pub fn natural_dimension(&self) -> Option<usize> {
         match self.model {
             ModelKind::Rod => Some(2),
-            ModelKind::Mra => Some(3),
+            ModelKind::Mra | ModelKind::Urdf => Some(3),
             ModelKind::Chain => None,
         }
     }
 
-    /// Builds and validates the kinematic model for a `D`-dimensional workspace.
+    /// Builds and validates the robot for a `D`-dimensional workspace, with the bodies and
+    /// names; a URDF file is read relative to `dir` (none: the current folder).
+    pub fn build_robot<const D: usize>(&self, dir: Option<&Path>) -> Result<BuiltRobot<D>> {
+        if self.model != ModelKind::Urdf {
+            for (set, key) in [
+                (self.file.is_some(), "file"),
+                (self.base_link.is_some(), "base_link"),
+                (self.tip_link.is_some(), "tip_link"),
+                (self.base.is_some(), "base"),
+                (!self.package_dirs.is_empty(), "package_dirs"),
+            ] {
+                if set {
+                    return Err(Error::invalid(
+                        format!("robot.{key}"),
+                        "only a urdf robot has this key",
+                    ));
+                }
+            }
+            let robot = self.build::<D>()?;
+            let r = self.radius.unwrap_or(0.0);
+            let n = robot.edge_points();
+            let joint_names = (1..=robot.joint_count())
+                .map(|j| format!("theta_{j}"))
+                .collect();
+            return Ok(BuiltRobot {
+                bodies: (0..n - 1)
+                    .map(|i| CollisionBody {
+                        a: i,
+                        b: i + 1,
+                        radius: r,
+                    })
+                    .collect(),
+                robot,
+                joint_names,
+                urdf_names: vec![],
+                radius: r,
+                base: None,
+            });
+        }
+        if D != 3 {
+            return Err(Error::invalid(
+                "robot.model",
+                "a urdf robot needs a 3D workspace",
+            ));
+        }
+        if !self.links.is_empty() || !self.joints.is_empty() || self.base_axes.is_some() {
+            return Err(Error::invalid(
+                "robot",
+                "a urdf robot takes its links and joints from the file: remove links, joints and base_axes",
+            ));
+        }
+        let need = |v: &Option<String>, key: &str| {
+            v.clone().ok_or_else(|| {
+                Error::invalid(format!("robot.{key}"), "a urdf robot needs this key")
+            })
+        };
+        let at = |p: &str| match dir {
+            Some(d) => d.join(p),
+            None => PathBuf::from(p),
+        };
+        let opt = UrdfOptions {
+            file: at(&need(&self.file, "file")?),
+            base_link: need(&self.base_link, "base_link")?,
+            tip_link: need(&self.tip_link, "tip_link")?,
+            base: self.base.unwrap_or(BaseModel::HolonomicYaw),
+            package_dirs: self.package_dirs.iter().map(|d| at(d)).collect(),
+            radius: self.radius,
+        };
+        let u = urdf::load(&opt)?;
+        let radius = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
+        let robot = Robot::new(Model::Serial(u.serial))?;
+        Ok(BuiltRobot {
+            robot,
+            joint_names: u
+                .joint_names
+                .iter()
+                .map(|n| {
+                    if n == "base_yaw" {
+                        n.clone()
+                    } else {
+                        format!("q_{n}")
+                    }
+                })
+                .collect(),
+            urdf_names: u.joint_names,
+            bodies: u.bodies,
+            radius,
+            base: Some(u.base),
+        })
+    }
+
+    /// Builds and validates the kinematic model of a `rod`, `mra` or `chain` for a
+    /// `D`-dimensional workspace (a `urdf` needs [`build_robot`](Self::build_robot)).
     pub fn build<const D: usize>(&self) -> Result<Robot<D>> {
-        if !self.radius.is_finite() || self.radius < 0.0 {
+        let radius = self.radius.unwrap_or(0.0);
+        if !radius.is_finite() || radius < 0.0 {
             return Err(Error::invalid(
                 "robot.radius",
                 "must be a finite number >= 0",
@@ -134,6 +267,12 @@ impl RobotSpec {
                     ));
                 }
                 Model::Serial(Serial::chain(axes, joints)?)
+            }
+            ModelKind::Urdf => {
+                return Err(Error::invalid(
+                    "robot.model",
+                    "a urdf robot is loaded from its file (with the scenario's folder)",
+                ));
             }
         };
         Robot::new(model)

@@ -353,19 +353,21 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     let mut filter = SafetyFilter::new(robot);
     let mut guard = StepGuard::new(robot);
     let mut detour_solver = TransitionSolver::new(robot);
+    // the input box: the settings' speeds, and the robot's own joint rate limits
     let (mut lo, mut hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
-    let limits = settings.max_base_speed.is_some() || settings.max_joint_rate.is_some();
     for j in 0..m {
         let lim = if j < n1 {
-            settings.max_base_speed
+            settings.max_base_speed.unwrap_or(f64::INFINITY)
         } else {
-            settings.max_joint_rate
+            settings
+                .max_joint_rate
+                .unwrap_or(f64::INFINITY)
+                .min(robot.joint_rate_limit(j - n1))
         };
-        if let Some(v) = lim {
-            lo[j] = -v;
-            hi[j] = v;
-        }
+        lo[j] = -lim;
+        hi[j] = lim;
     }
+    let limits = lo.iter().any(|v| v.is_finite());
     let params = FilterParams {
         alpha: settings.alpha,
         weights: None,
