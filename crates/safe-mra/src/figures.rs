@@ -363,12 +363,21 @@ impl<'a, const D: usize> Scene2<'a, D> {
         alpha: f64,
         size: u32,
     ) -> std::result::Result<(), String> {
+        // the robot as its collision bodies' axes (a sphere body is its centre's dot)
         let line: Vec<_> = pts.iter().map(|p| self.view.proj(p)).collect();
         chart
-            .draw_series(std::iter::once(PathElement::new(
-                line.clone(),
-                RGBColor(40, 40, 200).mix(alpha).stroke_width(2),
-            )))
+            .draw_series(
+                self.problem
+                    .bodies
+                    .iter()
+                    .filter(|b| b.a != b.b && b.a < line.len() && b.b < line.len())
+                    .map(|b| {
+                        PathElement::new(
+                            vec![line[b.a], line[b.b]],
+                            RGBColor(40, 40, 200).mix(alpha).stroke_width(2),
+                        )
+                    }),
+            )
             .map_err(|e| e.to_string())?;
         chart
             .draw_series(

@@ -54,6 +54,7 @@ struct Checking<'a, 'p, const D: usize> {
     problem: &'a Problem<D>,
     accel: Vec<f64>,
     eps: Vec<f64>,
+    limits: Vec<[f64; 2]>,
     progress: &'p mut dyn FnMut(usize, usize),
 }
 
@@ -63,6 +64,7 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
     }
     fn on_step(&mut self, s: &StepView<'_, D>) {
         self.verifier.check_pose(s.step, s.points_after);
+        self.verifier.check_joints(&s.after.joints, &self.limits);
         if s.dt > 0.0 {
             self.problem
                 .robot
@@ -93,6 +95,9 @@ pub fn simulate_and_verify<const D: usize>(
         problem: p,
         accel: vec![0.0; n],
         eps: vec![0.0; n],
+        limits: (0..p.robot.joint_count())
+            .map(|j| p.robot.joint_limits(j))
+            .collect(),
         progress,
     };
     let (trajectory, report) = simulate_plan(&p.robot, plan, &p.start, &p.sim, &mut obs)?;

@@ -92,6 +92,10 @@ pub struct Summary {
     pub min_clearance_at_samples: Option<f64>,
     /// Samples with a collision (independent check).
     pub collisions: usize,
+    /// Steps with a joint outside its position limits (independent check).
+    pub joint_limit_steps: usize,
+    /// The largest distance a joint was outside its limits (rad or m; 0: always inside).
+    pub max_joint_limit_excess: f64,
     /// The filter's timing.
     pub qp: Qp,
     /// Steps the sampled-data guard scaled.
@@ -117,7 +121,7 @@ pub struct Summary {
 impl Summary {
     /// Whether the run succeeded: goal reached, no collision.
     pub fn ok(&self) -> bool {
-        self.reached_goal && self.collisions == 0
+        self.reached_goal && self.collisions == 0 && self.joint_limit_steps == 0
     }
 }
 
@@ -136,6 +140,8 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         min_clearance: finite(o.verdict.min_clearance_continuous),
         min_clearance_at_samples: finite(o.verdict.min_clearance),
         collisions: o.verdict.colliding_steps,
+        joint_limit_steps: o.verdict.joint_limit_steps,
+        max_joint_limit_excess: o.verdict.max_joint_limit_excess,
         qp: Qp {
             median_us: o.report.qp_median_us,
             max_us: o.report.qp_max_us,
@@ -194,9 +200,10 @@ pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
     })
 }
 
-/// Column names of the configuration in `trajectory.csv`: `base_<axis>` then one per joint.
+/// Column names of the configuration in `trajectory.csv`: the base's coordinates
+/// (`base_<axis>`; `base_x`, `base_y`, `base_z` for a URDF robot) then one per joint.
 pub fn config_columns<const D: usize>(p: &Problem<D>) -> Vec<String> {
-    let mut cols: Vec<String> = (0..D).map(|k| format!("base_{k}")).collect();
+    let mut cols = p.base_names.clone();
     cols.extend(p.joint_names.iter().cloned());
     cols
 }

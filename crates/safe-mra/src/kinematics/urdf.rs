@@ -87,6 +87,8 @@ pub struct UrdfRobot {
     pub bodies: Vec<CollisionBody>,
     /// The base model.
     pub base: BaseModel,
+    /// The edge point at the origin of `tip_link`'s frame.
+    pub tip: usize,
 }
 
 fn err(file: &Path, what: impl std::fmt::Display) -> Error {
@@ -120,6 +122,10 @@ fn resolve_mesh(
             roots.extend(std::env::split_paths(&p));
         }
         roots.extend(dir.ancestors().map(Path::to_path_buf));
+        // and above the file's real location (robot packages are often reached by symlinks)
+        if let Ok(real) = dir.canonicalize() {
+            roots.extend(real.ancestors().map(Path::to_path_buf));
+        }
         for root in &roots {
             let cand = root.join(pkg).join(rel);
             if cand.is_file() {
@@ -248,6 +254,107 @@ fn seg_dist(p: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
         0.0
     };
     (p - (a + d * t)).norm()
+}
+
+/// Samples of a prismatic segment end's travel: the distance to a segment is 1-Lipschitz in
+/// its end point, so the largest distance at samples `delta` apart, plus `delta / 2`, bounds it
+/// over the whole travel.
+const PRISMATIC_SAMPLES: usize = 33;
+
+/// The smallest radius of a capsule around the chain segment from `a` to the end `ends[0]`
+/// (a revolute joint's origin or the tip), or to any point between `ends[0]` and `ends[1]`
+/// (a prismatic joint's travel), that covers every item.
+fn chain_radius(items: &Items, a: &Vector3<f64>, ends: &[Vector3<f64>]) -> f64 {
+    let cover = |e: &Vector3<f64>| {
+        items
+            .iter()
+            .map(|(c, r)| seg_dist(c, a, e) + r)
+            .fold(0.0, f64::max)
+    };
+    match ends {
+        [e] => cover(e),
+        [lo, hi] => {
+            let k = PRISMATIC_SAMPLES - 1;
+            let delta = (hi - lo).norm() / k as f64;
+            (0..=k)
+                .map(|i| cover(&lo.lerp(hi, i as f64 / k as f64)))
+                .fold(0.0, f64::max)
+                + delta / 2.0
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+/// A sphere around every item: centred in their bounding box.
+fn bounding_sphere(items: &Items) -> (Vector3<f64>, f64) {
+    let (lo, hi) = items.iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), (c, r)| {
+            (
+                lo.inf(&(c - Vector3::repeat(*r))),
+                hi.sup(&(c + Vector3::repeat(*r))),
+            )
+        },
+    );
+    let centre = (lo + hi) * 0.5;
+    let r = items
+        .iter()
+        .map(|(c, r)| (c - centre).norm() + r)
+        .fold(0.0, f64::max);
+    (centre, r)
+}
+
+/// A capsule around every item along their principal axis (largest eigenvector of the
+/// centres' covariance), with its ends pulled in from the extreme projections by the
+/// fraction of the cross-section radius that gives the smallest covering radius (the ends'
+/// half-spheres then still cover the extremes). For long links off the chain's axis
+/// (a torso with its head, a mast) this is far tighter than a sphere.
+fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
+    let n = items.len() as f64;
+    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
+    let cov = items
+        .iter()
+        .map(|(c, _)| (c - mean) * (c - mean).transpose())
+        .sum::<Matrix3<f64>>()
+        / n;
+    let eig = cov.symmetric_eigen();
+    let k = eig.eigenvalues.imax();
+    let axis = eig.eigenvectors.column(k).into_owned();
+    let axis = if axis.norm() > 0.0 {
+        axis.normalize()
+    } else {
+        Vector3::z()
+    };
+    let (mut tmin, mut tmax, mut rp) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for (c, r) in items {
+        let d = c - mean;
+        let t = d.dot(&axis);
+        tmin = tmin.min(t);
+        tmax = tmax.max(t);
+        rp = rp.max((d - axis * t).norm() + r);
+    }
+    let mut best = (mean, mean, f64::INFINITY);
+    for step in 0..=8 {
+        let s = rp * step as f64 / 8.0;
+        let (t0, t1) = if tmin + s <= tmax - s {
+            (tmin + s, tmax - s)
+        } else {
+            let m = (tmin + tmax) / 2.0;
+            (m, m)
+        };
+        let (p, q) = (mean + axis * t0, mean + axis * t1);
+        let r = items
+            .iter()
+            .map(|(c, r)| seg_dist(c, &p, &q) + r)
+            .fold(0.0, f64::max);
+        if r < best.2 {
+            best = (p, q, r);
+        }
+    }
+    best
 }
 
 /// `text` without its XML comments (generated URDFs keep xacro in comments).
@@ -542,7 +649,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     // collision bodies
     let mut bodies: Vec<CollisionBody> = Vec::new();
     let mut extra: Vec<SerialPoint> = Vec::new();
-    let mut extra_body: Vec<(usize, f64)> = Vec::new(); // (index into extra, radius)
+    let mut extra_body: Vec<(usize, usize, f64)> = Vec::new(); // (ends in extra, radius)
     if let Some(r) = opt.radius {
         if !(r.is_finite() && r >= 0.0) {
             return Err(Error::invalid(
@@ -591,47 +698,35 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
             } else {
                 (vec![], None)
             };
-            let (lo, hi) = items.iter().fold(
-                (
-                    Vector3::repeat(f64::INFINITY),
-                    Vector3::repeat(f64::NEG_INFINITY),
-                ),
-                |(lo, hi), (c, r)| {
-                    (
-                        lo.inf(&(c - Vector3::repeat(*r))),
-                        hi.sup(&(c + Vector3::repeat(*r))),
-                    )
-                },
-            );
-            let centre = (lo + hi) * 0.5;
-            let r_sph = items
-                .iter()
-                .map(|(c, r)| (c - centre).norm() + r)
-                .fold(0.0, f64::max);
-            let r_seg = b_idx.map(|_| {
-                ends.iter()
-                    .map(|e| {
-                        items
-                            .iter()
-                            .map(|(c, r)| seg_dist(c, &a, e) + r)
-                            .fold(0.0, f64::max)
-                    })
-                    .fold(0.0, f64::max)
-            });
+            let r_seg = b_idx.map(|_| chain_radius(&items, &a, &ends));
+            let (centre, r_sph) = bounding_sphere(&items);
+            let (cap_p, cap_q, r_cap) = principal_capsule(&items);
+            let best_free = r_sph.min(r_cap);
             match (b_idx, r_seg) {
-                (Some(b), Some(rs)) if rs <= 1.25 * r_sph => {
+                (Some(b), Some(rs)) if rs <= 1.15 * best_free => {
                     bodies.push(CollisionBody {
                         a: point_of[f],
                         b,
                         radius: rs,
                     });
                 }
+                _ if r_cap < 0.9 * r_sph => {
+                    extra.push(SerialPoint {
+                        frame: f,
+                        offset: cap_p,
+                    });
+                    extra.push(SerialPoint {
+                        frame: f,
+                        offset: cap_q,
+                    });
+                    extra_body.push((extra.len() - 2, extra.len() - 1, r_cap));
+                }
                 _ => {
                     extra.push(SerialPoint {
                         frame: f,
                         offset: centre,
                     });
-                    extra_body.push((extra.len() - 1, r_sph));
+                    extra_body.push((extra.len() - 1, extra.len() - 1, r_sph));
                 }
             }
         }
@@ -648,16 +743,15 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     for (pos, &i) in order.iter().enumerate() {
         new_index[i] = pos;
     }
-    let base_count = all.len() - extra_body.len();
+    let base_count = all.iter().filter(|p| p.1.is_none()).count();
     for b in bodies.iter_mut() {
         b.a = new_index[b.a];
         b.b = new_index[b.b];
     }
-    for (k, r) in extra_body {
-        let i = new_index[base_count + k];
+    for (ka, kb, r) in extra_body {
         bodies.push(CollisionBody {
-            a: i,
-            b: i,
+            a: new_index[base_count + ka],
+            b: new_index[base_count + kb],
             radius: r,
         });
     }
@@ -678,5 +772,227 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
         velocity_limits: velocity,
         bodies,
         base: opt.base,
+        tip: new_index[tip],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{Config, Kinematics, Model, Robot};
+    use nalgebra::Rotation3;
+
+    /// A small mobile manipulator: a base box, a prismatic torso with a tall off-axis box and
+    /// a head sphere, a shoulder with a rotated cylinder, an elbow with a box, a fixed hand.
+    const ARM: &str = r#"<robot name="t">
+  <link name="base_link"><collision><origin xyz="0 0 0.1"/><geometry><box size="0.4 0.4 0.2"/></geometry></collision></link>
+  <link name="torso">
+    <collision><origin xyz="0.1 0 0.4"/><geometry><box size="0.2 0.2 0.8"/></geometry></collision>
+    <collision><origin xyz="0 0 0.9"/><geometry><sphere radius="0.1"/></geometry></collision>
+  </link>
+  <link name="upper"><collision><origin xyz="0.25 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.05" length="0.5"/></geometry></collision></link>
+  <link name="fore"><collision><origin xyz="0.2 0 0"/><geometry><box size="0.4 0.08 0.08"/></geometry></collision></link>
+  <link name="hand"><collision><origin xyz="0.03 0 0"/><geometry><sphere radius="0.06"/></geometry></collision></link>
+  <joint name="lift" type="prismatic"><parent link="base_link"/><child link="torso"/><origin xyz="0 0 0.2"/><axis xyz="0 0 1"/><limit lower="0" upper="0.3" velocity="0.1" effort="1"/></joint>
+  <joint name="shoulder" type="revolute"><parent link="torso"/><child link="upper"/><origin xyz="0.2 0 0.6"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="wrist" type="fixed"><parent link="fore"/><child link="hand"/><origin xyz="0.4 0 0"/></joint>
+</robot>"#;
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("safe-mra-urdf-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    fn opts(file: PathBuf) -> UrdfOptions {
+        UrdfOptions {
+            file,
+            base_link: "base_link".into(),
+            tip_link: "hand".into(),
+            base: BaseModel::Fixed,
+            package_dirs: vec![],
+            radius: None,
+        }
+    }
+
+    /// Points on the surface of every collision shape of `ARM`, as (frame, offset): the test's
+    /// own reading of the geometry, not the fitting's.
+    fn surface_samples(rng: &mut crate::rng::SplitMix) -> Vec<SerialPoint> {
+        let mut out = Vec::new();
+        let mut push = |frame: usize, v: Vector3<f64>| out.push(SerialPoint { frame, offset: v });
+        let boxes = [
+            (0, Vector3::new(0.0, 0.0, 0.1), Vector3::new(0.2, 0.2, 0.1)),
+            (1, Vector3::new(0.1, 0.0, 0.4), Vector3::new(0.1, 0.1, 0.4)),
+            (
+                3,
+                Vector3::new(0.2, 0.0, 0.0),
+                Vector3::new(0.2, 0.04, 0.04),
+            ),
+        ];
+        for (f, c, h) in boxes {
+            for _ in 0..200 {
+                let mut v = Vector3::from_fn(|k, _| rng.range(-h[k], h[k]));
+                let k = rng.int(0, 3);
+                v[k] = if rng.uniform() < 0.5 { -h[k] } else { h[k] };
+                push(f, c + v);
+            }
+        }
+        let sphere = |rng: &mut crate::rng::SplitMix| {
+            let v = Vector3::new(rng.normal(), rng.normal(), rng.normal());
+            v / v.norm()
+        };
+        for _ in 0..200 {
+            push(1, Vector3::new(0.0, 0.0, 0.9) + sphere(rng) * 0.1);
+            push(3, Vector3::new(0.43, 0.0, 0.0) + sphere(rng) * 0.06);
+            // the cylinder's rims, rotated about y by 1.5708
+            let a = rng.range(0.0, std::f64::consts::TAU);
+            let z = if rng.uniform() < 0.5 { -0.25 } else { 0.25 };
+            // the URDF's own rpy value, not pi/2
+            #[allow(clippy::approx_constant)]
+            let rot = Rotation3::from_euler_angles(0.0, 1.5708, 0.0);
+            push(
+                2,
+                Vector3::new(0.25, 0.0, 0.0)
+                    + rot * Vector3::new(0.05 * a.cos(), 0.05 * a.sin(), z),
+            );
+        }
+        out.sort_by_key(|p| p.frame);
+        out
+    }
+
+    #[test]
+    fn fitted_bodies_cover_every_collision_shape_at_every_configuration() {
+        let u = load(&opts(write("arm.urdf", ARM))).unwrap();
+        assert_eq!(u.joint_names, ["lift", "shoulder", "elbow"]);
+        let robot = Robot::<3>::new(Model::Serial(u.serial.clone())).unwrap();
+        let mut rng = crate::rng::SplitMix::new(3);
+        let samples = surface_samples(&mut rng);
+        let shapes = Robot::<3>::new(Model::Serial(
+            Serial::new("shapes", vec![], u.serial.joints().to_vec(), samples).unwrap(),
+        ))
+        .unwrap();
+        let mut body_pts = vec![Vector3::zeros(); robot.edge_points()];
+        let mut shape_pts = vec![Vector3::zeros(); shapes.edge_points()];
+        for _ in 0..200 {
+            let q = Config::new(
+                Vector3::zeros(),
+                vec![
+                    rng.range(0.0, 0.3),
+                    rng.range(-1.0, 1.0),
+                    rng.range(-2.0, 2.0),
+                ],
+            );
+            robot.positions(&q, &mut body_pts);
+            shapes.positions(&q, &mut shape_pts);
+            for p in &shape_pts {
+                let inside = u
+                    .bodies
+                    .iter()
+                    .any(|b| seg_dist(p, &body_pts[b.a], &body_pts[b.b]) <= b.radius + 1e-9);
+                assert!(inside, "{p:?} is outside every body at {:?}", q.joints);
+            }
+        }
+        // the tall torso gets a capsule of its own: far tighter than a sphere around it
+        let torso = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
+        assert!(torso < 0.3, "largest body radius {torso}");
+    }
+
+    fn error_of(name: &str, text: &str) -> String {
+        let f = write(name, text);
+        let e = load(&opts(f.clone())).unwrap_err().to_string();
+        assert!(e.contains(&f.display().to_string()), "{e}");
+        e
+    }
+
+    #[test]
+    fn malformed_files_are_errors_naming_the_element() {
+        let e = error_of(
+            "x.urdf",
+            &ARM.replace(
+                "<link name=\"hand\">",
+                "<xacro:property name=\"a\" value=\"1\"/><link name=\"hand\">",
+            ),
+        );
+        assert!(e.contains("xacro"), "{e}");
+        let e = error_of(
+            "missing.urdf",
+            &ARM.replace("<child link=\"fore\"/>", "<child link=\"forearm\"/>"),
+        );
+        assert!(
+            e.contains("joint \"elbow\"") && e.contains("\"forearm\""),
+            "{e}"
+        );
+        let e = error_of(
+            "loop.urdf",
+            &ARM.replace(
+                "</robot>",
+                r#"<joint name="back" type="fixed"><parent link="hand"/><child link="torso"/></joint></robot>"#,
+            ),
+        );
+        assert!(e.contains("torso") && e.contains("loop"), "{e}");
+        let e = error_of(
+            "mimic.urdf",
+            &ARM.replace(
+                "<axis xyz=\"0 0 1\"/><limit lower=\"-2\"",
+                "<axis xyz=\"0 0 1\"/><mimic joint=\"shoulder\"/><limit lower=\"-2\"",
+            ),
+        );
+        assert!(e.contains("joint \"elbow\"") && e.contains("mimic"), "{e}");
+        let e = error_of(
+            "mesh.urdf",
+            &ARM.replace(
+                "<sphere radius=\"0.06\"/>",
+                "<mesh filename=\"package://nowhere/hand.stl\"/>",
+            ),
+        );
+        assert!(
+            e.contains("link \"hand\" collision 0") && e.contains("nowhere"),
+            "{e}"
+        );
+        let e = error_of(
+            "obj.urdf",
+            &ARM.replace("<sphere radius=\"0.06\"/>", "<mesh filename=\"hand.obj\"/>"),
+        );
+        assert!(e.contains("hand.obj"), "{e}");
+        let e = error_of(
+            "limits.urdf",
+            &ARM.replace("lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""),
+        );
+        assert!(
+            e.contains("joint \"shoulder\"") && e.contains("limit"),
+            "{e}"
+        );
+        let e = error_of("bad.urdf", "<robot name=\"t\"><link name=");
+        assert!(e.contains("not a valid URDF"), "{e}");
+        let mut o = opts(write("arm2.urdf", ARM));
+        o.tip_link = "gripper".into();
+        let e = load(&o).unwrap_err().to_string();
+        assert!(e.contains("\"gripper\""), "{e}");
+        o.base_link = "hand".into();
+        o.tip_link = "torso".into();
+        let e = load(&o).unwrap_err().to_string();
+        assert!(e.contains("not below"), "{e}");
+    }
+
+    #[test]
+    fn joint_limits_rates_and_radius_override() {
+        let mut o = opts(write("arm3.urdf", ARM));
+        o.radius = Some(0.02);
+        let u = load(&o).unwrap();
+        assert!(u.bodies.iter().all(|b| b.radius == 0.02));
+        assert_eq!(u.velocity_limits, [0.1, 1.0, 1.0]);
+        let r = Robot::<3>::new(Model::Serial(u.serial)).unwrap();
+        assert_eq!(r.joint_limits(0), [0.0, 0.3]);
+        assert_eq!(r.joint_limits(2), [-2.0, 2.0]);
+        assert_eq!(r.joint_rate_limit(0), 0.1);
+        o.base = BaseModel::HolonomicYaw;
+        o.radius = None;
+        let u = load(&o).unwrap();
+        assert_eq!(u.joint_names[0], "base_yaw");
+        let r = Robot::<3>::new(Model::Serial(u.serial)).unwrap();
+        assert_eq!(r.inputs(), 2 + 4);
+    }
 }

@@ -32,9 +32,23 @@ pub fn arm_region<const D: usize>(
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
     let region = inflator.inflate(scene, &pts, iris)?;
-    // with polytope safe sets (no margin asked of the ellipsoid) the seed's hull is inside by
-    // construction
     let Some(margin) = margin else {
+        // polytope safe sets (no margin asked of the ellipsoid): the separating planes hold the
+        // seed's hull by construction, but a height cap on the region (`iris.bounds`) can cut
+        // an arm that reaches above it; then the region is inflated without the cap
+        let slack = 1e-9 * scene.extent();
+        let inside = |r: &Region<D>| pts.iter().all(|p| r.polytope.contains(p, -slack));
+        if inside(&region) || iris.bounds.is_none() {
+            return Ok(region);
+        }
+        let uncapped = IrisSettings {
+            bounds: None,
+            ..*iris
+        };
+        let region = inflator.inflate(scene, &pts, &uncapped)?;
+        if !inside(&region) {
+            return Err(PlanError::ArmDoesNotFit { what, point: None }.into());
+        }
         return Ok(region);
     };
     if pts.iter().all(|p| region.ellipsoid.barrier(p) >= margin) {

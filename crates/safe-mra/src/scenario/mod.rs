@@ -155,6 +155,9 @@ pub struct Problem<const D: usize> {
     /// Column name of each joint coordinate in `trajectory.csv` (`theta_1 ..` for the rod, mra
     /// and chain; `base_yaw`, `q_<joint>` for a urdf robot).
     pub joint_names: Vec<String>,
+    /// Column name of each base coordinate in `trajectory.csv` (`base_0 ..`; `base_x`,
+    /// `base_y`, `base_z` for a urdf robot, whose `base_z` is base_link's fixed height).
+    pub base_names: Vec<String>,
     /// The collision bodies the verifier checks (capsules between edge points, spheres).
     pub bodies: Vec<crate::verify::Body>,
     /// Route settings.
@@ -545,8 +548,17 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     };
     let sim = file.controller;
     let joint_names = built.joint_names;
+    let base_names = if built.base.is_some() {
+        ["base_x", "base_y", "base_z"][..D]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+    } else {
+        (0..D).map(|k| format!("base_{k}")).collect()
+    };
     Ok(Problem {
         joint_names,
+        base_names,
         bodies,
         name: file.name.clone(),
         scene,

@@ -33,6 +33,10 @@ pub struct Verdict {
     pub colliding_steps: usize,
     /// Where the minimum occurred: (step, link, obstacle).
     pub worst: Option<(usize, usize, usize)>,
+    /// Steps at which some joint was outside its position limits.
+    pub joint_limit_steps: usize,
+    /// The largest distance any joint was outside its limits (0: always inside).
+    pub max_joint_limit_excess: f64,
 }
 
 /// An obstacle as the verifier sees it.
@@ -357,6 +361,8 @@ impl<'a, const D: usize> Verifier<'a, D> {
                 min_clearance_continuous: f64::INFINITY,
                 colliding_steps: 0,
                 worst: None,
+                joint_limit_steps: 0,
+                max_joint_limit_excess: 0.0,
             },
         }
     }
@@ -407,6 +413,22 @@ impl<'a, const D: usize> Verifier<'a, D> {
         }
     }
 
+    /// Checks the joint positions `q` of one step against `limits` (`[lower, upper]` per
+    /// joint; infinite for an unbounded joint). A joint counts as outside when it is beyond
+    /// its limit by more than `1e-9` (floating-point integration of a joint that rests on
+    /// its limit).
+    pub fn check_joints(&mut self, q: &[f64], limits: &[[f64; 2]]) {
+        let excess = q
+            .iter()
+            .zip(limits)
+            .map(|(v, [lo, hi])| (lo - v).max(v - hi).max(0.0))
+            .fold(0.0, f64::max);
+        if excess > 1e-9 {
+            self.verdict.joint_limit_steps += 1;
+        }
+        self.verdict.max_joint_limit_excess = self.verdict.max_joint_limit_excess.max(excess);
+    }
+
     /// The verdict so far.
     pub fn verdict(&self) -> Verdict {
         let mut v = self.verdict.clone();
@@ -433,6 +455,8 @@ pub fn verify<'a, const D: usize>(
             min_clearance_continuous: f64::INFINITY,
             colliding_steps: 0,
             worst: None,
+            joint_limit_steps: 0,
+            max_joint_limit_excess: 0.0,
         },
         |v| v.verdict(),
     )

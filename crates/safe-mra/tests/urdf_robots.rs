@@ -1,0 +1,280 @@
+//! Real robots from their URDF files (PyPI example-robot-data, fetched by
+//! `tools/fetch_robots.sh` into `target/robots`, or wherever `SAFE_MRA_ROBOTS` points):
+//! forward kinematics against pinocchio (`tools/fk_reference.py`, committed data), Jacobians
+//! against central differences, every shipped URDF loaded or refused cleanly, and the TIAGo and Panda scenarios end to end. Without the files each test says so and
+//! passes, unless `SAFE_MRA_REQUIRE_ROBOTS` is set (as `.ci/run` does), when it fails.
+
+use nalgebra::Vector3;
+use safe_mra::kinematics::{
+    BaseModel, Config, KinState, Kinematics, Model, Robot, Serial, SerialPoint, UrdfOptions, urdf,
+};
+use safe_mra::pipeline;
+use safe_mra::scenario::{self, Scenario};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+fn robots_root() -> Option<PathBuf> {
+    let root = std::env::var_os("SAFE_MRA_ROBOTS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/robots"));
+    if root.join("example-robot-data/tiago_description").is_dir() {
+        return Some(root);
+    }
+    assert!(
+        std::env::var_os("SAFE_MRA_REQUIRE_ROBOTS").is_none(),
+        "robot files not found in {} (run tools/fetch_robots.sh)",
+        root.display()
+    );
+    eprintln!(
+        "skipped: robot files not found in {} (run tools/fetch_robots.sh)",
+        root.display()
+    );
+    None
+}
+
+#[derive(Deserialize)]
+struct Reference {
+    robots: Vec<RobotRef>,
+}
+
+#[derive(Deserialize)]
+struct RobotRef {
+    file: String,
+    base_link: String,
+    tip_link: String,
+    joints: Vec<String>,
+    configs: Vec<Vec<f64>>,
+    frames: Vec<Vec<[f64; 3]>>,
+    tip: Vec<[f64; 3]>,
+}
+
+fn options(root: &std::path::Path, file: &str, base: &str, tip: &str, b: BaseModel) -> UrdfOptions {
+    UrdfOptions {
+        file: root.join("example-robot-data").join(file),
+        base_link: base.into(),
+        tip_link: tip.into(),
+        base: b,
+        package_dirs: vec![],
+        radius: None,
+    }
+}
+
+#[test]
+fn forward_kinematics_matches_pinocchio_on_1000_configurations_per_robot() {
+    let Some(root) = robots_root() else { return };
+    let text = include_str!("data/fk_reference.json");
+    let reference: Reference = serde_json::from_str(text).unwrap();
+    assert_eq!(reference.robots.len(), 2);
+    for r in &reference.robots {
+        let u = urdf::load(&options(
+            &root,
+            &r.file,
+            &r.base_link,
+            &r.tip_link,
+            BaseModel::Fixed,
+        ))
+        .unwrap();
+        assert_eq!(u.joint_names, r.joints, "{}", r.file);
+        let n = u.serial.joints().len();
+        // an independent view of the same chain: one point at every joint frame's origin
+        let frames = Serial::new(
+            "frames",
+            vec![],
+            u.serial.joints().to_vec(),
+            (1..=n)
+                .map(|frame| SerialPoint {
+                    frame,
+                    offset: Vector3::zeros(),
+                })
+                .collect(),
+        )
+        .unwrap();
+        let frames = Robot::<3>::new(Model::Serial(frames)).unwrap();
+        let robot = Robot::<3>::new(Model::Serial(u.serial.clone())).unwrap();
+        let mut got = vec![Vector3::zeros(); n];
+        let mut pts = vec![Vector3::zeros(); robot.edge_points()];
+        let mut worst = 0.0f64;
+        assert_eq!(r.configs.len(), 1000);
+        for (k, q) in r.configs.iter().enumerate() {
+            let c = Config::new(Vector3::zeros(), q.clone());
+            frames.positions(&c, &mut got);
+            robot.positions(&c, &mut pts);
+            for (j, want) in r.frames[k].iter().enumerate() {
+                worst = worst.max((got[j] - Vector3::from(*want)).norm());
+            }
+            worst = worst.max((pts[u.tip] - Vector3::from(r.tip[k])).norm());
+        }
+        assert!(worst <= 1e-9, "{}: largest FK error {worst:e} m", r.file);
+    }
+}
+
+/// Dense Jacobians of the imported robots (with their fitted bodies' extra points and the
+/// holonomic base with yaw) against central differences, and the fast view against them.
+#[test]
+fn imported_jacobians_match_central_differences() {
+    let Some(root) = robots_root() else { return };
+    let mut rng = safe_mra::testing::SplitMix::new(11);
+    for (file, base, tip) in [
+        (
+            "tiago_description/robots/tiago_no_hand.urdf",
+            "base_footprint",
+            "arm_7_link",
+        ),
+        (
+            "panda_description/urdf/panda_collision.urdf",
+            "panda_link0",
+            "panda_hand",
+        ),
+    ] {
+        let u = urdf::load(&options(&root, file, base, tip, BaseModel::HolonomicYaw)).unwrap();
+        let robot = Robot::<3>::new(Model::Serial(u.serial)).unwrap();
+        let (n, m) = (robot.edge_points(), robot.inputs());
+        let mut st = KinState::for_robot(&robot);
+        let mut fast = KinState::for_robot(&robot);
+        let (mut pp, mut pm) = (vec![Vector3::zeros(); n], vec![Vector3::zeros(); n]);
+        let mut vel = vec![Vector3::zeros(); n];
+        for _ in 0..50 {
+            let joints: Vec<f64> = (0..robot.joint_count())
+                .map(|j| {
+                    let [lo, hi] = robot.joint_limits(j);
+                    let (lo, hi) = (lo.max(-3.0), hi.min(3.0));
+                    lo + (hi - lo) * rng.uniform()
+                })
+                .collect();
+            let q = Config::new(Vector3::new(rng.uniform(), rng.uniform(), 0.1), joints);
+            robot.forward(&q, &mut st);
+            let h = 1e-6;
+            let mut e = vec![0.0; m];
+            for j in 0..m {
+                e.fill(0.0);
+                e[j] = 1.0;
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                robot.integrate(&mut qp, &e, h);
+                robot.integrate(&mut qm, &e, -h);
+                robot.positions(&qp, &mut pp);
+                robot.positions(&qm, &mut pm);
+                for i in 0..n {
+                    let fd = (pp[i] - pm[i]) / (2.0 * h);
+                    for r in 0..3 {
+                        let an = st.jac(i, r, j);
+                        assert!(
+                            (an - fd[r]).abs() < 1e-6 * (1.0 + fd[r].abs()),
+                            "{file}: point {i} axis {r} input {j}: {an} vs {}",
+                            fd[r]
+                        );
+                    }
+                }
+            }
+            robot.prepare(&q, &mut fast);
+            let u: Vec<f64> = (0..m).map(|_| rng.uniform() * 2.0 - 1.0).collect();
+            robot.velocities(&fast, &u, &mut vel);
+            for (i, v) in vel.iter().enumerate() {
+                for (r, vr) in v.iter().enumerate() {
+                    let dense: f64 = (0..m).map(|j| st.jac(i, r, j) * u[j]).sum();
+                    assert!((vr - dense).abs() < 1e-10 * (1.0 + dense.abs()));
+                }
+            }
+        }
+    }
+}
+
+fn run_example(root: &std::path::Path, name: &str) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/robots")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let text = text.replace("../../target/robots/", &format!("{}/", root.display()));
+    let Scenario::D3(p) = scenario::parse(&text).unwrap() else {
+        panic!("3D expected")
+    };
+    let o = pipeline::execute(&p, &mut |_, _| {}).unwrap();
+    assert!(o.report.reached_goal(), "{name}: {}", o.report.message());
+    assert_eq!(o.verdict.colliding_steps, 0, "{name}");
+    assert!(o.verdict.min_clearance_continuous > 0.0, "{name}");
+    assert_eq!(o.verdict.joint_limit_steps, 0, "{name}");
+    // the verifier checked every collision body: more than the chain's segments
+    assert!(p.bodies.len() >= 7, "{name}: {} bodies", p.bodies.len());
+}
+
+#[test]
+fn tiago_passes_the_door_and_reaches_over_the_table() {
+    let Some(root) = robots_root() else { return };
+    run_example(&root, "tiago_door_table.toml");
+}
+
+#[test]
+fn panda_on_a_holonomic_base_crosses_the_room() {
+    let Some(root) = robots_root() else { return };
+    run_example(&root, "panda_mobile.toml");
+}
+
+/// Every URDF the two packages ship either loads (root link to its deepest leaf) or is
+/// refused with an error that names the file: no panic on real-world files.
+#[test]
+fn every_shipped_urdf_loads_or_is_refused_cleanly() {
+    let Some(root) = robots_root() else { return };
+    let mut files = Vec::new();
+    for dir in [root.join("example-robot-data"), root.join("stretch")] {
+        let mut stack = vec![dir];
+        while let Some(d) = stack.pop() {
+            for e in std::fs::read_dir(&d).unwrap().flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if p.extension().is_some_and(|x| x == "urdf") {
+                    files.push(p);
+                }
+            }
+        }
+    }
+    assert!(files.len() > 20, "{} files", files.len());
+    let (mut loaded, mut refused) = (0, 0);
+    for f in &files {
+        let Ok(robot) = urdf_rs::read_file(f) else {
+            refused += 1;
+            continue;
+        };
+        let children: std::collections::HashSet<&str> =
+            robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+        let Some(base) = robot
+            .links
+            .iter()
+            .find(|l| !children.contains(l.name.as_str()))
+        else {
+            continue;
+        };
+        let parents: std::collections::HashSet<&str> = robot
+            .joints
+            .iter()
+            .map(|j| j.parent.link.as_str())
+            .collect();
+        for leaf in robot
+            .links
+            .iter()
+            .filter(|l| !parents.contains(l.name.as_str()))
+            .take(3)
+        {
+            let opt = UrdfOptions {
+                file: f.clone(),
+                base_link: base.name.clone(),
+                tip_link: leaf.name.clone(),
+                base: BaseModel::HolonomicYaw,
+                package_dirs: vec![],
+                radius: None,
+            };
+            match urdf::load(&opt) {
+                Ok(_) => loaded += 1,
+                Err(e) => {
+                    let msg = e.to_string();
+                    assert!(msg.contains(&f.display().to_string()), "{msg}");
+                    refused += 1;
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{} files: {loaded} chains loaded, {refused} refused",
+        files.len()
+    );
+    assert!(loaded > 20, "{loaded} loaded, {refused} refused");
+}
