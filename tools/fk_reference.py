@@ -17,6 +17,8 @@ import pinocchio as pin
 ROBOTS = [
     ("tiago_description/robots/tiago_no_hand.urdf", "base_footprint", "arm_7_link"),
     ("panda_description/urdf/panda_collision.urdf", "panda_link0", "panda_hand"),
+    # the project's own robot (path relative to the repository)
+    ("repo:crates/safe-mra/scenarios/mobile_arm.urdf", "base_footprint", "tool0"),
 ]
 COUNT = 1000
 
@@ -39,7 +41,8 @@ def main(root):
     rng = np.random.default_rng(20261214)
     out = []
     for path, base, tip in ROBOTS:
-        model = pin.buildModelFromUrdf(f"{root}/{path}")
+        full = path[5:] if path.startswith("repo:") else f"{root}/{path}"
+        model = pin.buildModelFromUrdf(full)
         data = model.createData()
         ids = chain(model, base, tip)
         names = [model.names[j] for j in ids]

@@ -80,6 +80,10 @@ enum Command {
         /// Also solve the same QPs with DAQP (needs a build with the `daqp` feature).
         #[arg(long)]
         vs_daqp: bool,
+        /// Time the step of this scenario's robot (a file or built-in name, 3D; e.g. a URDF
+        /// robot) at random configurations inside its joint limits, instead of random MRAs.
+        #[arg(long)]
+        robot: Option<String>,
     },
     /// Run many scenario files in parallel; one row per scenario in DIR/batch.jsonl.
     Batch {
@@ -148,7 +152,8 @@ fn main() -> ExitCode {
             steps,
             scenario,
             vs_daqp,
-        }) => commands::bench::run(n_ep, json, steps, scenario, vs_daqp),
+            robot,
+        }) => commands::bench::run(n_ep, json, steps, scenario, vs_daqp, robot),
         Some(Command::Batch { files, jobs, out }) => commands::batch::batch(files, jobs, out),
         Some(Command::Suite {
             scenes,

@@ -67,6 +67,33 @@ pub fn mra_instance(rng: &mut SplitMix, robot: &Robot<3>) -> FilterInstance<3> {
     }
 }
 
+/// A random instance for any 3D robot: the base in `[-1, 1]^2` at its start height, every
+/// joint uniform inside its limits (within +-pi where a joint has none), an ellipsoid around
+/// the edge points, a nominal input of about 3 per component.
+pub fn robot_instance(rng: &mut SplitMix, robot: &Robot<3>, base_height: f64) -> FilterInstance<3> {
+    let joints = (0..robot.joint_count())
+        .map(|j| {
+            let [lo, hi] = robot.joint_limits(j);
+            let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
+            rng.range(lo, hi.max(lo))
+        })
+        .collect();
+    let config = Config::new(
+        Vector::<3>::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), base_height),
+        joints,
+    );
+    let mut pts = vec![Vector::<3>::zeros(); robot.edge_points()];
+    robot.positions(&config, &mut pts);
+    let ellipsoid = ellipsoid_around(rng, &pts);
+    let nominal = (0..robot.inputs()).map(|_| 3.0 * rng.normal()).collect();
+    FilterInstance {
+        robot: robot.clone(),
+        config,
+        ellipsoid,
+        nominal,
+    }
+}
+
 use crate::scenario::{
     ConfigSpec, ObstacleSpec, RegionsSpec, RobotSpec, ScenarioFile, WorkspaceSpec,
 };
@@ -172,6 +199,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             tip_link: None,
             base: None,
             package_dirs: vec![],
+            embedded: None,
         },
         start: ConfigSpec {
             base: base(center(0), a0),
@@ -262,6 +290,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
             tip_link: None,
             base: None,
             package_dirs: vec![],
+            embedded: None,
         },
         start,
         goal,

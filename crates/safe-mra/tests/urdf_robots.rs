@@ -64,16 +64,15 @@ fn forward_kinematics_matches_pinocchio_on_1000_configurations_per_robot() {
     let Some(root) = robots_root() else { return };
     let text = include_str!("data/fk_reference.json");
     let reference: Reference = serde_json::from_str(text).unwrap();
-    assert_eq!(reference.robots.len(), 2);
+    assert_eq!(reference.robots.len(), 3);
     for r in &reference.robots {
-        let u = urdf::load(&options(
-            &root,
-            &r.file,
-            &r.base_link,
-            &r.tip_link,
-            BaseModel::Fixed,
-        ))
-        .unwrap();
+        let mut opt = options(&root, &r.file, &r.base_link, &r.tip_link, BaseModel::Fixed);
+        if let Some(path) = r.file.strip_prefix("repo:") {
+            opt.file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../..")
+                .join(path);
+        }
+        let u = urdf::load(&opt).unwrap();
         assert_eq!(u.joint_names, r.joints, "{}", r.file);
         let n = u.serial.joints().len();
         // an independent view of the same chain: one point at every joint frame's origin

@@ -9,9 +9,10 @@
 
 use crate::io::{CliError, CliResult, to_json, write_file};
 use safe_mra::control::{DenseFilter, FilterParams, SafetyFilter};
+use safe_mra::kinematics::Kinematics;
 #[cfg(feature = "clarabel")]
 use safe_mra::mra_qp::{Problem, reference};
-use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra};
+use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra, robot_instance};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -19,6 +20,8 @@ use std::time::Instant;
 
 #[derive(Serialize)]
 struct Row {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robot: Option<String>,
     n_ep: usize,
     step_us: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -237,12 +240,63 @@ fn exponent(rows: &[(f64, f64)]) -> Option<f64> {
 /// Largest `--steps`.
 pub const MAX_STEPS: usize = 10_000_000;
 
+/// The robot of scenario `name` (a file or built-in name), its label and base height.
+fn scenario_robot(name: &str) -> CliResult<(String, safe_mra::kinematics::Robot<3>, f64)> {
+    match super::run::load(Some(name), None)? {
+        safe_mra::scenario::Scenario::D3(p) => {
+            Ok((p.name.clone(), p.robot.clone(), p.start.base[2]))
+        }
+        safe_mra::scenario::Scenario::D2(_) => {
+            Err(CliError(format!("--robot {name}: a 3D scenario is needed")))
+        }
+    }
+}
+
+/// Times one table row: our step (and DAQP on the same QPs with `vs_daqp`), Clarabel.
+fn time_row(instances: &[FilterInstance<3>], steps: usize, vs_daqp: bool) -> CliResult<Row> {
+    let robot = &instances[0].robot;
+    let n = robot.edge_points();
+    let qps = dense_qps(instances);
+    let mut ours = Vec::new();
+    let daqp = if vs_daqp {
+        Some(peer::time(instances, &qps, steps, &mut ours)?)
+    } else {
+        let mut filter = SafetyFilter::new(robot);
+        time_batches(&mut ours, steps / BATCH, step_timer(instances, &mut filter));
+        None
+    };
+    let step = median(&mut ours);
+    let clar = time_clarabel(&qps, (steps / 20).clamp(200, 2000));
+    let ratio_daqp = daqp.map(|(d, _)| d / step);
+    println!(
+        "{:>5} {:>10.3} {:>10} {:>12} {:>10.2} {:>9} {:>9.1}",
+        n,
+        step,
+        daqp.map_or("-".into(), |(d, _)| format!("{d:.3}")),
+        daqp.map_or("-".into(), |(_, o)| format!("{o:.3}")),
+        clar,
+        ratio_daqp.map_or("-".into(), |r| format!("{r:.2}")),
+        clar / step
+    );
+    Ok(Row {
+        robot: None,
+        n_ep: n,
+        step_us: step,
+        daqp_us: daqp.map(|d| d.0),
+        daqp_oneshot_us: daqp.map(|d| d.1),
+        clarabel_us: clar,
+        ratio_clarabel: clar / step,
+        ratio_daqp,
+    })
+}
+
 pub fn run(
     n_ep: Option<Vec<usize>>,
     json: Option<PathBuf>,
     steps: usize,
     scenario: bool,
     vs_daqp: bool,
+    robot: Option<String>,
 ) -> CliResult<ExitCode> {
     let counts = n_ep.unwrap_or_else(|| vec![2, 3, 4, 5, 6, 10, 20, 50, 100]);
     let max = safe_mra::scenario::MAX_EDGE_POINTS;
@@ -266,48 +320,34 @@ pub fn run(
         "N_ep", "step [us]", "DAQP [us]", "DAQP 1x [us]", "Clar. [us]", "DAQP/us", "Clar./us"
     );
     let mut fit = Vec::new();
-    for &n in &counts {
-        let mut rng = SplitMix::new(1000 + n as u64);
-        let robot = random_mra(&mut rng, n);
-        let instances: Vec<_> = (0..64).map(|_| mra_instance(&mut rng, &robot)).collect();
-        let qps = dense_qps(&instances);
-        let mut ours = Vec::new();
-        let daqp = if vs_daqp {
-            Some(peer::time(&instances, &qps, steps, &mut ours)?)
-        } else {
-            let mut filter = SafetyFilter::new(&robot);
-            time_batches(
-                &mut ours,
-                steps / BATCH,
-                step_timer(&instances, &mut filter),
-            );
-            None
-        };
-        let step = median(&mut ours);
-        let clar = time_clarabel(&qps, (steps / 20).clamp(200, 2000));
-        let ratio_daqp = daqp.map(|(d, _)| d / step);
+    if let Some(name) = robot {
+        let (label, robot, height) = scenario_robot(&name)?;
+        let mut rng = SplitMix::new(77);
+        let instances: Vec<_> = (0..64)
+            .map(|_| robot_instance(&mut rng, &robot, height))
+            .collect();
         println!(
-            "{:>5} {:>10.3} {:>10} {:>12} {:>10.2} {:>9} {:>9.1}",
-            n,
-            step,
-            daqp.map_or("-".into(), |(d, _)| format!("{d:.3}")),
-            daqp.map_or("-".into(), |(_, o)| format!("{o:.3}")),
-            clar,
-            ratio_daqp.map_or("-".into(), |r| format!("{r:.2}")),
-            clar / step
+            "robot {label}: {} edge points, {} inputs, {} joints with position limits",
+            robot.edge_points(),
+            robot.inputs(),
+            (0..robot.joint_count())
+                .filter(|&j| robot.joint_limits(j)[0].is_finite())
+                .count()
         );
-        if n >= 10 {
-            fit.push((n as f64, step));
+        let mut row = time_row(&instances, steps, vs_daqp)?;
+        row.robot = Some(label);
+        rows.push(row);
+    } else {
+        for &n in &counts {
+            let mut rng = SplitMix::new(1000 + n as u64);
+            let robot = random_mra(&mut rng, n);
+            let instances: Vec<_> = (0..64).map(|_| mra_instance(&mut rng, &robot)).collect();
+            let row = time_row(&instances, steps, vs_daqp)?;
+            if n >= 10 {
+                fit.push((n as f64, row.step_us));
+            }
+            rows.push(row);
         }
-        rows.push(Row {
-            n_ep: n,
-            step_us: step,
-            daqp_us: daqp.map(|d| d.0),
-            daqp_oneshot_us: daqp.map(|d| d.1),
-            clarabel_us: clar,
-            ratio_clarabel: clar / step,
-            ratio_daqp,
-        });
     }
     let exponent = exponent(&fit);
     if let Some(e) = exponent {

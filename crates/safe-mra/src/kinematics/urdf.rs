@@ -379,15 +379,22 @@ fn without_comments(text: &str) -> String {
 pub fn load(opt: &UrdfOptions) -> Result<UrdfRobot> {
     let file = &opt.file;
     let text = std::fs::read_to_string(file).map_err(|e| err(file, format!("cannot read: {e}")))?;
-    let code = without_comments(&text);
+    load_text(&text, opt)
+}
+
+/// Loads the robot from URDF `text` (`opt.file` names it in errors, and relative mesh paths
+/// are relative to it).
+pub fn load_text(text: &str, opt: &UrdfOptions) -> Result<UrdfRobot> {
+    let file = &opt.file;
+    let code = without_comments(text);
     if code.contains("<xacro:") || code.contains("${") {
         return Err(err(
             file,
             "is an unexpanded xacro file (it has <xacro:...> elements or ${...}); expand it first: xacro FILE.xacro > FILE.urdf",
         ));
     }
-    let robot = urdf_rs::read_from_string(&text)
-        .map_err(|e| err(file, format!("not a valid URDF: {e}")))?;
+    let robot =
+        urdf_rs::read_from_string(text).map_err(|e| err(file, format!("not a valid URDF: {e}")))?;
     from_urdf(&robot, opt)
 }
 
@@ -756,6 +763,30 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
         });
     }
     let points: Vec<SerialPoint> = order.iter().map(|&i| all[i].0.clone()).collect();
+    // only the points a body uses (and the base's and the tip's) are edge points: a frame
+    // origin no body ends at adds a CBF row that protects nothing
+    let tip = new_index[tip];
+    let mut used = vec![false; points.len()];
+    used[0] = true;
+    used[tip] = true;
+    for b in &bodies {
+        used[b.a] = true;
+        used[b.b] = true;
+    }
+    let mut renumber = vec![usize::MAX; points.len()];
+    let mut kept = Vec::with_capacity(points.len());
+    for (i, p) in points.into_iter().enumerate() {
+        if used[i] {
+            renumber[i] = kept.len();
+            kept.push(p);
+        }
+    }
+    for b in bodies.iter_mut() {
+        b.a = renumber[b.a];
+        b.b = renumber[b.b];
+    }
+    let tip = renumber[tip];
+    let points = kept;
     if points.len() > crate::scenario::MAX_EDGE_POINTS {
         return Err(err(file, "the robot has too many collision bodies"));
     }
@@ -772,7 +803,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
         velocity_limits: velocity,
         bodies,
         base: opt.base,
-        tip: new_index[tip],
+        tip,
     })
 }
 

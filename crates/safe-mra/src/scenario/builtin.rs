@@ -1,6 +1,6 @@
 //! The built-in scenarios, embedded from the crate's `scenarios/` folder.
 
-use super::{Scenario, ScenarioFile, from_file, parse};
+use super::{Scenario, ScenarioFile, from_file};
 use crate::error::{Error, Result};
 
 /// `(name, description, TOML text)` of every built-in scenario.
@@ -25,11 +25,35 @@ pub const BUILTINS: &[(&str, &str, &str)] = &[
         "a planar 2-link chain with capsule links (r = 0.05 m) through the 2D maze",
         include_str!("../../scenarios/maze2d_chain.toml"),
     ),
+    (
+        "mobile_arm",
+        "a URDF mobile manipulator (holonomic base, 6-joint UR5-sized arm, joint limits) through a cluttered room",
+        include_str!("../../scenarios/mobile_arm.toml"),
+    ),
 ];
+
+/// `(file name, text)` of the robot files the built-in scenarios name.
+pub const BUILTIN_FILES: &[(&str, &str)] = &[(
+    "mobile_arm.urdf",
+    include_str!("../../scenarios/mobile_arm.urdf"),
+)];
 
 /// The built-in scenario `name`, if there is one.
 pub fn builtin(name: &str) -> Option<Result<Scenario>> {
-    BUILTINS.iter().find(|b| b.0 == name).map(|b| parse(b.2))
+    BUILTINS
+        .iter()
+        .find(|b| b.0 == name)
+        .map(|b| builtin_file(b.2).and_then(from_file))
+}
+
+/// A built-in scenario's text, parsed, with the robot file it names taken from the program.
+pub fn builtin_file(text: &str) -> Result<ScenarioFile> {
+    let mut file: ScenarioFile =
+        toml::from_str(text).map_err(|e| Error::invalid("built-in scenario", e.to_string()))?;
+    if let Some(name) = &file.robot.file {
+        file.robot.embedded = BUILTIN_FILES.iter().find(|f| f.0 == name).map(|f| f.1);
+    }
+    Ok(file)
 }
 
 /// `mra3d` with `n_ep` edge points (2 to 8): the mast `l_1 = 1.0`, then `N_ep - 2` links of

@@ -72,6 +72,10 @@ pub struct RobotSpec {
     /// scenario file.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub package_dirs: Vec<String>,
+    /// Urdf only: the file's text when it is embedded in the program (built-in scenarios);
+    /// `file` then only names it.
+    #[serde(skip)]
+    pub embedded: Option<&'static str>,
 }
 
 /// A robot built from its spec, with what the rest of the scenario needs to know about it.
@@ -180,7 +184,10 @@ impl RobotSpec {
             package_dirs: self.package_dirs.iter().map(|d| at(d)).collect(),
             radius: self.radius,
         };
-        let u = urdf::load(&opt)?;
+        let u = match self.embedded {
+            Some(text) => urdf::load_text(text, &opt)?,
+            None => urdf::load(&opt)?,
+        };
         let radius = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
         let robot = Robot::new(Model::Serial(u.serial))?;
         Ok(BuiltRobot {
