@@ -109,6 +109,19 @@ fn config_of<const D: usize>(robot: &Robot<D>, q: &[f64], name: &str) -> PyResul
     ))
 }
 
+/// A URDF robot's joint names as the file spells them (`base_yaw` for the base's yaw); empty
+/// for the other models.
+fn urdf_names<const D: usize>(p: &Problem<D>) -> Vec<String> {
+    if p.base_names.first().is_some_and(|n| n == "base_x") {
+        p.joint_names
+            .iter()
+            .map(|n| n.strip_prefix("q_").unwrap_or(n).to_string())
+            .collect()
+    } else {
+        vec![]
+    }
+}
+
 fn q_of<const D: usize>(c: &Config<D>) -> Vec<f64> {
     c.base
         .iter()
@@ -122,6 +135,7 @@ fn q_of<const D: usize>(c: &Config<D>) -> Vec<f64> {
 struct PyRobot {
     inner: AnyRobot,
     radius: f64,
+    joint_names: Vec<String>,
 }
 
 #[pymethods]
@@ -133,6 +147,7 @@ impl PyRobot {
         Ok(PyRobot {
             inner: AnyRobot::D2(Robot::<2>::rod(Rod::new(length).map_err(value_error)?)),
             radius: check_radius(radius)?,
+            joint_names: vec![],
         })
     }
 
@@ -145,6 +160,7 @@ impl PyRobot {
         Ok(PyRobot {
             inner: AnyRobot::D3(Robot::<3>::mra(Mra::new(links).map_err(value_error)?)),
             radius: check_radius(radius)?,
+            joint_names: vec![],
         })
     }
 
@@ -184,7 +200,70 @@ impl PyRobot {
         Ok(PyRobot {
             inner,
             radius: check_radius(radius)?,
+            joint_names: vec![],
         })
+    }
+
+    /// A robot from a URDF file: the chain `base_link -> tip_link` actuated, the base
+    /// `"fixed"`, `"holonomic"` (x, y) or `"holonomic_yaw"` (x, y, yaw); collision bodies fitted
+    /// to the file's collision geometry unless `radius` is given; `package://` mesh paths
+    /// resolved against `package_dirs`, `ROS_PACKAGE_PATH` and the folders above the file.
+    /// `radius` of the result is the largest body radius (what the safe sets keep clear).
+    #[staticmethod]
+    #[pyo3(signature = (file, base_link, tip_link, base = "holonomic_yaw", package_dirs = vec![], radius = None))]
+    fn from_urdf(
+        file: PathBuf,
+        base_link: String,
+        tip_link: String,
+        base: &str,
+        package_dirs: Vec<PathBuf>,
+        radius: Option<f64>,
+    ) -> PyResult<Self> {
+        use safe_mra::kinematics::{BaseModel, Model, UrdfOptions, urdf};
+        let base = match base {
+            "fixed" => BaseModel::Fixed,
+            "holonomic" => BaseModel::Holonomic,
+            "holonomic_yaw" => BaseModel::HolonomicYaw,
+            "diff_drive" => BaseModel::DiffDrive,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "base: {other:?}; one of \"fixed\", \"holonomic\", \"holonomic_yaw\""
+                )));
+            }
+        };
+        if !file.is_file() {
+            return Err(PyFileNotFoundError::new_err(format!(
+                "{}: no such file",
+                file.display()
+            )));
+        }
+        let u = urdf::load(&UrdfOptions {
+            file,
+            base_link,
+            tip_link,
+            base,
+            package_dirs,
+            radius,
+        })
+        .map_err(value_error)?;
+        let r = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
+        Ok(PyRobot {
+            inner: AnyRobot::D3(Robot::new(Model::Serial(u.serial)).map_err(value_error)?),
+            radius: r,
+            joint_names: u.joint_names,
+        })
+    }
+
+    /// The joints' names (URDF names and `base_yaw` for a URDF robot; empty otherwise).
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.joint_names.clone()
+    }
+
+    /// Each joint's position limits `[lower, upper]` (infinite where it has none).
+    #[getter]
+    fn joint_limits(&self) -> Vec<[f64; 2]> {
+        with_robot!(&self.inner, r => (0..r.joint_count()).map(|j| r.joint_limits(j)).collect())
     }
 
     /// Entries of a configuration `q` (base coordinates, then joints).
@@ -616,10 +695,12 @@ impl PyScenario {
             Scenario::D2(p) => PyRobot {
                 inner: AnyRobot::D2(p.robot.clone()),
                 radius: p.radius,
+                joint_names: urdf_names(p),
             },
             Scenario::D3(p) => PyRobot {
                 inner: AnyRobot::D3(p.robot.clone()),
                 radius: p.radius,
+                joint_names: urdf_names(p),
             },
         }
     }
@@ -660,7 +741,8 @@ fn load_scenario(path: PathBuf) -> PyResult<PyScenario> {
     Ok(PyScenario { inner })
 }
 
-/// A built-in scenario (`maze2d`, `mra3d` with `n_ep` 2..8, `chain3d`, `maze2d_chain`).
+/// A built-in scenario (`maze2d`, `mra3d` with `n_ep` 2..8, `chain3d`, `maze2d_chain`,
+/// `mobile_arm`).
 #[pyfunction]
 #[pyo3(name = "builtin", signature = (name, n_ep = None))]
 fn builtin_scenario(name: &str, n_ep: Option<usize>) -> PyResult<PyScenario> {

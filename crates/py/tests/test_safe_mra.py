@@ -236,3 +236,35 @@ def test_infeasible_returns_the_stop():
     assert res.status == "infeasible"
     assert np.all(res.u == 0.0)
     assert res.infeasible_constraint
+
+
+REPO = pathlib.Path(__file__).resolve().parents[3]
+
+
+def test_urdf_robot_matches_its_scenario_and_finite_differences():
+    urdf = REPO / "crates/safe-mra/scenarios/mobile_arm.urdf"
+    robot = safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0")
+    scenario = safe_mra.builtin("mobile_arm")
+    assert robot.joint_names == scenario.robot.joint_names
+    assert robot.joint_names[:2] == ["base_yaw", "shoulder_pan_joint"]
+    assert robot.n_q == 3 + 7 and robot.n_inputs == 2 + 7
+    np.testing.assert_array_equal(robot.edge_points(scenario.start), scenario.robot.edge_points(scenario.start))
+    limits = np.array(robot.joint_limits)
+    assert np.isinf(limits[0]).all()  # the base's yaw
+    np.testing.assert_allclose(limits[2], [-np.pi, np.pi])
+    for _ in range(10):
+        lo, hi = np.maximum(limits[:, 0], -3), np.minimum(limits[:, 1], 3)
+        q = np.concatenate([RNG.uniform(-1, 1, 2), [0.0], RNG.uniform(lo, hi)])
+        np.testing.assert_allclose(robot.jacobians(q), fd_jacobians(robot, q), atol=1e-6)
+
+
+def test_urdf_errors(tmp_path):
+    urdf = REPO / "crates/safe-mra/scenarios/mobile_arm.urdf"
+    with pytest.raises(ValueError, match="base"):
+        safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0", base="diff")
+    with pytest.raises(FileNotFoundError):
+        safe_mra.Robot.from_urdf(tmp_path / "none.urdf", "a", "b")
+    bad = tmp_path / "bad.urdf"
+    bad.write_text(urdf.read_text().replace('<child link="forearm_link"/>', '<child link="arm"/>'))
+    with pytest.raises(ValueError, match="bad.urdf.*elbow_joint"):
+        safe_mra.Robot.from_urdf(bad, "base_footprint", "tool0")

@@ -22,6 +22,23 @@ class Robot:
         dim: int = 3,
         radius: float = 0.0,
     ) -> "Robot": ...
+    @staticmethod
+    def from_urdf(
+        file: Union[str, PathLike[str]],
+        base_link: str,
+        tip_link: str,
+        base: str = "holonomic_yaw",
+        package_dirs: Sequence[Union[str, PathLike[str]]] = (),
+        radius: Optional[float] = None,
+    ) -> "Robot":
+        """The chain base_link -> tip_link of a URDF, collision bodies fitted to its geometry;
+        base "fixed", "holonomic" (x, y) or "holonomic_yaw" (x, y, yaw)."""
+    @property
+    def joint_names(self) -> List[str]:
+        """URDF joint names ("base_yaw" for the base's yaw); empty for the other models."""
+    @property
+    def joint_limits(self) -> List[Tuple[float, float]]:
+        """[lower, upper] per joint; infinite where there is none."""
     @property
     def n_q(self) -> int: ...
     @property

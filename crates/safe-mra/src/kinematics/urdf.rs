@@ -42,6 +42,11 @@ pub enum BaseModel {
     Holonomic,
     /// The base translates in x and y and turns about z.
     HolonomicYaw,
+    /// The unicycle (`v [cos yaw, sin yaw]`, yaw rate `omega`): refused when loading. The
+    /// filter could take it (edge-point velocities stay linear in `(v, omega, q_dot)`), but
+    /// the planner's transition states (eq. 8) and detours move the base sideways, which a
+    /// unicycle cannot follow; a safe plan for it needs a nonholonomic planner, not yet here.
+    DiffDrive,
 }
 
 /// Where to find the robot and which part of it to actuate.
@@ -401,6 +406,12 @@ pub fn load_text(text: &str, opt: &UrdfOptions) -> Result<UrdfRobot> {
 /// Builds the robot from a parsed URDF (mesh files are still read, relative to `opt.file`).
 pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot> {
     let file = &opt.file;
+    if opt.base == BaseModel::DiffDrive {
+        return Err(Error::invalid(
+            "robot.base",
+            "\"diff_drive\" is not supported: the planner's transition states move the base sideways, which a unicycle cannot; use \"holonomic_yaw\" (an omnidirectional base) or \"fixed\"",
+        ));
+    }
     let links: HashMap<&str, &urdf_rs::Link> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     if links.len() != robot.links.len() {
@@ -792,7 +803,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     }
     let axes = match opt.base {
         BaseModel::Fixed => vec![],
-        BaseModel::Holonomic | BaseModel::HolonomicYaw => vec![0, 1],
+        BaseModel::Holonomic | BaseModel::HolonomicYaw | BaseModel::DiffDrive => vec![0, 1],
     };
     let serial = Serial::new("urdf", axes, joints, points)
         .and_then(|s| s.with_rate_limits(velocity.clone()))
@@ -1019,6 +1030,9 @@ mod tests {
         assert_eq!(r.joint_limits(0), [0.0, 0.3]);
         assert_eq!(r.joint_limits(2), [-2.0, 2.0]);
         assert_eq!(r.joint_rate_limit(0), 0.1);
+        o.base = BaseModel::DiffDrive;
+        let e = load(&o).unwrap_err().to_string();
+        assert!(e.contains("robot.base") && e.contains("diff_drive"), "{e}");
         o.base = BaseModel::HolonomicYaw;
         o.radius = None;
         let u = load(&o).unwrap();
