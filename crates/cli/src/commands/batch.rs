@@ -1,6 +1,8 @@
 //! `safe-mra batch` and `safe-mra suite`: many scenarios on every core.
 //!
-//! Each scenario is planned, simulated and verified on a rayon worker; one progress bar counts
+//! Each scenario is planned, simulated and verified on one of `--jobs` worker threads, which take
+//! the next scenario from a shared queue when free (a long scenario never holds back the ones
+//! queued behind it, as a static split of the list into halves would); one progress bar counts
 //! them; `DIR/batch.jsonl` gets one row per scenario (its summary, the file name, and the error
 //! if any) in the order given; a table closes the run. A scenario that fails does not stop the
 //! others, and the exit code is 1 if any failed (did not reach the goal safely, or could not be
@@ -11,7 +13,6 @@
 
 use super::run::{load, outcome, write_outputs};
 use crate::io::{CliError, CliResult, write_file};
-use rayon::prelude::*;
 use safe_mra::report::{Summary, dir_name, summary_of};
 use safe_mra::route::SafeSetKind;
 use safe_mra::scenario::{Problem, Scenario, ScenarioFile, from_file};
@@ -100,10 +101,9 @@ pub fn run_jobs(jobs: Vec<Job>, threads: usize, out: &Path, outputs: bool) -> Cl
     if jobs.is_empty() {
         return Err(CliError("no scenarios given".into()));
     }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| CliError(format!("--jobs: cannot start {threads} threads: {e}")))?;
+    if threads == 0 {
+        return Err(CliError("--jobs: must be at least 1".into()));
+    }
     let bar = indicatif::ProgressBar::with_draw_target(
         Some(jobs.len() as u64),
         indicatif::ProgressDrawTarget::stderr(),
@@ -117,15 +117,32 @@ pub fn run_jobs(jobs: Vec<Job>, threads: usize, out: &Path, outputs: bool) -> Cl
     bar.set_message("running");
     let t0 = Instant::now();
     let per_scene = outputs.then_some(out);
-    let rows: Vec<Row> = pool.install(|| {
-        jobs.par_iter()
-            .map(|j| {
-                let r = run_job(j, per_scene);
-                bar.inc(1);
-                r
-            })
-            .collect()
+    // a shared queue: each worker takes the next scenario when it is free, so one long
+    // scenario never holds back others queued behind it on the same worker
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<Row>>> =
+        jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(jobs.len()) {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(j) = jobs.get(i) else { break };
+                    let r = run_job(j, per_scene);
+                    *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
+                    bar.inc(1);
+                }
+            });
+        }
     });
+    let rows: Vec<Row> = slots
+        .into_iter()
+        .map(|m| {
+            m.into_inner()
+                .unwrap_or_else(|e| e.into_inner())
+                .expect("every job ran")
+        })
+        .collect();
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
     let mut text = String::new();
