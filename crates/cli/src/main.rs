@@ -42,6 +42,9 @@ enum Command {
         /// Skip the figures.
         #[arg(long)]
         no_figures: bool,
+        /// Skip the interactive viewer (view.html).
+        #[arg(long)]
+        no_viewer: bool,
     },
     /// Solve the MRA CBF-QP for JSON input (one object or an array; `-` reads stdin).
     Filter {
@@ -133,13 +136,14 @@ fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => commands::run::run(None, None, None, false),
+        None => commands::run::run(None, None, None, false, false),
         Some(Command::Run {
             scenario,
             out,
             n_ep,
             no_figures,
-        }) => commands::run::run(scenario.as_deref(), out, n_ep, no_figures),
+            no_viewer,
+        }) => commands::run::run(scenario.as_deref(), out, n_ep, no_figures, no_viewer),
         Some(Command::Filter { input, stream }) => commands::filter::run(&input, stream),
         Some(Command::Regions {
             scenario,

@@ -142,46 +142,6 @@ impl<const D: usize> View<D> {
     }
 }
 
-/// Vertices of `{x : a x <= b}` (every D faces whose planes meet in a point inside all faces).
-fn polytope_vertices<const D: usize>(p: &crate::geometry::Polytope<D>) -> Vec<Vector<D>> {
-    let m = p.len();
-    let mut out = Vec::new();
-    let mut idx = [0usize; 3];
-    fn rec<const D: usize>(
-        p: &crate::geometry::Polytope<D>,
-        start: usize,
-        depth: usize,
-        idx: &mut [usize; 3],
-        out: &mut Vec<Vector<D>>,
-    ) {
-        if depth == D {
-            let mut a = Matrix::<D>::zeros();
-            let mut b = Vector::<D>::zeros();
-            for r in 0..D {
-                for c in 0..D {
-                    a[(r, c)] = p.normals[idx[r]][c];
-                }
-                b[r] = p.offsets[idx[r]];
-            }
-            if let Some(inv) = a.try_inverse() {
-                let x = inv * b;
-                if x.iter().all(|v| v.is_finite()) && p.max_violation(&x) <= 1e-7 {
-                    out.push(x);
-                }
-            }
-            return;
-        }
-        for i in start..p.len() {
-            idx[depth] = i;
-            rec(p, i + 1, depth + 1, idx, out);
-        }
-    }
-    if m >= D {
-        rec(p, 0, 0, &mut idx, &mut out);
-    }
-    out
-}
-
 /// Convex hull (monotone chain) of 2D points, counter-clockwise.
 fn hull2(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
@@ -436,7 +396,7 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
         // the safe sets in force are the route's polytopes
         for (k, &i) in route.iter().enumerate() {
             let poly = hull2(
-                polytope_vertices(&regions[i].polytope)
+                crate::geometry::Polytope::vertices(&regions[i].polytope)
                     .iter()
                     .map(|v| s.view.proj(v))
                     .collect(),

@@ -33,6 +33,7 @@ pub mod sim;
 pub mod testing;
 pub mod transition;
 pub mod verify;
+pub mod viewer;
 pub use mra_qp;
 
 pub use error::{Error, Result};

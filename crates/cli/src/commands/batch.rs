@@ -59,7 +59,7 @@ fn run_problem<const D: usize>(p: &Problem<D>, out: Option<&Path>) -> CliResult<
     let o = outcome(p, false)?;
     let summary = summary_of(p, &o, t0.elapsed().as_secs_f64());
     if let Some(dir) = out {
-        write_outputs(p, &o, &dir.join(dir_name(&p.name)), false, &summary)?;
+        write_outputs(p, &o, &dir.join(dir_name(&p.name)), false, false, &summary)?;
     }
     Ok(summary)
 }

@@ -74,6 +74,7 @@ pub fn write_outputs<const D: usize>(
     o: &Outcome<D>,
     dir: &Path,
     figures_too: bool,
+    viewer_too: bool,
     summary: &Summary,
 ) -> CliResult<()> {
     write_file(
@@ -87,6 +88,12 @@ pub fn write_outputs<const D: usize>(
     if figures_too {
         figures::write_all(dir, p, &o.plan, &o.trajectory)?;
     }
+    if viewer_too {
+        write_file(
+            &dir.join("view.html"),
+            safe_mra::viewer::html(p, &o.plan, &o.trajectory).as_bytes(),
+        )?;
+    }
     write_file(&dir.join("summary.json"), to_json(summary).as_bytes())
 }
 
@@ -94,12 +101,13 @@ fn go<const D: usize>(
     p: &Problem<D>,
     out: Option<PathBuf>,
     no_figures: bool,
+    no_viewer: bool,
 ) -> CliResult<ExitCode> {
     let t0 = Instant::now();
     let o = outcome(p, true)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(dir_name(&p.name)));
     let summary = summary_of(p, &o, t0.elapsed().as_secs_f64());
-    write_outputs(p, &o, &dir, !no_figures, &summary)?;
+    write_outputs(p, &o, &dir, !no_figures, !no_viewer, &summary)?;
     let num = |v: Option<f64>| v.map_or("n/a".to_string(), |v| format!("{v:.4}"));
     println!(
         "{}: {} in {} steps ({:.2} s simulated) through {} {} regions; min barrier {}, min clearance {} m, {} colliding steps; QP median {:.2} us; wall {:.2} s -> {}",
@@ -142,10 +150,11 @@ pub fn run(
     out: Option<PathBuf>,
     n_ep: Option<usize>,
     no_figures: bool,
+    no_viewer: bool,
 ) -> CliResult<ExitCode> {
     match load(scenario, n_ep)? {
-        Scenario::D2(p) => go(&p, out, no_figures),
-        Scenario::D3(p) => go(&p, out, no_figures),
+        Scenario::D2(p) => go(&p, out, no_figures, no_viewer),
+        Scenario::D3(p) => go(&p, out, no_figures, no_viewer),
     }
 }
 

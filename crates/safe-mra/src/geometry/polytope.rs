@@ -68,6 +68,48 @@ impl<const D: usize> Polytope<D> {
         self.max_violation(x) <= tol
     }
 
+    /// Vertices of `{x : a x <= b}`: every D facets whose planes meet in one point inside all
+    /// facets (O(m^D) for m facets: for drawing, not for the per-step path).
+    pub fn vertices(&self) -> Vec<SVector<f64, D>> {
+        let p = self;
+        let m = p.len();
+        let mut out = Vec::new();
+        let mut idx = [0usize; 3];
+        fn rec<const D: usize>(
+            p: &Polytope<D>,
+            start: usize,
+            depth: usize,
+            idx: &mut [usize; 3],
+            out: &mut Vec<SVector<f64, D>>,
+        ) {
+            if depth == D {
+                let mut a = nalgebra::SMatrix::<f64, D, D>::zeros();
+                let mut b = SVector::<f64, D>::zeros();
+                for r in 0..D {
+                    for c in 0..D {
+                        a[(r, c)] = p.normals[idx[r]][c];
+                    }
+                    b[r] = p.offsets[idx[r]];
+                }
+                if let Some(inv) = a.try_inverse() {
+                    let x = inv * b;
+                    if x.iter().all(|v| v.is_finite()) && p.max_violation(&x) <= 1e-7 {
+                        out.push(x);
+                    }
+                }
+                return;
+            }
+            for i in start..p.len() {
+                idx[depth] = i;
+                rec(p, i + 1, depth + 1, idx, out);
+            }
+        }
+        if m >= D {
+            rec(p, 0, 0, &mut idx, &mut out);
+        }
+        out
+    }
+
     /// The facets of the convex hull of `vertices` (D = 2 or 3). Facets are found exactly by
     /// enumerating D-subsets of vertices whose hyperplane has every vertex on one side; this is
     /// O(V^(D+1)), fine for the tens of vertices an obstacle has.

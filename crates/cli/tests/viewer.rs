@@ -1,0 +1,177 @@
+//! `view.html` in a real browser: headless Chromium opens the page of a `maze2d` and an `mra3d`
+//! run, at two times; the screenshots show the obstacle colour, the arm's pixels move between
+//! them, the page animates when opened without a time, and it reports no error. Without
+//! Chromium the test says so and passes, unless `SAFE_MRA_REQUIRE_CHROMIUM` is set (as
+//! `.ci/run` does), when it fails.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn chromium() -> Option<PathBuf> {
+    let found = std::env::var_os("SAFE_MRA_CHROMIUM")
+        .map(PathBuf::from)
+        .or_else(|| {
+            ["chromium", "chromium-browser", "google-chrome"]
+                .iter()
+                .find_map(|n| {
+                    let out = Command::new("which").arg(n).output().ok()?;
+                    out.status
+                        .success()
+                        .then(|| PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()))
+                })
+        });
+    if found.is_none() {
+        assert!(
+            std::env::var_os("SAFE_MRA_REQUIRE_CHROMIUM").is_none(),
+            "chromium not found"
+        );
+        eprintln!("skipped: chromium not found");
+    }
+    found
+}
+
+fn browser(exe: &Path, profile: &Path, args: &[&str], url: &str) -> String {
+    let out = Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu-sandbox",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--hide-scrollbars",
+            "--window-size=900,700",
+            "--virtual-time-budget=3000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(args)
+        .arg(url)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into()
+}
+
+/// RGBA pixels of a PNG.
+fn pixels(path: &Path) -> (usize, usize, Vec<[u8; 4]>) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let ch = info.color_type.samples();
+    let px = buf[..info.buffer_size()]
+        .chunks(ch)
+        .map(|c| match ch {
+            4 => [c[0], c[1], c[2], c[3]],
+            3 => [c[0], c[1], c[2], 255],
+            _ => [c[0], c[0], c[0], 255],
+        })
+        .collect();
+    (info.width as usize, info.height as usize, px)
+}
+
+fn near(p: [u8; 4], c: [u8; 3], tol: i32) -> bool {
+    (0..3).all(|k| (p[k] as i32 - c[k] as i32).abs() <= tol)
+}
+
+/// The centroid of the arm's pixels (its blue, lit) and how many there are, in the 3D view
+/// (the top `rows` rows: not the controls, whose slider is blue too).
+fn arm_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
+    let (mut n, mut sx, mut sy) = (0usize, 0.0, 0.0);
+    for (i, p) in px.iter().enumerate().take(w * rows) {
+        let (r, g, b) = (p[0] as i32, p[1] as i32, p[2] as i32);
+        if b > 110 && b > r + 70 && b > g + 35 {
+            n += 1;
+            sx += (i % w) as f64;
+            sy += (i / w) as f64;
+        }
+    }
+    (n, sx / n.max(1) as f64, sy / n.max(1) as f64)
+}
+
+fn check(scenario: &str, times: [f64; 2]) {
+    let Some(exe) = chromium() else { return };
+    let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-{scenario}", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
+        .args(["run", scenario, "--no-figures", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let page = dir.join("view.html");
+    let url = format!("file://{}", page.display());
+    let profile = dir.join("profile");
+    let mut arms = Vec::new();
+    for (k, t) in times.iter().enumerate() {
+        let shot = dir.join(format!("shot{k}.png"));
+        // only the obstacles and the arm, so that the arm's colour is the arm's
+        browser(
+            &exe,
+            &profile,
+            &[&format!("--screenshot={}", shot.display())],
+            &format!("{url}#t={t}&ellipsoids=0&paths=0&transitions=0"),
+        );
+        let (w, h, px) = pixels(&shot);
+        // the view is the page less the control bar and the 150 px plot
+        let rows = h.saturating_sub(240);
+        let obstacle = px[..w * rows]
+            .iter()
+            .filter(|p| near(**p, [0x8c, 0x5a, 0x3c], 6))
+            .count();
+        assert!(
+            obstacle > 500,
+            "{scenario} t={t}: {obstacle} obstacle-coloured pixels"
+        );
+        let arm = arm_pixels(w, rows, &px);
+        assert!(arm.0 > 20, "{scenario} t={t}: {} arm pixels", arm.0);
+        arms.push(arm);
+    }
+    let moved = ((arms[0].1 - arms[1].1).powi(2) + (arms[0].2 - arms[1].2).powi(2)).sqrt();
+    assert!(
+        moved > 10.0,
+        "{scenario}: the arm moved {moved} px between the two times"
+    );
+    // opened without a time it plays; no error reached the page's counter
+    let dom = browser(&exe, &profile, &["--dump-dom"], &url);
+    let status = dom
+        .split("id=\"status\"")
+        .nth(1)
+        .and_then(|s| s.split('>').next())
+        .unwrap_or_else(|| panic!("{scenario}: no status element in {dom:.300}"));
+    let attr = |name: &str| -> usize {
+        status
+            .split(&format!("{name}=\""))
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("{scenario}: {name} missing in {status}"))
+    };
+    assert_eq!(
+        attr("data-errors"),
+        0,
+        "{scenario}: the page reported errors"
+    );
+    assert!(attr("data-frames") >= 2, "{scenario}: {status}");
+    assert!(
+        attr("data-frame") > 0,
+        "{scenario}: did not animate: {status}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn maze2d_view_renders_and_animates_in_chromium() {
+    check("maze2d", [1.0, 30.0]);
+}
+
+#[test]
+fn mra3d_view_renders_and_animates_in_chromium() {
+    check("mra3d", [0.5, 15.5]);
+}
