@@ -6,6 +6,7 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
@@ -268,3 +269,28 @@ def test_urdf_errors(tmp_path):
     bad.write_text(urdf.read_text().replace('<child link="forearm_link"/>', '<child link="arm"/>'))
     with pytest.raises(ValueError, match="bad.urdf.*elbow_joint"):
         safe_mra.Robot.from_urdf(bad, "base_footprint", "tool0")
+
+
+def test_ray_suite_gathers_batch_rows(tmp_path):
+    """examples/python/ray_suite.py on a local Ray runtime: one row per scenario, the same
+    keys as the command line's batch rows, a bad file reported in its row and exit 1."""
+    pytest.importorskip("ray")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = 'bad'\n[workspace]\nmin = [0, 0]\n")
+    script = REPO / "examples/python/ray_suite.py"
+    out = tmp_path / "out"
+    r = subprocess.run(
+        [sys.executable, str(script), "--cpus", "2", "--out", str(out), "maze2d", "mra3d", "mobile_arm", str(bad)],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 1, r.stdout + r.stderr
+    rows = [json.loads(l) for l in (out / "batch.jsonl").read_text().splitlines()]
+    assert [row["file"] for row in rows] == ["maze2d", "mra3d", "mobile_arm", str(bad)]
+    for row in rows[:3]:
+        assert row["error"] is None and row["reached_goal"] and row["collisions"] == 0, row
+    assert "bad.toml" in rows[3]["error"] and "max" in rows[3]["error"]
+    if CLI:
+        cli_out = tmp_path / "cli"
+        subprocess.run([CLI, "batch", "maze2d", "--out", str(cli_out)], check=True, capture_output=True)
+        cli_row = json.loads((cli_out / "batch.jsonl").read_text().splitlines()[0])
+        assert set(rows[0]) == set(cli_row), set(rows[0]) ^ set(cli_row)

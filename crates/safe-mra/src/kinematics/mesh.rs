@@ -128,7 +128,7 @@ fn dae(path: &Path) -> Result<Vec<Vector3<f64>>, String> {
     }
     // each geometry's positions
     let by_id = |id: &str| doc.descendants().find(|n| n.attribute("id") == Some(id));
-    let mut geometry: std::collections::HashMap<&str, Vec<Vector3<f64>>> = Default::default();
+    let mut geometry: std::collections::BTreeMap<&str, Vec<Vector3<f64>>> = Default::default();
     for g in root.descendants().filter(|n| n.has_tag_name("geometry")) {
         let Some(gid) = g.attribute("id") else {
             continue;
@@ -170,7 +170,7 @@ fn dae(path: &Path) -> Result<Vec<Vector3<f64>>, String> {
     fn walk<'a>(
         n: roxmltree::Node<'a, 'a>,
         m: Matrix4<f64>,
-        geometry: &std::collections::HashMap<&str, Vec<Vector3<f64>>>,
+        geometry: &std::collections::BTreeMap<&str, Vec<Vector3<f64>>>,
         out: &mut Vec<Vector3<f64>>,
         placed: &mut bool,
         depth: usize,

@@ -608,14 +608,19 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     // the chain held at 0), or to base_link's frame if it is above or beside base_link
     let frame_pose0 = |f: usize| -> Isometry3<f64> {
         // the pose at q = 0 of frame f: the pose of a link on the chain with that frame, less its offset
-        frame_of
+        // (in the file's link order: the same numbers on every run)
+        robot
+            .links
             .iter()
-            .find(|(_, (g, _))| *g == f)
-            .map(|(l, (_, off))| pose0[l] * off.inverse())
+            .find_map(|l| {
+                let &(g, off) = frame_of.get(l.name.as_str())?;
+                (g == f).then(|| pose0[l.name.as_str()] * off.inverse())
+            })
             .unwrap_or_else(Isometry3::identity)
     };
     let mut attach: Vec<(usize, Isometry3<f64>, &urdf_rs::Link)> = Vec::new();
-    for (name, link) in &links {
+    for link in &robot.links {
+        let name = &link.name.as_str();
         let (f, t) = match frame_of.get(name) {
             Some(&(f, off)) => (f, off),
             None => {
