@@ -65,6 +65,41 @@ enum Command {
         /// Edge points for the built-in mra3d (2 to 8).
         #[arg(long)]
         n_ep: Option<usize>,
+        /// Regions alone, one per seed: a file (one seed per line) or `x,y[,z];x,y[,z];...`.
+        /// The scene file's robot, start and goal may then be missing.
+        #[arg(long)]
+        seeds: Option<String>,
+        /// With --seeds: the margin every region keeps from the obstacles (default: the
+        /// robot's radius, else 0).
+        #[arg(long)]
+        radius: Option<f64>,
+    },
+    /// A simulated lidar in a scenario's scene, written as a PLY point cloud.
+    Scan {
+        /// Scenario file or built-in name.
+        scenario: String,
+        /// The PLY file to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Sensor pose `x,y[,z][,yaw]` (repeat for several; default: the start's base, in 3D
+        /// at mid-height).
+        #[arg(long)]
+        pose: Vec<String>,
+        /// Range noise, standard deviation (m).
+        #[arg(long, default_value_t = 0.0)]
+        noise: f64,
+        /// Azimuth step (degrees).
+        #[arg(long, default_value_t = 1.0)]
+        h_res: f64,
+        /// Elevation step (degrees, 3D).
+        #[arg(long, default_value_t = 2.0)]
+        v_res: f64,
+        /// Elevation field of view (degrees, 3D).
+        #[arg(long, default_value_t = 120.0)]
+        v_fov: f64,
+        /// Seed of the noise.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
     /// Time the control step (the paper's timing table) beside Clarabel.
     Bench {
@@ -149,7 +184,30 @@ fn main() -> ExitCode {
             scenario,
             json,
             n_ep,
-        }) => commands::regions::run(scenario.as_deref(), json, n_ep),
+            seeds,
+            radius,
+        }) => commands::regions::run(scenario.as_deref(), json, n_ep, seeds.as_deref(), radius),
+        Some(Command::Scan {
+            scenario,
+            out,
+            pose,
+            noise,
+            h_res,
+            v_res,
+            v_fov,
+            seed,
+        }) => commands::scan::run(
+            &scenario,
+            out,
+            pose,
+            safe_mra::scene::scan::ScanSettings {
+                h_res_deg: h_res,
+                v_res_deg: v_res,
+                v_fov_deg: v_fov,
+                noise,
+                seed,
+            },
+        ),
         Some(Command::Bench {
             n_ep,
             json,

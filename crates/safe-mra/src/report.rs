@@ -4,6 +4,7 @@
 use crate::geometry::Vector;
 use crate::kinematics::Config;
 use crate::pipeline::Outcome;
+use crate::regions::Region;
 use crate::route::Plan;
 use crate::scenario::Problem;
 use crate::sim::Trajectory;
@@ -169,27 +170,7 @@ fn config_json<const D: usize>(c: &Config<D>) -> Value {
 
 /// The `regions.json` document.
 pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
-    let regions: Vec<Value> = plan
-        .regions
-        .iter()
-        .map(|r| {
-            let m = r.ellipsoid.matrix();
-            json!({
-                "seed": r.seed.iter().map(vec_json).collect::<Vec<_>>(),
-                "halfspaces": {
-                    "a": r.polytope.normals.iter().map(vec_json).collect::<Vec<_>>(),
-                    "b": r.polytope.offsets,
-                },
-                "ellipsoid": {
-                    "center": r.ellipsoid.center().as_slice(),
-                    "matrix": (0..D).map(|i| (0..D).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
-                },
-                "time_ms": r.time_ms,
-                "iterations": r.iterations,
-                "mvie_gap": r.mvie_gap,
-            })
-        })
-        .collect();
+    let regions: Vec<Value> = plan.regions.iter().map(region_json).collect();
     json!({
         "dim": D,
         "safe_set": plan.safe_set.name(),
@@ -197,6 +178,26 @@ pub fn regions_json<const D: usize>(plan: &Plan<D>) -> Value {
         "edges": plan.edges,
         "route": plan.route,
         "waypoints": plan.waypoints.iter().map(config_json).collect::<Vec<_>>(),
+    })
+}
+
+/// One region's entry of `regions.json`: its seed, polytope `{x : a x <= b}`, ellipsoid
+/// `{x : (x - c)^T B (x - c) <= 1}`, inflation time, iterations and MVIE gap.
+pub fn region_json<const D: usize>(r: &Region<D>) -> Value {
+    let m = r.ellipsoid.matrix();
+    json!({
+        "seed": r.seed.iter().map(vec_json).collect::<Vec<_>>(),
+        "halfspaces": {
+            "a": r.polytope.normals.iter().map(vec_json).collect::<Vec<_>>(),
+            "b": r.polytope.offsets,
+        },
+        "ellipsoid": {
+            "center": r.ellipsoid.center().as_slice(),
+            "matrix": (0..D).map(|i| (0..D).map(|j| m[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        },
+        "time_ms": r.time_ms,
+        "iterations": r.iterations,
+        "mvie_gap": r.mvie_gap,
     })
 }
 

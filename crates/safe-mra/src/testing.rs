@@ -153,6 +153,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             min: Some(vec![x0.max(0.0), y0.max(0.0)]),
             max: Some(vec![x1.min(total), y1.min(total)]),
             vertices: None,
+            ..Default::default()
         });
     };
     for i in 0..n {
@@ -270,6 +271,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
             min: Some(vec![(c[0] - h[0]).max(0.0), (c[1] - h[1]).max(0.0), 0.0]),
             max: Some(vec![(c[0] + h[0]).min(10.0), (c[1] + h[1]).min(6.0), top]),
             vertices: None,
+            ..Default::default()
         });
     }
     ScenarioFile {

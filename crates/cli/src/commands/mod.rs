@@ -3,4 +3,5 @@ pub mod bench;
 pub mod filter;
 pub mod regions;
 pub mod run;
+pub mod scan;
 pub mod scenarios;

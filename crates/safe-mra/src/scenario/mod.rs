@@ -25,6 +25,7 @@
 
 mod builtin;
 mod robot;
+mod sensors;
 
 pub use builtin::{BUILTINS, builtin, mra3d_with};
 pub use robot::{JointSpec, MAX_EDGE_POINTS, ModelKind, RobotSpec};
@@ -65,6 +66,78 @@ pub struct ScenarioFile {
     pub regions: RegionsSpec,
 }
 
+/// A scene on its own (`safe-mra regions --seeds`): the scenario format in which the robot,
+/// start and goal are optional (and only the robot's `radius` is read).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// Name.
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// The workspace box.
+    pub workspace: WorkspaceSpec,
+    /// Obstacles (default none).
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// The robot, if any (its `radius` is the regions' margin).
+    #[serde(default)]
+    pub robot: Option<toml::Table>,
+    /// Ignored here.
+    #[serde(default)]
+    pub start: Option<toml::Table>,
+    /// Ignored here.
+    #[serde(default)]
+    pub goal: Option<toml::Table>,
+    /// Ignored here.
+    #[serde(default)]
+    pub controller: Option<toml::Table>,
+    /// Ignored here.
+    #[serde(default)]
+    pub regions: Option<toml::Table>,
+}
+
+/// A scene of either dimension.
+#[derive(Clone, Debug)]
+pub enum AnyScene {
+    /// 2D.
+    D2(Scene<2>),
+    /// 3D.
+    D3(Scene<3>),
+}
+
+/// Reads a scene file (a scenario whose robot, start and goal may be missing): its name, the
+/// scene, and the robot's `radius` if it gives one.
+pub fn parse_scene_file(path: &std::path::Path) -> Result<(String, AnyScene, Option<f64>)> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::invalid(path.display().to_string(), format!("cannot read: {e}")))?;
+    let file: SceneFile = toml::from_str(&text).map_err(|e| {
+        Error::invalid(
+            path.display().to_string(),
+            format!("malformed scene: {}", e.message()),
+        )
+    })?;
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let radius = file
+        .robot
+        .as_ref()
+        .and_then(|r| r.get("radius"))
+        .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)));
+    let scene = match file.workspace.min.len() {
+        2 => AnyScene::D2(scene_of::<2>(&file.workspace, &file.obstacles, Some(dir))?.0),
+        3 => AnyScene::D3(scene_of::<3>(&file.workspace, &file.obstacles, Some(dir))?.0),
+        d => {
+            return Err(Error::invalid(
+                "workspace.min",
+                format!("has {d} entries; 2 or 3 are supported"),
+            ));
+        }
+    };
+    Ok((file.name, scene, radius))
+}
+
 fn default_name() -> String {
     "scenario".into()
 }
@@ -79,7 +152,8 @@ pub struct WorkspaceSpec {
     pub max: Vec<f64>,
 }
 
-/// One `[[obstacles]]` entry: a box (`min`, `max`) or a convex polytope (`vertices`).
+/// One `[[obstacles]]` entry: a box (`min`, `max`), a convex polytope (`vertices`), a point
+/// cloud (`cloud`, `voxel`, `transform`) or an occupancy map (`map`, `height`).
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
@@ -92,6 +166,33 @@ pub struct ObstacleSpec {
     /// Polytope vertices.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertices: Option<Vec<Vec<f64>>>,
+    /// A point cloud file (PLY, PCD, .xyz/.csv), relative to the scenario file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cloud: Option<String>,
+    /// Cloud only: each point is an occupied cube of this side (m), centred on it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub voxel: Option<f64>,
+    /// Cloud only: the sensor's pose (the cloud's frame in the workspace).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transform: Option<TransformSpec>,
+    /// A ROS map_server map (its YAML), relative to the scenario file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map: Option<String>,
+    /// Map in a 3D scene only: occupied cells become walls from the workspace's floor up to
+    /// this z (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+}
+
+/// A rigid transform: `translation`, then roll-pitch-yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`,
+/// as in URDF).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TransformSpec {
+    /// Translation (m).
+    pub translation: [f64; 3],
+    /// Roll, pitch, yaw (rad).
+    pub rpy: [f64; 3],
 }
 
 /// `[start]` / `[goal]`.
@@ -335,6 +436,80 @@ fn check_tolerances<const D: usize>(sim: &SimSettings, robot: &Robot<D>) -> Resu
     Ok(())
 }
 
+/// The scene of a workspace and its obstacles (files they name are relative to `dir`), and
+/// the obstacles as the verifier sees them.
+pub fn scene_of<const D: usize>(
+    workspace_spec: &WorkspaceSpec,
+    obstacles: &[ObstacleSpec],
+    dir: Option<&std::path::Path>,
+) -> Result<(Scene<D>, Vec<VerifyObstacle<D>>)> {
+    if obstacles.len() > MAX_OBSTACLES {
+        return Err(Error::invalid(
+            "obstacles",
+            format!("{} obstacles; at most {MAX_OBSTACLES}", obstacles.len()),
+        ));
+    }
+    let (lo, hi) = workspace::<D>(workspace_spec)?;
+    let mut scene = Scene::new(lo, hi)?;
+    let mut verify_obstacles = Vec::new();
+    for (i, o) in obstacles.iter().enumerate() {
+        let field = format!("obstacles[{i}]");
+        let sensor = o.cloud.is_some() || o.map.is_some();
+        if !sensor && (o.voxel.is_some() || o.transform.is_some() || o.height.is_some()) {
+            return Err(Error::invalid(
+                field,
+                "`voxel` and `transform` belong to a `cloud`, `height` to a `map`",
+            ));
+        }
+        match (&o.min, &o.max, &o.vertices, sensor) {
+            (Some(mn), Some(mx), None, false) => {
+                let a = vector::<D>(mn, &format!("{field}.min"))?;
+                let b = vector::<D>(mx, &format!("{field}.max"))?;
+                scene.add_box(a, b, &field)?;
+                verify_obstacles.push(VerifyObstacle::from_box(a, b));
+            }
+            (None, None, Some(vs), false) => {
+                let pts = vs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| vector::<D>(v, &format!("{field}.vertices[{k}]")))
+                    .collect::<Result<Vec<_>>>()?;
+                scene.add_polytope(pts.clone(), &field)?;
+                verify_obstacles.push(VerifyObstacle::new(pts));
+            }
+            (None, None, None, true) => {
+                for shape in sensors::obstacles::<D>(o, &field, dir, &lo, &hi)? {
+                    if scene.obstacles.len() >= MAX_OBSTACLES {
+                        return Err(Error::invalid(
+                            field,
+                            format!(
+                                "the scene has more than {MAX_OBSTACLES} obstacles after merging the sensor data; use a larger voxel or map cells"
+                            ),
+                        ));
+                    }
+                    match shape {
+                        sensors::Shape::Box(a, b) => {
+                            scene.add_box(a, b, &field)?;
+                            verify_obstacles.push(VerifyObstacle::from_box(a, b));
+                        }
+                        sensors::Shape::Hull(pts) => {
+                            scene.add_polytope(pts.clone(), &field)?;
+                            verify_obstacles.push(VerifyObstacle::new(pts));
+                        }
+                    }
+                }
+            }
+            _ => {
+                return Err(Error::invalid(
+                    field,
+                    "an obstacle is a box (`min` and `max`), a polytope (`vertices`), a point cloud (`cloud` and `voxel`) or a map (`map`)",
+                ));
+            }
+        }
+    }
+    Ok((scene, verify_obstacles))
+}
+
 fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> Result<Problem<D>> {
     if file.name.len() > MAX_NAME_BYTES {
         return Err(Error::invalid(
@@ -345,44 +520,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             ),
         ));
     }
-    if file.obstacles.len() > MAX_OBSTACLES {
-        return Err(Error::invalid(
-            "obstacles",
-            format!(
-                "{} obstacles; at most {MAX_OBSTACLES}",
-                file.obstacles.len()
-            ),
-        ));
-    }
-    let (lo, hi) = workspace::<D>(&file.workspace)?;
-    let mut scene = Scene::new(lo, hi)?;
-    let mut verify_obstacles = Vec::new();
-    for (i, o) in file.obstacles.iter().enumerate() {
-        let field = format!("obstacles[{i}]");
-        match (&o.min, &o.max, &o.vertices) {
-            (Some(mn), Some(mx), None) => {
-                let a = vector::<D>(mn, &format!("{field}.min"))?;
-                let b = vector::<D>(mx, &format!("{field}.max"))?;
-                scene.add_box(a, b, &field)?;
-                verify_obstacles.push(VerifyObstacle::from_box(a, b));
-            }
-            (None, None, Some(vs)) => {
-                let pts = vs
-                    .iter()
-                    .enumerate()
-                    .map(|(k, v)| vector::<D>(v, &format!("{field}.vertices[{k}]")))
-                    .collect::<Result<Vec<_>>>()?;
-                scene.add_polytope(pts.clone(), &field)?;
-                verify_obstacles.push(VerifyObstacle::new(pts));
-            }
-            _ => {
-                return Err(Error::invalid(
-                    field,
-                    "an obstacle is either a box (`min` and `max`) or a polytope (`vertices`)",
-                ));
-            }
-        }
-    }
+    let (scene, verify_obstacles) = scene_of::<D>(&file.workspace, &file.obstacles, dir)?;
     let built = file.robot.build_robot::<D>(dir)?;
     let robot = built.robot.clone();
     let radius = built.radius;

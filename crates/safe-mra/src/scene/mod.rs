@@ -1,6 +1,11 @@
 //! The scene: an axis-aligned workspace box and convex obstacles (boxes or polytopes given by
 //! vertices), exact geometry written once for 2D and 3D.
 
+pub mod cloud;
+pub mod map;
+pub mod scan;
+pub mod voxel;
+
 use crate::error::{Error, Result};
 use crate::geometry::{Polytope, Vector};
 use mra_qp::{Problem, QpWorkspace, Status};

@@ -1,0 +1,214 @@
+//! `[[obstacles]]` from sensor data: a point cloud (`cloud`, `voxel`, `transform`) or a ROS
+//! map (`map`, `height`), turned into merged boxes ([`crate::scene::voxel`]) that cover every
+//! occupied voxel or cell, clipped to the workspace.
+
+use super::ObstacleSpec;
+use crate::error::{Error, Result};
+use crate::geometry::Vector;
+use crate::scene::{cloud, map, voxel};
+use nalgebra::{Rotation3, Vector3};
+use std::path::{Path, PathBuf};
+
+/// An obstacle shape for the scene.
+pub(crate) enum Shape<const D: usize> {
+    Box(Vector<D>, Vector<D>),
+    Hull(Vec<Vector<D>>),
+}
+
+fn resolve(dir: Option<&Path>, file: &str) -> PathBuf {
+    match dir {
+        Some(d) => d.join(file),
+        None => PathBuf::from(file),
+    }
+}
+
+/// Cells per axis of a grid of side `v` over `[lo, hi]`.
+fn cells_per_axis<const D: usize>(
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+    v: f64,
+    field: &str,
+) -> Result<[u32; 3]> {
+    let mut n = [1u32; 3];
+    for k in 0..D {
+        let c = ((hi[k] - lo[k]) / v).ceil();
+        if !(c >= 1.0 && c <= voxel::MAX_CELLS_PER_AXIS as f64) {
+            return Err(Error::invalid(
+                format!("{field}.voxel"),
+                format!(
+                    "{v} m makes {c} cells along axis {k} of the workspace; at most {}",
+                    voxel::MAX_CELLS_PER_AXIS
+                ),
+            ));
+        }
+        n[k] = c as u32;
+    }
+    Ok(n)
+}
+
+/// Boxes of whole grid cells `[lo + i v, lo + (i + 1) v]`, clipped to the workspace.
+fn cell_boxes<const D: usize>(
+    boxes: &[voxel::CellBox],
+    origin: [f64; 3],
+    v: f64,
+    z: Option<(f64, f64)>,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> Vec<Shape<D>> {
+    let mut out = Vec::with_capacity(boxes.len());
+    for b in boxes {
+        let mut a = Vector::<D>::zeros();
+        let mut c = Vector::<D>::zeros();
+        for k in 0..D {
+            let (s, e) = match (k, z) {
+                (2, Some((z0, z1))) => (z0, z1),
+                _ => (
+                    origin[k] + b.lo[k] as f64 * v,
+                    origin[k] + (b.hi[k] as f64 + 1.0) * v,
+                ),
+            };
+            a[k] = s.max(lo[k]);
+            c[k] = e.min(hi[k]);
+        }
+        if (0..D).all(|k| c[k] > a[k]) {
+            out.push(Shape::Box(a, c));
+        }
+    }
+    out
+}
+
+/// The obstacles of a `cloud` or `map` entry.
+pub(crate) fn obstacles<const D: usize>(
+    o: &ObstacleSpec,
+    field: &str,
+    dir: Option<&Path>,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> Result<Vec<Shape<D>>> {
+    if o.cloud.is_some() && o.map.is_some() {
+        return Err(Error::invalid(
+            field,
+            "give either `cloud` or `map`, not both",
+        ));
+    }
+    let mut lower = [0.0; 3];
+    for k in 0..D {
+        lower[k] = lo[k];
+    }
+    if let Some(file) = &o.cloud {
+        if o.height.is_some() {
+            return Err(Error::invalid(
+                format!("{field}.height"),
+                "belongs to a `map`",
+            ));
+        }
+        let v = o.voxel.ok_or_else(|| {
+            Error::invalid(
+                format!("{field}.voxel"),
+                "a cloud needs `voxel`: each point is an occupied cube of this side (m)",
+            )
+        })?;
+        if !(v.is_finite() && v > 0.0) {
+            return Err(Error::invalid(
+                format!("{field}.voxel"),
+                "must be a positive number of metres",
+            ));
+        }
+        let path = resolve(dir, file);
+        let mut pts =
+            cloud::read(&path).map_err(|e| Error::invalid(format!("{field}.cloud"), e))?;
+        if let Some(t) = &o.transform {
+            if !t.translation.iter().chain(&t.rpy).all(|v| v.is_finite()) {
+                return Err(Error::invalid(
+                    format!("{field}.transform"),
+                    "must be finite",
+                ));
+            }
+            let r = Rotation3::from_euler_angles(t.rpy[0], t.rpy[1], t.rpy[2]);
+            let d = Vector3::from(t.translation);
+            for p in pts.iter_mut() {
+                let q = r * Vector3::from(*p) + d;
+                *p = [q.x, q.y, q.z];
+            }
+        }
+        let n = cells_per_axis(lo, hi, v, field)?;
+        let mut cells = voxel::cloud_cells(&pts, lower, v, n, D);
+        drop(pts);
+        let boxes = voxel::merge(&mut cells);
+        return Ok(cell_boxes(&boxes, lower, v, None, lo, hi));
+    }
+    let file = o.map.as_ref().expect("a cloud or a map");
+    if o.voxel.is_some() || o.transform.is_some() {
+        return Err(Error::invalid(
+            field,
+            "`voxel` and `transform` belong to a `cloud`",
+        ));
+    }
+    let z = match (D, o.height) {
+        (3, Some(h)) => {
+            if !(h.is_finite() && h > lo[2]) {
+                return Err(Error::invalid(
+                    format!("{field}.height"),
+                    format!("must be above the workspace's floor (z = {})", lo[2]),
+                ));
+            }
+            Some((lo[2], h.min(hi[2])))
+        }
+        (3, None) => {
+            return Err(Error::invalid(
+                format!("{field}.height"),
+                "a map in a 3D scene needs `height` (the walls' top, m)",
+            ));
+        }
+        (_, Some(_)) => {
+            return Err(Error::invalid(
+                format!("{field}.height"),
+                "only for 3D scenes",
+            ));
+        }
+        _ => None,
+    };
+    let path = resolve(dir, file);
+    let m = map::read(&path).map_err(|e| Error::invalid(format!("{field}.map"), e))?;
+    let mut cells: Vec<[u32; 3]> = m.occupied.iter().map(|c| [c[0], c[1], 0]).collect();
+    let boxes = voxel::merge(&mut cells);
+    let yaw = m.origin[2];
+    if yaw == 0.0 {
+        return Ok(cell_boxes(
+            &boxes,
+            [m.origin[0], m.origin[1], 0.0],
+            m.resolution,
+            z,
+            lo,
+            hi,
+        ));
+    }
+    // a rotated map: each merged rectangle is a rotated polytope (not clipped: it must lie in
+    // the workspace)
+    let (s, c) = yaw.sin_cos();
+    let r = m.resolution;
+    Ok(boxes
+        .iter()
+        .map(|b| {
+            let corners = [
+                (b.lo[0] as f64 * r, b.lo[1] as f64 * r),
+                ((b.hi[0] + 1) as f64 * r, b.lo[1] as f64 * r),
+                ((b.hi[0] + 1) as f64 * r, (b.hi[1] + 1) as f64 * r),
+                (b.lo[0] as f64 * r, (b.hi[1] + 1) as f64 * r),
+            ];
+            let mut v = Vec::new();
+            for (x, y) in corners {
+                let (wx, wy) = (m.origin[0] + c * x - s * y, m.origin[1] + s * x + c * y);
+                match z {
+                    Some((z0, z1)) => {
+                        for zz in [z0, z1] {
+                            v.push(Vector::<D>::from_fn(|k, _| [wx, wy, zz][k]));
+                        }
+                    }
+                    None => v.push(Vector::<D>::from_fn(|k, _| [wx, wy, 0.0][k])),
+                }
+            }
+            Shape::Hull(v)
+        })
+        .collect())
+}

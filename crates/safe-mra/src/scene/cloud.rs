@@ -1,0 +1,514 @@
+//! Point clouds from files: PLY (ASCII and binary little-endian), PCD (ASCII and binary) and
+//! plain text (`.xyz`, `.csv`, `.txt`: x y z per line, separated by spaces or commas). Only the
+//! `x`, `y`, `z` of each point are read; every other property is skipped. Hand-written because
+//! these readers are small and must bound what a hostile file can make them allocate and report
+//! exactly what is wrong (the PLY and PCD crates panic or allocate the header's count).
+
+use std::path::Path;
+
+/// Most points read from one file.
+pub const MAX_CLOUD_POINTS: usize = 20_000_000;
+
+/// The points of the cloud at `path`. Errors name the file and the problem.
+pub fn read(path: &Path) -> Result<Vec<[f64; 3]>, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    let pts = match ext.as_str() {
+        "ply" => ply(&bytes),
+        "pcd" => pcd(&bytes),
+        "xyz" | "csv" | "txt" => text(&bytes),
+        other => Err(format!(
+            "a .{other} file: point clouds are .ply, .pcd, .xyz, .csv or .txt"
+        )),
+    }
+    .map_err(|e| format!("{}: {e}", path.display()))?;
+    if let Some(i) = pts.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
+        return Err(format!(
+            "{}: point {i} is not finite ({:?}); remove NaN and infinite points",
+            path.display(),
+            pts[i]
+        ));
+    }
+    if pts.is_empty() {
+        return Err(format!("{}: the cloud has no points", path.display()));
+    }
+    Ok(pts)
+}
+
+/// The header: its lines (text) and where the data starts.
+fn header(bytes: &[u8], end: &str) -> Result<(Vec<String>, usize), String> {
+    let mut lines = Vec::new();
+    let mut at = 0;
+    while at < bytes.len() {
+        let nl = bytes[at..]
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(bytes.len(), |p| at + p);
+        let line = std::str::from_utf8(&bytes[at..nl])
+            .map_err(|_| "the header is not text".to_string())?
+            .trim()
+            .to_string();
+        at = (nl + 1).min(bytes.len());
+        let done = line.split_whitespace().next() == Some(end);
+        lines.push(line);
+        if done {
+            return Ok((lines, at));
+        }
+        if lines.len() > 10_000 {
+            break;
+        }
+    }
+    Err(format!("no `{end}` line: a truncated or wrong header"))
+}
+
+fn count(v: &str, what: &str) -> Result<usize, String> {
+    let n: usize = v
+        .parse()
+        .map_err(|_| format!("{what}: {v:?} is not a count"))?;
+    if n > MAX_CLOUD_POINTS {
+        return Err(format!("{what}: {n} points; at most {MAX_CLOUD_POINTS}"));
+    }
+    Ok(n)
+}
+
+/// A scalar type's size in bytes and how to read it (little-endian).
+#[derive(Clone, Copy, Debug)]
+enum Scalar {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Scalar {
+    fn ply(name: &str) -> Option<Self> {
+        Some(match name {
+            "char" | "int8" => Scalar::I8,
+            "uchar" | "uint8" => Scalar::U8,
+            "short" | "int16" => Scalar::I16,
+            "ushort" | "uint16" => Scalar::U16,
+            "int" | "int32" => Scalar::I32,
+            "uint" | "uint32" => Scalar::U32,
+            "float" | "float32" => Scalar::F32,
+            "double" | "float64" => Scalar::F64,
+            _ => return None,
+        })
+    }
+    fn size(self) -> usize {
+        match self {
+            Scalar::I8 | Scalar::U8 => 1,
+            Scalar::I16 | Scalar::U16 => 2,
+            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
+            Scalar::F64 => 8,
+        }
+    }
+    fn read(self, b: &[u8]) -> f64 {
+        match self {
+            Scalar::I8 => b[0] as i8 as f64,
+            Scalar::U8 => b[0] as f64,
+            Scalar::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::I32 => i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F64 => f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]),
+        }
+    }
+}
+
+/// Byte offsets (binary) or column indices (ASCII) of x, y, z in a record.
+fn xyz_slots(names: &[&str]) -> Result<[usize; 3], String> {
+    let mut out = [usize::MAX; 3];
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        out[k] = names
+            .iter()
+            .position(|n| n == axis)
+            .ok_or_else(|| format!("no `{axis}` property"))?;
+    }
+    Ok(out)
+}
+
+fn ascii_points(
+    body: &[u8],
+    n: usize,
+    columns: usize,
+    slots: [usize; 3],
+    what: &str,
+) -> Result<Vec<[f64; 3]>, String> {
+    let text = std::str::from_utf8(body).map_err(|_| format!("the {what} data is not text"))?;
+    let mut out = Vec::with_capacity(n.min(1 << 20));
+    for line in text.lines() {
+        if out.len() == n {
+            break;
+        }
+        let line = line.trim();
+        if line.is_empty() {
+            continue;
+        }
+        let vals: Vec<&str> = line.split_ascii_whitespace().collect();
+        if vals.len() < columns {
+            return Err(format!(
+                "point {}: {} values, the header says {columns}",
+                out.len(),
+                vals.len()
+            ));
+        }
+        let mut p = [0.0; 3];
+        for k in 0..3 {
+            let v = vals[slots[k]];
+            p[k] = parse_number(v)
+                .ok_or_else(|| format!("point {}: {v:?} is not a number", out.len()))?;
+        }
+        out.push(p);
+    }
+    if out.len() < n {
+        return Err(format!(
+            "truncated: the header says {n} points, the file has {}",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+/// A number, with `nan` and `inf` as the files write them (rejected later, by name).
+fn parse_number(v: &str) -> Option<f64> {
+    v.parse::<f64>()
+        .ok()
+        .or_else(|| match v.to_ascii_lowercase().as_str() {
+            "nan" | "-nan" => Some(f64::NAN),
+            _ => None,
+        })
+}
+
+fn binary_points(
+    body: &[u8],
+    n: usize,
+    stride: usize,
+    at: [(usize, Scalar); 3],
+) -> Result<Vec<[f64; 3]>, String> {
+    let need = n.checked_mul(stride).ok_or("too many points")?;
+    if body.len() < need {
+        return Err(format!(
+            "truncated: the header says {n} points ({need} bytes), the file has {} bytes of data",
+            body.len()
+        ));
+    }
+    Ok((0..n)
+        .map(|i| {
+            let r = &body[i * stride..];
+            [
+                at[0].1.read(&r[at[0].0..]),
+                at[1].1.read(&r[at[1].0..]),
+                at[2].1.read(&r[at[2].0..]),
+            ]
+        })
+        .collect())
+}
+
+fn ply(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
+    if !bytes.starts_with(b"ply") {
+        return Err("not a PLY file (it does not start with `ply`)".into());
+    }
+    let (lines, start) = header(bytes, "end_header")?;
+    let mut format = None;
+    // elements before `vertex`, as (count, fixed record size or None when it has lists)
+    let mut before: Vec<(usize, Option<usize>)> = Vec::new();
+    let mut vertex: Option<(usize, Vec<(String, Scalar)>)> = None;
+    let mut current_is_vertex = false;
+    for line in &lines[1..] {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        match w.first().copied() {
+            Some("format") => format = w.get(1).map(|s| s.to_string()),
+            Some("element") => {
+                let (name, n) = match (w.get(1), w.get(2)) {
+                    (Some(a), Some(b)) => (*a, count(b, "element count")?),
+                    _ => return Err(format!("malformed line {line:?}")),
+                };
+                current_is_vertex = name == "vertex";
+                if current_is_vertex {
+                    vertex = Some((n, Vec::new()));
+                } else if vertex.is_none() {
+                    before.push((n, Some(0)));
+                }
+            }
+            Some("property") => {
+                let list = w.get(1) == Some(&"list");
+                if current_is_vertex {
+                    if list {
+                        return Err("a list property on `vertex` is not supported".into());
+                    }
+                    let (t, name) = match (w.get(1), w.get(2)) {
+                        (Some(t), Some(n)) => (*t, *n),
+                        _ => return Err(format!("malformed line {line:?}")),
+                    };
+                    let s = Scalar::ply(t).ok_or_else(|| format!("unknown property type {t:?}"))?;
+                    if let Some((_, props)) = vertex.as_mut() {
+                        props.push((name.to_string(), s));
+                    }
+                } else if vertex.is_none() {
+                    let last = before.last_mut().ok_or("a property before any element")?;
+                    if list {
+                        last.1 = None;
+                    } else if let (Some(size), Some(t)) = (last.1, w.get(1)) {
+                        let s =
+                            Scalar::ply(t).ok_or_else(|| format!("unknown property type {t:?}"))?;
+                        last.1 = Some(size + s.size());
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let (n, props) = vertex.ok_or("no `element vertex`")?;
+    let names: Vec<&str> = props.iter().map(|p| p.0.as_str()).collect();
+    let slots = xyz_slots(&names)?;
+    let body = &bytes[start..];
+    match format.as_deref() {
+        Some("ascii") => {
+            // skip the lines of the elements before `vertex`
+            let skip: usize = before.iter().map(|b| b.0).sum();
+            let text =
+                std::str::from_utf8(body).map_err(|_| "the PLY data is not text".to_string())?;
+            let mut offset = 0;
+            for _ in 0..skip {
+                offset += text[offset..]
+                    .find('\n')
+                    .map_or(text.len() - offset, |p| p + 1);
+            }
+            ascii_points(&body[offset..], n, props.len(), slots, "PLY")
+        }
+        Some("binary_little_endian") => {
+            let mut offset = 0usize;
+            for (c, size) in &before {
+                let size =
+                    size.ok_or("an element with a list property before `vertex` in a binary PLY")?;
+                offset = offset
+                    .checked_add(c.checked_mul(size).ok_or("too large")?)
+                    .ok_or("too large")?;
+            }
+            let body = body.get(offset..).ok_or("truncated before the vertices")?;
+            let mut at = Vec::new();
+            let mut off = 0;
+            for (_, s) in &props {
+                at.push((off, *s));
+                off += s.size();
+            }
+            binary_points(body, n, off, [at[slots[0]], at[slots[1]], at[slots[2]]])
+        }
+        Some("binary_big_endian") => Err(
+            "binary big-endian PLY is not supported (ASCII and binary little-endian are)".into(),
+        ),
+        other => Err(format!("unknown PLY format {other:?}")),
+    }
+}
+
+fn pcd(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
+    let (lines, start) = header(bytes, "DATA")?;
+    let get = |key: &str| -> Option<Vec<&str>> {
+        lines
+            .iter()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .map(|l| l.split_whitespace().skip(1).collect())
+    };
+    let fields = get("FIELDS").ok_or("no FIELDS line")?;
+    let sizes: Vec<usize> = get("SIZE")
+        .ok_or("no SIZE line")?
+        .iter()
+        .map(|s| s.parse().map_err(|_| format!("SIZE {s:?}")))
+        .collect::<Result<_, _>>()?;
+    let types = get("TYPE").ok_or("no TYPE line")?;
+    let counts: Vec<usize> = match get("COUNT") {
+        Some(c) => c
+            .iter()
+            .map(|s| s.parse().map_err(|_| format!("COUNT {s:?}")))
+            .collect::<Result<_, _>>()?,
+        None => vec![1; fields.len()],
+    };
+    if sizes.len() != fields.len() || types.len() != fields.len() || counts.len() != fields.len() {
+        return Err("FIELDS, SIZE, TYPE and COUNT have different lengths".into());
+    }
+    let n = match get("POINTS") {
+        Some(p) if !p.is_empty() => count(p[0], "POINTS")?,
+        _ => {
+            let w = get("WIDTH")
+                .and_then(|v| v.first().map(|s| count(s, "WIDTH")))
+                .transpose()?
+                .unwrap_or(0);
+            let h = get("HEIGHT")
+                .and_then(|v| v.first().map(|s| count(s, "HEIGHT")))
+                .transpose()?
+                .unwrap_or(1);
+            count(&(w * h).to_string(), "WIDTH x HEIGHT")?
+        }
+    };
+    let slots = xyz_slots(&fields)?;
+    let data = get("DATA")
+        .and_then(|d| d.first().map(|s| s.to_string()))
+        .unwrap_or_default();
+    let body = &bytes[start..];
+    match data.as_str() {
+        "ascii" => {
+            // a field with COUNT c takes c columns
+            let mut col = Vec::new();
+            let mut c = 0;
+            for k in &counts {
+                col.push(c);
+                c += k;
+            }
+            ascii_points(body, n, c, [col[slots[0]], col[slots[1]], col[slots[2]]], "PCD")
+        }
+        "binary" => {
+            let mut at = Vec::new();
+            let mut off = 0;
+            for i in 0..fields.len() {
+                let s = match (types[i], sizes[i]) {
+                    ("F", 4) => Scalar::F32,
+                    ("F", 8) => Scalar::F64,
+                    ("I", 1) => Scalar::I8,
+                    ("U", 1) => Scalar::U8,
+                    ("I", 2) => Scalar::I16,
+                    ("U", 2) => Scalar::U16,
+                    ("I", 4) => Scalar::I32,
+                    ("U", 4) => Scalar::U32,
+                    (t, s) if slots.contains(&i) => {
+                        return Err(format!("field {} has TYPE {t} SIZE {s}; x, y, z must be F 4/8 or I/U 1/2/4", fields[i]));
+                    }
+                    _ => Scalar::U8,
+                };
+                at.push((off, s));
+                off += sizes[i] * counts[i];
+            }
+            binary_points(body, n, off, [at[slots[0]], at[slots[1]], at[slots[2]]])
+        }
+        "binary_compressed" => Err("DATA binary_compressed is not supported (ascii and binary are); convert with pcl_convert_pcd_ascii_binary".into()),
+        other => Err(format!("unknown DATA {other:?}")),
+    }
+}
+
+fn text(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
+    let text = std::str::from_utf8(bytes).map_err(|_| "not a text file".to_string())?;
+    let mut out = Vec::new();
+    for (lineno, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') || line.starts_with("//") {
+            continue;
+        }
+        let vals: Vec<&str> = line
+            .split(|c: char| c == ',' || c.is_ascii_whitespace())
+            .filter(|s| !s.is_empty())
+            .collect();
+        let nums: Option<Vec<f64>> = vals.iter().take(3).map(|v| parse_number(v)).collect();
+        match nums {
+            Some(v) if v.len() == 3 => out.push([v[0], v[1], v[2]]),
+            Some(v) if v.len() == 2 => out.push([v[0], v[1], 0.0]),
+            // a header line (column names) may come first
+            None if out.is_empty() && lineno == 0 => continue,
+            _ => return Err(format!("line {}: {line:?} is not x y z", lineno + 1)),
+        }
+        if out.len() > MAX_CLOUD_POINTS {
+            return Err(format!("more than {MAX_CLOUD_POINTS} points"));
+        }
+    }
+    Ok(out)
+}
+
+/// Writes `points` as a binary little-endian PLY of `float` x, y, z (what `scan` writes).
+pub fn write_ply(points: &[[f64; 3]]) -> Vec<u8> {
+    let mut out = format!(
+        "ply\nformat binary_little_endian 1.0\ncomment written by safe-mra\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nend_header\n",
+        points.len()
+    )
+    .into_bytes();
+    out.reserve(points.len() * 12);
+    for p in points {
+        for c in p {
+            out.extend((*c as f32).to_le_bytes());
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tmp(name: &str, bytes: &[u8]) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("safe-mra-cloud-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    }
+
+    const PTS: [[f64; 3]; 3] = [[1.0, 2.0, 3.0], [-0.5, 0.25, 4.0], [7.0, 8.0, -9.5]];
+
+    fn binary_ply() -> Vec<u8> {
+        let mut b = b"ply\nformat binary_little_endian 1.0\ncomment t\nelement vertex 3\nproperty float x\nproperty uchar red\nproperty float y\nproperty double z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n".to_vec();
+        for p in PTS {
+            b.extend((p[0] as f32).to_le_bytes());
+            b.push(200);
+            b.extend((p[1] as f32).to_le_bytes());
+            b.extend(p[2].to_le_bytes());
+        }
+        b
+    }
+
+    #[test]
+    fn every_format_reads_the_same_points() {
+        let ascii_ply = "ply\nformat ascii 1.0\nelement camera 1\nproperty float k\nelement vertex 3\nproperty float z\nproperty float x\nproperty float y\nend_header\n0.5\n3 1 2\n4 -0.5 0.25\n-9.5 7 8\n";
+        let ascii_pcd = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n1 2 3 0\n-0.5 0.25 4 0\n7 8 -9.5 0\n";
+        let mut bin_pcd = b"VERSION 0.7\nFIELDS intensity x y z\nSIZE 2 4 4 8\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nDATA binary\n".to_vec();
+        for p in PTS {
+            bin_pcd.extend(7u16.to_le_bytes());
+            bin_pcd.extend((p[0] as f32).to_le_bytes());
+            bin_pcd.extend((p[1] as f32).to_le_bytes());
+            bin_pcd.extend(p[2].to_le_bytes());
+        }
+        let csv = "x,y,z\n1,2,3\n-0.5,0.25,4\n7,8,-9.5\n";
+        for (name, bytes) in [
+            ("a.ply", ascii_ply.as_bytes().to_vec()),
+            ("b.ply", binary_ply()),
+            ("a.pcd", ascii_pcd.as_bytes().to_vec()),
+            ("b.pcd", bin_pcd),
+            ("c.csv", csv.as_bytes().to_vec()),
+            ("d.xyz", b"1 2 3\n-0.5 0.25 4\n# c\n7 8 -9.5\n".to_vec()),
+        ] {
+            let p = read(&tmp(name, &bytes)).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(p, PTS, "{name}");
+        }
+        // what `scan` writes reads back (as f32)
+        let p = read(&tmp("w.ply", &write_ply(&PTS))).unwrap();
+        assert_eq!(p, PTS);
+    }
+
+    #[test]
+    fn bad_files_name_the_problem() {
+        let mut truncated = binary_ply();
+        truncated.truncate(truncated.len() - 5);
+        let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+            ("t.ply", truncated, "truncated"),
+            ("h.ply", b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n".to_vec(), "end_header"),
+            ("w.ply", b"plx\n".to_vec(), "not a PLY"),
+            ("n.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 nan 2\n".to_vec(), "not finite"),
+            ("y.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\nend_header\n1 2\n".to_vec(), "no `y`"),
+            ("big.ply", b"ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n".to_vec(), "at most"),
+            ("c.pcd", b"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n".to_vec(), "binary_compressed"),
+            ("n.xyz", b"1 2 3\n1 2 inf\n".to_vec(), "not finite"),
+            ("e.xyz", b"".to_vec(), "no points"),
+            ("f.las", b"x".to_vec(), ".las"),
+        ];
+        for (name, bytes, needle) in cases {
+            let path = tmp(name, &bytes);
+            let e = read(&path).unwrap_err();
+            assert!(e.contains(needle) && e.contains(name), "{name}: {e}");
+        }
+    }
+}
