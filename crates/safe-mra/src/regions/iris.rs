@@ -5,7 +5,9 @@
 //! 1. **separating hyperplanes**: for every obstacle, the exact closest point to the current
 //!    ellipsoid `E = {L w + d}` in E's metric, `min |w|^2 s.t. d + L w in obstacle` (a tiny QP
 //!    solved by the project's QP solver); obstacles are taken nearest first, those already cut off
-//!    by an earlier plane are skipped, and each plane is tangent to the scaled ellipsoid at the
+//!    by an earlier plane are skipped (lazily: a bounding-box lower bound on the metric distance
+//!    orders them, so an obstacle cut off before its turn costs no QP: a cloud of 15,000 boxes
+//!    needs a few hundred QPs per iteration, not 15,000), and each plane is tangent to the scaled ellipsoid at the
 //!    closest point. Its offset is `min over the obstacle's vertices of a.v - margin`, so the
 //!    obstacle inflated by the margin (the link radius) lies exactly outside. Workspace faces
 //!    (moved in by the margin) are added too. If a tangent plane would cut the seed, a maximum-
@@ -23,8 +25,10 @@
 use super::mvie::{Mvie, MvieSettings, mvie, refine};
 use crate::error::{Error, PlanError, Result};
 use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
-use crate::scene::Scene;
+use crate::scene::{Obstacle, Scene};
 use mra_qp::{Problem, QpWorkspace, Status};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 use std::time::Instant;
 
 /// Settings of region inflation.
@@ -81,7 +85,41 @@ pub struct Inflator<const D: usize> {
     qp: QpWorkspace,
     a: Vec<f64>,
     b: Vec<f64>,
-    order: Vec<(f64, usize, Vector<D>)>,
+    bounds: Vec<(f64, usize)>,
+    exact: BinaryHeap<Nearest<D>>,
+}
+
+/// An obstacle with its exact closest point `w` in the ellipsoid's metric, nearest first in a
+/// [`BinaryHeap`].
+#[derive(Debug)]
+struct Nearest<const D: usize> {
+    dist: f64,
+    index: usize,
+    w: Vector<D>,
+}
+
+impl<const D: usize> PartialEq for Nearest<D> {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl<const D: usize> Eq for Nearest<D> {}
+
+impl<const D: usize> PartialOrd for Nearest<D> {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl<const D: usize> Ord for Nearest<D> {
+    /// Reversed (the heap's top is the nearest), ties by index so the order is deterministic.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .dist
+            .total_cmp(&self.dist)
+            .then(other.index.cmp(&self.index))
+    }
 }
 
 impl<const D: usize> Default for Inflator<D> {
@@ -97,7 +135,8 @@ impl<const D: usize> Inflator<D> {
             qp: QpWorkspace::new(D + 1, 64),
             a: Vec::new(),
             b: Vec::new(),
-            order: Vec::new(),
+            bounds: Vec::new(),
+            exact: BinaryHeap::new(),
         }
     }
 
@@ -196,46 +235,47 @@ impl<const D: usize> Inflator<D> {
             poly.push(-e, -(lo + margin));
         }
         let linv_t = lower_inverse(l).transpose();
-        self.order.clear();
+        // Obstacles are visited nearest first in E's metric, lazily: a cheap lower bound on each
+        // one's metric distance (below) orders them, and the exact closest point (a QP) is
+        // computed only for an obstacle that the planes so far do not cut off. The planes are
+        // those of the eager order: an obstacle cut off when its bound comes up is cut off at
+        // its exact turn too (planes are only added), and an exact distance is taken only once
+        // no bound below it remains.
+        let row_norms = Vector::<D>::from_fn(|k, _| l.row(k).norm().max(f64::MIN_POSITIVE));
+        self.bounds.clear();
         for (i, ob) in scene.obstacles.iter().enumerate() {
-            // min 1/2 |w|^2  s.t.  -(L^T a_f) w >= a_f d - b_f  for every facet f
-            self.a.clear();
-            self.b.clear();
-            for (af, bf) in ob.polytope.normals.iter().zip(&ob.polytope.offsets) {
-                let la = l.transpose() * af;
-                self.a.extend(la.iter().map(|v| -v));
-                self.b.push(af.dot(d) - bf);
-            }
-            let zero = [0.0; 3];
-            let mut w = [0.0; 3];
-            self.qp.reset_warm_start();
-            let st = self
-                .qp
-                .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
-                .map_err(|e| PlanError::Inflation(format!("closest-point QP: {e}")))?;
-            if st != Status::Optimal {
-                return Err(PlanError::Inflation(format!(
-                    "closest-point QP for obstacle {i} failed: {st:?}"
-                ))
-                .into());
-            }
-            let w = Vector::<D>::from_column_slice(&w[..D]);
-            self.order.push((w.norm(), i, w));
+            self.bounds
+                .push((metric_distance_bound(ob, l, d, &row_norms), i));
         }
-        self.order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        self.bounds.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        self.exact.clear();
         let scale = scene.extent();
-        for oi in 0..self.order.len() {
-            let (dist, i, w) = self.order[oi];
+        let mut next_bound = 0;
+        loop {
+            let bound = self.bounds.get(next_bound).map(|b| b.0);
+            let take_exact = match (self.exact.peek(), bound) {
+                (Some(e), Some(b)) => e.dist <= b,
+                (Some(_), None) => true,
+                (None, Some(_)) => false,
+                (None, None) => break,
+            };
+            if !take_exact {
+                let i = self.bounds[next_bound].1;
+                next_bound += 1;
+                let ob = &scene.obstacles[i];
+                if !excluded(&poly, ob, margin) {
+                    let w = self.closest_point(ob, i, l, d)?;
+                    self.exact.push(Nearest {
+                        dist: w.norm(),
+                        index: i,
+                        w,
+                    });
+                }
+                continue;
+            }
+            let Nearest { dist, index: i, w } = self.exact.pop().expect("peeked");
             let ob = &scene.obstacles[i];
-            let excluded = poly.normals.iter().zip(&poly.offsets).any(|(a, b)| {
-                ob.vertices
-                    .iter()
-                    .map(|v| a.dot(v))
-                    .fold(f64::INFINITY, f64::min)
-                    - margin
-                    >= *b
-            });
-            if excluded {
+            if excluded(&poly, ob, margin) {
                 continue;
             }
             let mut a = if dist > 1e-12 {
@@ -273,6 +313,38 @@ impl<const D: usize> Inflator<D> {
             }
         }
         Ok(poly)
+    }
+
+    /// The closest point of obstacle `i` to the ellipsoid `{L w + d}` in its metric: `w` of
+    /// `min 1/2 |w|^2  s.t.  -(L^T a_f) w >= a_f d - b_f` for every facet `f`.
+    fn closest_point(
+        &mut self,
+        ob: &Obstacle<D>,
+        i: usize,
+        l: &Matrix<D>,
+        d: &Vector<D>,
+    ) -> Result<Vector<D>> {
+        self.a.clear();
+        self.b.clear();
+        for (af, bf) in ob.polytope.normals.iter().zip(&ob.polytope.offsets) {
+            let la = l.transpose() * af;
+            self.a.extend(la.iter().map(|v| -v));
+            self.b.push(af.dot(d) - bf);
+        }
+        let zero = [0.0; 3];
+        let mut w = [0.0; 3];
+        self.qp.reset_warm_start();
+        let st = self
+            .qp
+            .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
+            .map_err(|e| PlanError::Inflation(format!("closest-point QP: {e}")))?;
+        if st != Status::Optimal {
+            return Err(PlanError::Inflation(format!(
+                "closest-point QP for obstacle {i} failed: {st:?}"
+            ))
+            .into());
+        }
+        Ok(Vector::<D>::from_column_slice(&w[..D]))
     }
 
     /// Unit normal `a` of the maximum-margin plane with `seed` on the side `a.x < b` and the
@@ -355,6 +427,44 @@ impl<const D: usize> Inflator<D> {
         ))
         .into())
     }
+}
+
+/// A lower bound on the distance in the metric of `E = {L w + d}` from `d` to obstacle `ob`
+/// (`min |w|` with `L w + d` in it), from its bounding box: with `g` the box's gap from `d` per
+/// axis (0 where `d` is within its range), every `x` in it has `|x_k - d_k| >= g_k`, and
+/// `x - d = L w` gives `|w| >= g_k / |L_k|` (row `k`) and, along `u = g / |g|`,
+/// `|w| >= |g| / |L^T u|`. `O(D^2)`, no QP.
+fn metric_distance_bound<const D: usize>(
+    ob: &Obstacle<D>,
+    l: &Matrix<D>,
+    d: &Vector<D>,
+    row_norms: &Vector<D>,
+) -> f64 {
+    let g = (ob.lower - d)
+        .sup(&(d - ob.upper))
+        .sup(&Vector::<D>::zeros());
+    let gn = g.norm();
+    if gn == 0.0 {
+        return 0.0;
+    }
+    let signed = Vector::<D>::from_fn(|k, _| if ob.lower[k] > d[k] { g[k] } else { -g[k] });
+    let along = l.transpose() * (signed / gn);
+    let mut bound = gn / along.norm().max(f64::MIN_POSITIVE);
+    for k in 0..D {
+        bound = bound.max(g[k] / row_norms[k]);
+    }
+    bound
+}
+
+/// Whether obstacle `ob`, inflated by `margin`, lies beyond one of `poly`'s planes: from its
+/// bounding box first (exact for a box, `O(D)` per plane), then from its vertices.
+fn excluded<const D: usize>(poly: &Polytope<D>, ob: &Obstacle<D>, margin: f64) -> bool {
+    poly.normals.iter().zip(&poly.offsets).any(|(a, b)| {
+        let low = (0..D)
+            .map(|k| (a[k] * ob.lower[k]).min(a[k] * ob.upper[k]))
+            .sum::<f64>();
+        low - margin >= *b || (!ob.is_box && support_offset(a, &ob.vertices, margin) >= *b)
+    })
 }
 
 /// `min over the obstacle's vertices of a.v - margin`: the plane `a x = b` then has the whole
