@@ -17,10 +17,14 @@
 //! until the ellipsoid's volume grows by less than `growth_tol` (relative). The region returned
 //! pairs the last polytope with its own MVIE.
 //!
-//! The seed's center (the point, or the segment's midpoint) is kept inside the ellipsoid: if an
-//! iteration's MVIE would lose it, the previous iteration is returned; if the very first one
-//! would, the polytope is intersected with a centrally symmetric box around the seed, shrunk until
-//! the MVIE (which is then centered near the seed) contains it.
+//! The seed's center (the point, or the segment's midpoint) is kept inside the ellipsoid: the
+//! region returned is the largest iterate whose MVIE holds it (with `keep_growing` off, a later
+//! one that loses it ends the growth). Iterates before the first that holds it do not stop the growth: their planes still
+//! keep the seed inside the polytope, and a later, larger iterate usually holds it (stopping
+//! there, with the polytope clipped to a box around the seed, made regions up to 100x smaller
+//! than Drake's IRIS from the same seed). Only if no iterate holds it is the first polytope
+//! intersected with a centrally symmetric box around the seed, shrunk until the MVIE (then
+//! centered near the seed) contains it.
 
 use super::mvie::{Mvie, MvieSettings, mvie, refine};
 use crate::error::{Error, PlanError, Result};
@@ -36,6 +40,11 @@ use std::time::Instant;
 pub struct IrisSettings {
     /// Stop when the volume grows by less than this fraction in one iteration.
     pub growth_tol: f64,
+    /// Once an iterate's ellipsoid has held the seed, go on growing after one that loses it
+    /// and return the largest that holds it (`true`: the largest regions, IRIS on its own);
+    /// `false` stops at the first that loses it (route planning: regions stay centred on their
+    /// seeds, which consecutive regions' overlap around the arm relies on).
+    pub keep_growing: bool,
     /// At most this many hyperplane/MVIE iterations.
     pub max_iterations: usize,
     /// Clearance kept from obstacles and workspace faces (the link radius).
@@ -49,13 +58,33 @@ pub struct IrisSettings {
 }
 
 impl Default for IrisSettings {
+    /// IRIS on its own (`safe-mra regions --seeds`, `inflate_region`): grow until the volume
+    /// gains less than 0.1 % (Drake's relative threshold), up to 100 iterations, keeping the
+    /// largest iterate that holds the seed: measured against Drake's IRIS on the same seeds
+    /// (tests/iris_volume.rs).
     fn default() -> Self {
         IrisSettings {
-            growth_tol: 2e-2,
-            max_iterations: 12,
+            growth_tol: 1e-3,
+            max_iterations: 100,
+            keep_growing: true,
             margin: 0.0,
             mvie: MvieSettings::default(),
             bounds: None,
+        }
+    }
+}
+
+impl IrisSettings {
+    /// The settings route planning uses: stop at 2 % volume growth or 12 iterations, and at the
+    /// first iterate that loses the seed. Measured on the 50-scene suite with ellipsoids only:
+    /// 49/50 with these, 47/50 with the larger regions of [`Default`] (larger, off-centre
+    /// ellipsoids overlap less around the arm), at a lower planning time.
+    pub fn for_route() -> Self {
+        IrisSettings {
+            growth_tol: 2e-2,
+            max_iterations: 12,
+            keep_growing: false,
+            ..Self::default()
         }
     }
 }
@@ -171,31 +200,49 @@ impl<const D: usize> Inflator<D> {
             gap_tol: settings.mvie.gap_tol.max(1e-2),
             ..settings.mvie
         };
+        // the largest iterate whose ellipsoid holds the seed's centre. Until one does,
+        // iterations go on from the ellipsoids that miss it (their planes still keep the seed in
+        // the polytope; a later, larger one usually holds it); after one has, the first that
+        // loses it ends the growth unless `keep_growing`
         let mut best: Option<(Polytope<D>, Mvie<D>, usize)> = None;
+        let mut first_poly: Option<Polytope<D>> = None;
         let mut prev_logdet = f64::NEG_INFINITY;
+        let mut iterations = 0;
         for it in 0..settings.max_iterations {
+            iterations = it + 1;
             let poly = self.separate(scene, seed, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
             let sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
-            if !sol.ellipsoid()?.contains(&center) {
-                if best.is_some() {
-                    break;
-                }
-                let (poly, sol) = self.seed_guard(&poly, seed, &center, settings)?;
-                best = Some((poly, sol, it + 1));
-                break;
-            }
             let logdet = sol.log_det;
+            let holds_seed = sol.ellipsoid()?.contains(&center);
             l = sol.l;
             d = sol.d;
-            best = Some((poly, sol, it + 1));
+            if first_poly.is_none() {
+                first_poly = Some(poly.clone());
+            }
+            if holds_seed {
+                if best.as_ref().is_none_or(|b| logdet > b.1.log_det) {
+                    best = Some((poly, sol, it + 1));
+                }
+            } else if best.is_some() && !settings.keep_growing {
+                break;
+            }
             let grown = (logdet - prev_logdet).exp() - 1.0; // relative volume growth
             if grown < settings.growth_tol {
                 break;
             }
             prev_logdet = logdet;
         }
-        let (mut poly, mut sol, iterations) = best.expect("at least one iteration");
+        let (mut poly, mut sol) = match best {
+            Some((poly, sol, _)) => (poly, sol),
+            // no iterate held the seed: clip the first polytope around it
+            None => self.seed_guard(
+                first_poly.as_ref().expect("at least one iteration"),
+                seed,
+                &center,
+                settings,
+            )?,
+        };
         if sol.gap > settings.mvie.gap_tol {
             sol = refine(&poly, &sol, &settings.mvie)?;
         }

@@ -105,7 +105,7 @@ impl SafeSetKind {
 impl Default for RouteSettings {
     fn default() -> Self {
         RouteSettings {
-            iris: IrisSettings::default(),
+            iris: IrisSettings::for_route(),
             transition: TransitionSettings::default(),
             max_regions: 120,
             seed_spacing: None,

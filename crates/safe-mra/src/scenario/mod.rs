@@ -636,7 +636,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     let mut route = RouteSettings {
         iris: IrisSettings {
             margin: radius,
-            ..Default::default()
+            ..IrisSettings::for_route()
         },
         ..Default::default()
     };
