@@ -45,6 +45,10 @@ enum Command {
         /// Skip the interactive viewer (view.html).
         #[arg(long)]
         no_viewer: bool,
+        /// Plan through saved regions (a regions.json from `regions` or an earlier run), each
+        /// checked against the scene; the start and goal regions are still grown from the poses.
+        #[arg(long)]
+        regions: Option<PathBuf>,
     },
     /// Solve the MRA CBF-QP for JSON input (one object or an array; `-` reads stdin).
     Filter {
@@ -171,14 +175,22 @@ fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => commands::run::run(None, None, None, false, false),
+        None => commands::run::run(None, None, None, false, false, None),
         Some(Command::Run {
             scenario,
             out,
             n_ep,
             no_figures,
             no_viewer,
-        }) => commands::run::run(scenario.as_deref(), out, n_ep, no_figures, no_viewer),
+            regions,
+        }) => commands::run::run(
+            scenario.as_deref(),
+            out,
+            n_ep,
+            no_figures,
+            no_viewer,
+            regions.as_deref(),
+        ),
         Some(Command::Filter { input, stream }) => commands::filter::run(&input, stream),
         Some(Command::Regions {
             scenario,

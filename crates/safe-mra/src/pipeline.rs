@@ -13,7 +13,7 @@
 
 use crate::error::Result;
 use crate::kinematics::Kinematics;
-use crate::route::{Plan, plan};
+use crate::route::{Plan, plan, plan_through};
 use crate::scenario::Problem;
 use crate::sim::{Observer, SimReport, StepView, Trajectory, simulate_plan};
 use crate::verify::{Body, Verdict, Verifier};
@@ -38,6 +38,9 @@ pub struct Outcome<const D: usize> {
 
 /// Regions, route and transition states for `p` (the planning half of [`execute`]).
 pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
+    if let Some(regions) = &p.regions {
+        return plan_through(&p.scene, &p.robot, &p.start, &p.goal, regions, &p.route);
+    }
     plan(
         &p.scene,
         &p.robot,

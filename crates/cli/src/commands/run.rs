@@ -3,6 +3,7 @@
 use crate::io::{CliError, CliResult, read_input, to_json, write_file};
 use safe_mra::figures;
 use safe_mra::pipeline::{Outcome, execute};
+use safe_mra::regions::saved::read_regions;
 use safe_mra::report::{Summary, dir_name, regions_json, summary_of, trajectory_csv};
 use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse, parse_file};
 use serde_json::json;
@@ -145,16 +146,44 @@ fn go<const D: usize>(
     }
 }
 
+/// Puts the saved regions of `file` into `p` (each checked against its scene with the link
+/// radius as clearance).
+fn with_saved_regions<const D: usize>(p: &mut Problem<D>, file: &Path) -> CliResult<()> {
+    if p.seeds.is_some() {
+        return Err(CliError(format!(
+            "--regions {}: the scenario gives [regions] seeds too; use one or the other",
+            file.display()
+        )));
+    }
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| CliError(format!("--regions {}: cannot read: {e}", file.display())))?;
+    let regions = read_regions::<D>(&text, &p.scene, p.radius)
+        .map_err(|e| CliError(format!("--regions {}: {e}", file.display())))?;
+    p.regions = Some(regions);
+    Ok(())
+}
+
 pub fn run(
     scenario: Option<&str>,
     out: Option<PathBuf>,
     n_ep: Option<usize>,
     no_figures: bool,
     no_viewer: bool,
+    regions: Option<&Path>,
 ) -> CliResult<ExitCode> {
     match load(scenario, n_ep)? {
-        Scenario::D2(p) => go(&p, out, no_figures, no_viewer),
-        Scenario::D3(p) => go(&p, out, no_figures, no_viewer),
+        Scenario::D2(mut p) => {
+            if let Some(f) = regions {
+                with_saved_regions(&mut p, f)?;
+            }
+            go(&p, out, no_figures, no_viewer)
+        }
+        Scenario::D3(mut p) => {
+            if let Some(f) = regions {
+                with_saved_regions(&mut p, f)?;
+            }
+            go(&p, out, no_figures, no_viewer)
+        }
     }
 }
 

@@ -3,5 +3,6 @@
 
 mod iris;
 pub mod mvie;
+pub mod saved;
 
 pub use iris::{Inflator, IrisSettings, Region};

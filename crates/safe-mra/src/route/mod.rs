@@ -153,7 +153,51 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
     seeds: Option<&[Vec<Vector<D>>]>,
     settings: &RouteSettings,
 ) -> Result<Plan<D>> {
-    let with = |kind| plan_with(scene, robot, start, goal, seeds, settings, kind);
+    let between = match seeds {
+        Some(s) => Between::Seeds(s),
+        None => Between::Automatic,
+    };
+    plan_between(scene, robot, start, goal, between, settings)
+}
+
+/// As [`plan`], through given regions (saved ones, checked against the scene by
+/// [`crate::regions::saved`]): the start and goal regions are still grown around their poses,
+/// the route runs through `regions` between them.
+pub fn plan_through<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    regions: &[Region<D>],
+    settings: &RouteSettings,
+) -> Result<Plan<D>> {
+    plan_between(
+        scene,
+        robot,
+        start,
+        goal,
+        Between::Regions(regions),
+        settings,
+    )
+}
+
+/// Where the regions between the start's and the goal's come from.
+#[derive(Clone, Copy)]
+enum Between<'a, const D: usize> {
+    Automatic,
+    Seeds(&'a [Vec<Vector<D>>]),
+    Regions(&'a [Region<D>]),
+}
+
+fn plan_between<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    between: Between<'_, D>,
+    settings: &RouteSettings,
+) -> Result<Plan<D>> {
+    let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind);
     match settings.safe_set {
         SafeSetKind::Auto => match with(SafeSetKind::Ellipsoid) {
             Err(Error::Plan(ell)) => match with(SafeSetKind::Polytope) {
@@ -201,7 +245,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     robot: &R,
     start: &Config<D>,
     goal: &Config<D>,
-    seeds: Option<&[Vec<Vector<D>>]>,
+    between: Between<'_, D>,
     settings: &RouteSettings,
     kind: SafeSetKind,
 ) -> Result<Plan<D>> {
@@ -218,7 +262,12 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
         let r = arm_region(&mut g.inflator, scene, robot, q, &iris, ell_margin, what)?;
         g.add_region(r);
     }
-    if let Some(seeds) = seeds {
+    if let Between::Regions(given) = between {
+        for r in given {
+            g.add_region(r.clone());
+        }
+    }
+    if let Between::Seeds(seeds) = between {
         for (i, s) in seeds.iter().enumerate() {
             let r = g.inflator.inflate(scene, s, &iris).map_err(|e| match e {
                 Error::Plan(PlanError::SeedNotFree { point, why, .. }) => PlanError::SeedNotFree {
@@ -231,6 +280,8 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
             })?;
             g.add_region(r);
         }
+    }
+    if !matches!(between, Between::Automatic) {
         let route = g.found().ok_or_else(|| {
             let reached = g.reachable().iter().filter(|r| **r).count();
             PlanError::NoRoute {

@@ -253,6 +253,9 @@ pub struct Problem<const D: usize> {
     pub goal: Config<D>,
     /// Explicit seeds, if any.
     pub seeds: Option<Vec<Vec<Vector<D>>>>,
+    /// Saved regions to plan through instead of seeding (`safe-mra run --regions`; checked
+    /// against the scene by [`crate::regions::saved::read_regions`]), if any.
+    pub regions: Option<Vec<crate::regions::Region<D>>>,
     /// Column name of each joint coordinate in `trajectory.csv` (`theta_1 ..` for the rod, mra
     /// and chain; `base_yaw`, `q_<joint>` for a urdf robot).
     pub joint_names: Vec<String>,
@@ -706,6 +709,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         start,
         goal,
         seeds,
+        regions: None,
         route,
         sim,
         file,
