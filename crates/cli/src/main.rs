@@ -80,7 +80,7 @@ enum Command {
     },
     /// A simulated lidar in a scenario's scene, written as a PLY point cloud.
     Scan {
-        /// Scenario file or built-in name.
+        /// Scene or scenario file, or a built-in name.
         scenario: String,
         /// The PLY file to write.
         #[arg(long)]
