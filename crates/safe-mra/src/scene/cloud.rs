@@ -17,24 +17,28 @@ pub fn read(path: &Path) -> Result<Vec<[f64; 3]>, String> {
         .and_then(|e| e.to_str())
         .unwrap_or("")
         .to_ascii_lowercase();
-    let pts = match ext.as_str() {
-        "ply" => ply(&bytes),
-        "pcd" => pcd(&bytes),
-        "xyz" | "csv" | "txt" => text(&bytes),
+    parse(&bytes, &ext).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The points of a cloud file's contents; `format` is its extension (`ply`, `pcd`, `xyz`,
+/// `csv` or `txt`). Every point is finite and there is at least one.
+pub fn parse(bytes: &[u8], format: &str) -> Result<Vec<[f64; 3]>, String> {
+    let pts = match format {
+        "ply" => ply(bytes),
+        "pcd" => pcd(bytes),
+        "xyz" | "csv" | "txt" => text(bytes),
         other => Err(format!(
             "a .{other} file: point clouds are .ply, .pcd, .xyz, .csv or .txt"
         )),
-    }
-    .map_err(|e| format!("{}: {e}", path.display()))?;
+    }?;
     if let Some(i) = pts.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
         return Err(format!(
-            "{}: point {i} is not finite ({:?}); remove NaN and infinite points",
-            path.display(),
+            "point {i} is not finite ({:?}); remove NaN and infinite points",
             pts[i]
         ));
     }
     if pts.is_empty() {
-        return Err(format!("{}: the cloud has no points", path.display()));
+        return Err("the cloud has no points".into());
     }
     Ok(pts)
 }

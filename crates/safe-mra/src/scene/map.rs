@@ -128,6 +128,12 @@ pub fn read(path: &Path) -> Result<OccupancyMap, String> {
 /// A grey image: width, height, one value 0-255 per pixel, row 0 at the top.
 fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read: {e}"))?;
+    parse_image(&bytes)
+}
+
+/// A map image's contents (PGM P5/P2 or PNG) as width, height and one grey value 0-255 per
+/// pixel, row 0 at the top.
+pub fn parse_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
     if bytes.starts_with(b"\x89PNG") {
         return png_image(&bytes);
     }
