@@ -135,10 +135,10 @@ fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), String> {
 /// pixel, row 0 at the top.
 pub fn parse_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
     if bytes.starts_with(b"\x89PNG") {
-        return png_image(&bytes);
+        return png_image(bytes);
     }
     if bytes.starts_with(b"P5") || bytes.starts_with(b"P2") {
-        return pgm(&bytes);
+        return pgm(bytes);
     }
     Err("not a PGM (P5, P2) or PNG image".into())
 }
