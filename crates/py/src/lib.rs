@@ -889,6 +889,100 @@ fn inflate<const D: usize>(
     Ok(PyRegion::of(&region))
 }
 
+/// Regions from a point cloud, as FIRI and DecompUtil users build them: every point of `cloud`
+/// (shape `(N, dim)`) is an occupied cube of side `voxel`; the cubes inside `[lower, upper]` are
+/// merged into boxes once, and one region is inflated around each row of `seeds` (shape
+/// `(s, dim)`), keeping `radius` from every box. Returns a list of `Region` (one per seed). The
+/// GIL is released while the regions are built.
+#[pyfunction]
+#[pyo3(signature = (cloud, voxel, seeds, lower, upper, radius = 0.0))]
+fn regions_from_cloud(
+    py: Python<'_>,
+    cloud: &Bound<'_, PyAny>,
+    voxel: f64,
+    seeds: &Bound<'_, PyAny>,
+    lower: &Bound<'_, PyAny>,
+    upper: &Bound<'_, PyAny>,
+    radius: f64,
+) -> PyResult<Vec<PyRegion>> {
+    let lo = vec1(lower, "lower", None)?;
+    match lo.len() {
+        2 => cloud_regions::<2>(py, cloud, voxel, seeds, &lo, upper, radius),
+        3 => cloud_regions::<3>(py, cloud, voxel, seeds, &lo, upper, radius),
+        d => Err(PyValueError::new_err(format!(
+            "lower: has shape ({d},); only 2D and 3D"
+        ))),
+    }
+}
+
+fn cloud_regions<const D: usize>(
+    py: Python<'_>,
+    cloud: &Bound<'_, PyAny>,
+    voxel: f64,
+    seeds: &Bound<'_, PyAny>,
+    lo: &[f64],
+    upper: &Bound<'_, PyAny>,
+    radius: f64,
+) -> PyResult<Vec<PyRegion>> {
+    let hi = vec1(upper, "upper", Some(D))?;
+    let radius = check_radius(radius)?;
+    let (n, _, v) = mat2(cloud, "cloud", None, Some(D))?;
+    if n > safe_mra::scene::cloud::MAX_CLOUD_POINTS {
+        return Err(PyValueError::new_err(format!(
+            "cloud: {n} points; at most {}",
+            safe_mra::scene::cloud::MAX_CLOUD_POINTS
+        )));
+    }
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "cloud: point {} is not finite",
+            i / D
+        )));
+    }
+    let (k, _, sv) = mat2(seeds, "seeds", None, Some(D))?;
+    let lo = Vector::<D>::from_column_slice(lo);
+    let hi = Vector::<D>::from_column_slice(&hi);
+    let mut scene = Scene::new(lo, hi).map_err(value_error)?;
+    let settings = IrisSettings {
+        margin: radius,
+        ..Default::default()
+    };
+    let regions = py.detach(|| -> Result<Vec<Region<D>>, String> {
+        let points: Vec<[f64; 3]> = (0..n)
+            .map(|r| {
+                let mut p = [0.0; 3];
+                p[..D].copy_from_slice(&v[r * D..(r + 1) * D]);
+                p
+            })
+            .collect();
+        let boxes = safe_mra::scene::voxel::cloud_boxes(&points, voxel, &lo, &hi)?;
+        if boxes.len() > safe_mra::scenario::MAX_OBSTACLES {
+            return Err(format!(
+                "voxel: the cloud makes {} boxes; at most {} (use a larger voxel)",
+                boxes.len(),
+                safe_mra::scenario::MAX_OBSTACLES
+            ));
+        }
+        for (a, b) in boxes {
+            scene.add_box(a, b, "cloud").map_err(|e| e.to_string())?;
+        }
+        let mut inflator = Inflator::<D>::new();
+        (0..k)
+            .map(|r| {
+                let seed = Vector::<D>::from_column_slice(&sv[r * D..(r + 1) * D]);
+                inflator
+                    .inflate(&scene, &[seed], &settings)
+                    .map_err(|e| format!("seeds[{r}]: {e}"))
+            })
+            .collect()
+    });
+    Ok(regions
+        .map_err(PyValueError::new_err)?
+        .iter()
+        .map(PyRegion::of)
+        .collect())
+}
+
 /// A planned route (`plan`).
 #[pyclass(name = "Plan", module = "safe_mra", frozen)]
 struct PyPlan {
@@ -1139,6 +1233,7 @@ fn _safe_mra(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(builtin_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(inflate_region, m)?)?;
+    m.add_function(wrap_pyfunction!(regions_from_cloud, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(_noop, m)?)?;

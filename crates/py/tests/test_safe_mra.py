@@ -146,6 +146,54 @@ def test_regions_are_exact():
                 assert np.max(r.A @ x - r.b) > -0.5e-6, f"the region holds obstacle point {x}"
 
 
+def box_surface(lo, hi, h):
+    """Points on the faces of the box [lo, hi] on a grid of step <= h."""
+    axes = [np.linspace(lo[k], hi[k], int(np.ceil((hi[k] - lo[k]) / h)) + 1) for k in range(3)]
+    out = []
+    for k in range(3):
+        a, b = [j for j in range(3) if j != k]
+        u, v = np.meshgrid(axes[a], axes[b], indexing="ij")
+        for side in (lo[k], hi[k]):
+            p = np.empty((u.size, 3))
+            p[:, k], p[:, a], p[:, b] = side, u.ravel(), v.ravel()
+            out.append(p)
+    return np.vstack(out)
+
+
+def test_regions_from_a_cloud_hold_no_point():
+    lower, upper = np.zeros(3), np.full(3, 10.0)
+    boxes = []
+    for _ in range(8):
+        size = RNG.uniform(0.5, 2.0, 3)
+        lo = RNG.uniform(0, 10 - size)
+        boxes.append((lo, lo + size))
+    cloud = np.vstack([box_surface(lo, hi, 0.1) for lo, hi in boxes])
+    seeds = []
+    while len(seeds) < 6:
+        p = RNG.uniform(0.3, 9.7, 3)
+        if all(np.linalg.norm(np.maximum(0, np.maximum(lo - p, p - hi))) > 0.3 for lo, hi in boxes):
+            seeds.append(p)
+    seeds = np.array(seeds)
+    regions = safe_mra.regions_from_cloud(cloud, 0.1, seeds, lower, upper, radius=0.05)
+    assert len(regions) == len(seeds)
+    for r, s in zip(regions, seeds):
+        d = s - r.center
+        assert d @ r.matrix @ d <= 1.0 + 1e-9
+        # every cloud point is outside the polytope by at least the margin: some face has it beyond
+        slack = cloud @ r.A.T - r.b  # (N, faces)
+        assert np.all(slack.max(axis=1) >= 0.05 - 1e-9), "a region holds a cloud point"
+    with pytest.raises(ValueError, match="voxel"):
+        safe_mra.regions_from_cloud(cloud, 0.0, seeds, lower, upper)
+    bad = cloud.copy()
+    bad[3, 1] = np.nan
+    with pytest.raises(ValueError, match="point 3"):
+        safe_mra.regions_from_cloud(bad, 0.1, seeds, lower, upper)
+    with pytest.raises(ValueError, match="cloud"):
+        safe_mra.regions_from_cloud(cloud[:, :2], 0.1, seeds, lower, upper)
+    with pytest.raises(ValueError, match="seeds"):
+        safe_mra.regions_from_cloud(cloud, 0.1, np.array([boxes[0][0] + 0.01]), lower, upper)
+
+
 CLI = os.environ.get("SAFE_MRA_BIN")
 
 

@@ -26,6 +26,7 @@ from ._safe_mra import (  # noqa: F401
     inflate_region,
     load_scenario,
     plan,
+    regions_from_cloud,
     run,
 )
 
@@ -42,5 +43,6 @@ __all__ = [
     "inflate_region",
     "load_scenario",
     "plan",
+    "regions_from_cloud",
     "run",
 ]

@@ -22,59 +22,8 @@ fn resolve(dir: Option<&Path>, file: &str) -> PathBuf {
     }
 }
 
-/// Cells per axis of a grid of side `v` over `[lo, hi]`.
-fn cells_per_axis<const D: usize>(
-    lo: &Vector<D>,
-    hi: &Vector<D>,
-    v: f64,
-    field: &str,
-) -> Result<[u32; 3]> {
-    let mut n = [1u32; 3];
-    for k in 0..D {
-        let c = ((hi[k] - lo[k]) / v).ceil();
-        if !(c >= 1.0 && c <= voxel::MAX_CELLS_PER_AXIS as f64) {
-            return Err(Error::invalid(
-                format!("{field}.voxel"),
-                format!(
-                    "{v} m makes {c} cells along axis {k} of the workspace; at most {}",
-                    voxel::MAX_CELLS_PER_AXIS
-                ),
-            ));
-        }
-        n[k] = c as u32;
-    }
-    Ok(n)
-}
-
-/// Boxes of whole grid cells `[lo + i v, lo + (i + 1) v]`, clipped to the workspace.
-fn cell_boxes<const D: usize>(
-    boxes: &[voxel::CellBox],
-    origin: [f64; 3],
-    v: f64,
-    z: Option<(f64, f64)>,
-    lo: &Vector<D>,
-    hi: &Vector<D>,
-) -> Vec<Shape<D>> {
-    let mut out = Vec::with_capacity(boxes.len());
-    for b in boxes {
-        let mut a = Vector::<D>::zeros();
-        let mut c = Vector::<D>::zeros();
-        for k in 0..D {
-            let (s, e) = match (k, z) {
-                (2, Some((z0, z1))) => (z0, z1),
-                _ => (
-                    origin[k] + b.lo[k] as f64 * v,
-                    origin[k] + (b.hi[k] as f64 + 1.0) * v,
-                ),
-            };
-            a[k] = s.max(lo[k]);
-            c[k] = e.min(hi[k]);
-        }
-        if (0..D).all(|k| c[k] > a[k]) {
-            out.push(Shape::Box(a, c));
-        }
-    }
-    out
+fn boxes_of<const D: usize>(boxes: Vec<(Vector<D>, Vector<D>)>) -> Vec<Shape<D>> {
+    boxes.into_iter().map(|(a, c)| Shape::Box(a, c)).collect()
 }
 
 /// The obstacles of a `cloud` or `map` entry.
@@ -90,10 +39,6 @@ pub(crate) fn obstacles<const D: usize>(
             field,
             "give either `cloud` or `map`, not both",
         ));
-    }
-    let mut lower = [0.0; 3];
-    for k in 0..D {
-        lower[k] = lo[k];
     }
     if let Some(file) = &o.cloud {
         if o.height.is_some() {
@@ -131,11 +76,9 @@ pub(crate) fn obstacles<const D: usize>(
                 *p = [q.x, q.y, q.z];
             }
         }
-        let n = cells_per_axis(lo, hi, v, field)?;
-        let mut cells = voxel::cloud_cells(&pts, lower, v, n, D);
-        drop(pts);
-        let boxes = voxel::merge(&mut cells);
-        return Ok(cell_boxes(&boxes, lower, v, None, lo, hi));
+        let boxes = voxel::cloud_boxes(&pts, v, lo, hi)
+            .map_err(|e| Error::invalid(format!("{field}.voxel"), e))?;
+        return Ok(boxes_of(boxes));
     }
     let file = o.map.as_ref().expect("a cloud or a map");
     if o.voxel.is_some() || o.transform.is_some() {
@@ -174,14 +117,14 @@ pub(crate) fn obstacles<const D: usize>(
     let boxes = voxel::merge(&mut cells);
     let yaw = m.origin[2];
     if yaw == 0.0 {
-        return Ok(cell_boxes(
+        return Ok(boxes_of(voxel::cell_boxes(
             &boxes,
             [m.origin[0], m.origin[1], 0.0],
             m.resolution,
             z,
             lo,
             hi,
-        ));
+        )));
     }
     // a rotated map: each merged rectangle is a rotated polytope (not clipped: it must lie in
     // the workspace)

@@ -10,7 +10,74 @@
 //! x-extent in consecutive rows merged into rectangles, then rectangles with the same extent in
 //! consecutive layers merged into boxes. The boxes cover exactly the occupied cells.
 
+use crate::geometry::Vector;
 use std::collections::HashMap;
+
+/// The boxes covering every voxel of `points` (cubes of side `voxel` centred on them) inside
+/// the workspace `[lo, hi]`: grid cells from `lo`, merged, clipped to the workspace. Points
+/// whose cube misses the workspace add nothing; in 2D the points' third coordinate is ignored.
+/// Errors: a voxel that is not a positive number, or one so small the grid would exceed
+/// [`MAX_CELLS_PER_AXIS`].
+pub fn cloud_boxes<const D: usize>(
+    points: &[[f64; 3]],
+    voxel: f64,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> Result<Vec<(Vector<D>, Vector<D>)>, String> {
+    const { assert!(D == 2 || D == 3, "clouds are 2D or 3D") };
+    if !(voxel.is_finite() && voxel > 0.0) {
+        return Err(format!(
+            "voxel {voxel}: must be a positive number of metres"
+        ));
+    }
+    let mut n = [1u32; 3];
+    let mut origin = [0.0; 3];
+    for k in 0..D {
+        let c = ((hi[k] - lo[k]) / voxel).ceil();
+        if !(c >= 1.0 && c <= MAX_CELLS_PER_AXIS as f64) {
+            return Err(format!(
+                "voxel {voxel} m makes {c} cells along axis {k} of the workspace; at most {MAX_CELLS_PER_AXIS}"
+            ));
+        }
+        n[k] = c as u32;
+        origin[k] = lo[k];
+    }
+    let mut cells = cloud_cells(points, origin, voxel, n, D);
+    let merged = merge(&mut cells);
+    Ok(cell_boxes(&merged, origin, voxel, None, lo, hi))
+}
+
+/// Boxes of whole grid cells `[origin + i v, origin + (i + 1) v]` (axis 2 replaced by `z` when
+/// given), clipped to the workspace `[lo, hi]`; boxes clipped away are dropped.
+pub fn cell_boxes<const D: usize>(
+    boxes: &[CellBox],
+    origin: [f64; 3],
+    v: f64,
+    z: Option<(f64, f64)>,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> Vec<(Vector<D>, Vector<D>)> {
+    let mut out = Vec::with_capacity(boxes.len());
+    for b in boxes {
+        let mut a = Vector::<D>::zeros();
+        let mut c = Vector::<D>::zeros();
+        for k in 0..D {
+            let (s, e) = match (k, z) {
+                (2, Some((z0, z1))) => (z0, z1),
+                _ => (
+                    origin[k] + b.lo[k] as f64 * v,
+                    origin[k] + (b.hi[k] as f64 + 1.0) * v,
+                ),
+            };
+            a[k] = s.max(lo[k]);
+            c[k] = e.min(hi[k]);
+        }
+        if (0..D).all(|k| c[k] > a[k]) {
+            out.push((a, c));
+        }
+    }
+    out
+}
 
 /// Cells per axis at most (indices fit 21 bits).
 pub const MAX_CELLS_PER_AXIS: u64 = 1 << 21;
