@@ -1,5 +1,5 @@
 //! The sensor readers never panic and never allocate without bound: valid PLY (ascii and
-//! binary), PCD (ascii and binary), xyz, PGM and PNG files mutated byte by byte (flips,
+//! binary), PCD (ascii, binary and binary_compressed), xyz, PGM and PNG files mutated byte by byte (flips,
 //! truncation, insertion, header numbers replaced) end in points or an error. Counts how many
 //! mutations still parse, so the test is known to reach the data paths, not only the headers.
 
@@ -45,6 +45,21 @@ fn samples() -> Vec<(&'static str, Vec<u8>)> {
         }
         b
     };
+    let pcd_compressed = {
+        let mut raw = Vec::new();
+        for k in 0..3 {
+            for p in &pts {
+                raw.extend((p[k] as f32).to_le_bytes());
+            }
+        }
+        let mut packed = vec![0u8; raw.len() * 2 + 16];
+        let c = lzf_rust::compress(&raw, &mut packed).unwrap();
+        let mut b = b"VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 20\nHEIGHT 1\nPOINTS 20\nDATA binary_compressed\n".to_vec();
+        b.extend((c as u32).to_le_bytes());
+        b.extend((raw.len() as u32).to_le_bytes());
+        b.extend(&packed[..c]);
+        b
+    };
     let xyz = pts
         .iter()
         .map(|p| format!("{}, {}, {}\n", p[0], p[1], p[2]))
@@ -72,6 +87,7 @@ fn samples() -> Vec<(&'static str, Vec<u8>)> {
         ("ply", ascii_ply),
         ("pcd", pcd_ascii),
         ("pcd", pcd_binary),
+        ("pcd", pcd_compressed),
         ("xyz", xyz),
         ("pgm", pgm),
         ("png", png),
@@ -127,7 +143,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
     #[test]
     fn mutated_sensor_files_never_panic(
-        which in 0usize..7,
+        which in 0usize..8,
         ms in proptest::collection::vec(mutation(), 1..4),
     ) {
         let (format, mut bytes) = samples().swap_remove(which);

@@ -367,9 +367,15 @@ fn pcd(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
                 col.push(c);
                 c += k;
             }
-            ascii_points(body, n, c, [col[slots[0]], col[slots[1]], col[slots[2]]], "PCD")
+            ascii_points(
+                body,
+                n,
+                c,
+                [col[slots[0]], col[slots[1]], col[slots[2]]],
+                "PCD",
+            )
         }
-        "binary" => {
+        "binary" | "binary_compressed" => {
             let mut at = Vec::new();
             let mut off = 0;
             for i in 0..fields.len() {
@@ -383,17 +389,70 @@ fn pcd(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
                     ("I", 4) => Scalar::I32,
                     ("U", 4) => Scalar::U32,
                     (t, s) if slots.contains(&i) => {
-                        return Err(format!("field {} has TYPE {t} SIZE {s}; x, y, z must be F 4/8 or I/U 1/2/4", fields[i]));
+                        return Err(format!(
+                            "field {} has TYPE {t} SIZE {s}; x, y, z must be F 4/8 or I/U 1/2/4",
+                            fields[i]
+                        ));
                     }
                     _ => Scalar::U8,
                 };
                 at.push((off, s));
-                off += sizes[i] * counts[i];
+                off = sizes[i]
+                    .checked_mul(counts[i])
+                    .and_then(|b| b.checked_add(off))
+                    .ok_or("SIZE x COUNT overflows")?;
             }
-            binary_points(body, n, off, [at[slots[0]], at[slots[1]], at[slots[2]]])
+            let xyz = [at[slots[0]], at[slots[1]], at[slots[2]]];
+            if data == "binary" {
+                return binary_points(body, n, off, xyz);
+            }
+            // PCL's binary_compressed: u32 compressed and uncompressed sizes, then LZF data of
+            // the fields one after another (all points' field 0, then field 1, ...)
+            let raw = decompress_pcd(body, n, off)?;
+            // field i's block starts at n times the bytes of the fields before it
+            let column = xyz.map(|(o, s)| (o * n, s));
+            Ok((0..n)
+                .map(|p| column.map(|(start, s)| s.read(&raw[start + p * s.size()..])))
+                .collect())
         }
-        "binary_compressed" => Err("DATA binary_compressed is not supported (ascii and binary are); convert with pcl_convert_pcd_ascii_binary".into()),
         other => Err(format!("unknown DATA {other:?}")),
+    }
+}
+
+/// The uncompressed data of a `DATA binary_compressed` body for `n` points of `point_size`
+/// bytes. LZF expands at most 88-fold (a 3-byte back-reference yields 264 bytes), so a header
+/// claiming more than that of its compressed size is refused before anything is allocated.
+fn decompress_pcd(body: &[u8], n: usize, point_size: usize) -> Result<Vec<u8>, String> {
+    let word = |i: usize| -> Result<usize, String> {
+        body.get(i..i + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+            .ok_or_else(|| "truncated: no compressed and uncompressed sizes after DATA".into())
+    };
+    let (packed, size) = (word(0)?, word(4)?);
+    let expected = n.checked_mul(point_size).ok_or("too many points")?;
+    if size != expected {
+        return Err(format!(
+            "binary_compressed: {size} uncompressed bytes, but POINTS and the fields make {expected}"
+        ));
+    }
+    let data = body.get(8..8 + packed).ok_or_else(|| {
+        format!(
+            "truncated: {packed} compressed bytes announced, {} present",
+            body.len().saturating_sub(8)
+        )
+    })?;
+    if expected > 88 * packed + 64 {
+        return Err(format!(
+            "binary_compressed: {packed} compressed bytes cannot hold {expected}"
+        ));
+    }
+    let mut raw = vec![0u8; expected];
+    match lzf_rust::decompress(data, &mut raw) {
+        Ok(w) if w == expected => Ok(raw),
+        Ok(w) => Err(format!(
+            "binary_compressed: the data holds {w} bytes, the header says {expected}"
+        )),
+        Err(e) => Err(format!("binary_compressed: corrupt LZF data ({e:?})")),
     }
 }
 
@@ -493,6 +552,55 @@ mod tests {
         assert_eq!(p, PTS);
     }
 
+    /// A PCL `binary_compressed` file of `PTS`: fields intensity (U2), x, y (F4), z (F8), each
+    /// field's values for all points together, LZF-compressed.
+    fn compressed_pcd() -> Vec<u8> {
+        let mut raw = Vec::new();
+        for _ in PTS {
+            raw.extend(7u16.to_le_bytes());
+        }
+        for k in 0..2 {
+            for p in PTS {
+                raw.extend((p[k] as f32).to_le_bytes());
+            }
+        }
+        for p in PTS {
+            raw.extend(p[2].to_le_bytes());
+        }
+        let mut packed = vec![0u8; raw.len() * 2 + 16];
+        let c = lzf_rust::compress(&raw, &mut packed).unwrap();
+        let mut b = b"VERSION 0.7\nFIELDS intensity x y z\nSIZE 2 4 4 8\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary_compressed\n".to_vec();
+        b.extend((c as u32).to_le_bytes());
+        b.extend((raw.len() as u32).to_le_bytes());
+        b.extend(&packed[..c]);
+        b
+    }
+
+    #[test]
+    fn pcl_binary_compressed_reads_the_same_points() {
+        assert_eq!(parse(&compressed_pcd(), "pcd").unwrap(), PTS);
+        // a corrupted or truncated body, and sizes that disagree with the header
+        let good = compressed_pcd();
+        let at = good.len() - 10;
+        let mut corrupt = good.clone();
+        corrupt.truncate(at);
+        let e = parse(&corrupt, "pcd").unwrap_err();
+        assert!(e.contains("truncated"), "{e}");
+        let header_end = good
+            .windows(18)
+            .position(|w| w == b"binary_compressed\n")
+            .unwrap()
+            + 18;
+        let mut wrong_size = good.clone();
+        wrong_size[header_end + 4] ^= 1;
+        let e = parse(&wrong_size, "pcd").unwrap_err();
+        assert!(e.contains("uncompressed"), "{e}");
+        let mut bad_lzf = good.clone();
+        bad_lzf[header_end + 8] = 0xff; // a back-reference before the start
+        let e = parse(&bad_lzf, "pcd").unwrap_err();
+        assert!(e.contains("binary_compressed"), "{e}");
+    }
+
     #[test]
     fn bad_files_name_the_problem() {
         let mut truncated = binary_ply();
@@ -504,7 +612,7 @@ mod tests {
             ("n.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 nan 2\n".to_vec(), "not finite"),
             ("y.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\nend_header\n1 2\n".to_vec(), "no `y`"),
             ("big.ply", b"ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n".to_vec(), "at most"),
-            ("c.pcd", b"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n".to_vec(), "binary_compressed"),
+            ("c.pcd", b"FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n".to_vec(), "no compressed and uncompressed sizes"),
             ("n.xyz", b"1 2 3\n1 2 inf\n".to_vec(), "not finite"),
             ("e.xyz", b"".to_vec(), "no points"),
             ("f.las", b"x".to_vec(), ".las"),
