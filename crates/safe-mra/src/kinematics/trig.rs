@@ -12,6 +12,8 @@
 #![allow(clippy::excessive_precision)]
 
 const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
+/// `1.5 * 2^52`: adding and subtracting it rounds to the nearest integer.
+const ROUND_SHIFT: f64 = 6_755_399_441_055_744.0;
 // pi/2 = P1 + P2 + P3, P1 and P2 with 33 significant bits (fdlibm's pio2_1, pio2_2, pio2_2t)
 const P1: f64 = 1.570_796_326_734_125_614_17e0;
 const P2: f64 = 6.077_100_506_303_965_976_6e-11;
@@ -37,7 +39,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() <= 1e5) {
         return x.sin_cos();
     }
-    let k = (x * TWO_OVER_PI).round();
+    // nearest integer by the 1.5 * 2^52 shift (exact for |x 2/pi| < 2^51): `f64::round` is a
+    // software routine on baseline x86-64 (no SSE4.1), 24 instructions a call
+    let k = (x * TWO_OVER_PI + ROUND_SHIFT) - ROUND_SHIFT;
     let r = ((x - k * P1) - k * P2) - k * P3;
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
