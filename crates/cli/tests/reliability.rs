@@ -173,6 +173,53 @@ fn a_stream_survives_bad_lines_and_answers_each_at_once() {
 }
 
 #[test]
+fn a_stream_answers_a_request_while_the_next_one_is_half_sent() {
+    // answers may be batched only while whole requests are waiting: a request followed by
+    // part of the next must still be answered at once
+    let mut child = bin()
+        .args(["filter", "--stream"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let one_line = REQ.replace('\n', " ");
+    let (half, rest) = one_line.split_at(one_line.len() / 2);
+    // three whole requests at once (batched), then one and a half
+    write!(
+        stdin,
+        "{one_line}\n{one_line}\n{one_line}\n{one_line}\n{half}"
+    )
+    .unwrap();
+    stdin.flush().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let reader = std::thread::spawn(move || {
+        let mut lines = BufReader::new(stdout).lines();
+        for _ in 0..5 {
+            let l = lines.next().unwrap().unwrap();
+            tx.send(l).unwrap();
+        }
+    });
+    for k in 0..4 {
+        let answer = rx
+            .recv_timeout(std::time::Duration::from_secs(20))
+            .unwrap_or_else(|_| panic!("answer {k} held back while the next request is half sent"));
+        let v: Value = serde_json::from_str(&answer).unwrap();
+        assert_eq!(v["status"], "optimal");
+    }
+    writeln!(stdin, "{rest}").unwrap();
+    drop(stdin);
+    let last: Value =
+        serde_json::from_str(&rx.recv_timeout(std::time::Duration::from_secs(20)).unwrap())
+            .unwrap();
+    assert_eq!(last["status"], "optimal");
+    reader.join().unwrap();
+    assert!(child.wait().unwrap().success());
+}
+
+#[test]
 fn summaries_have_no_inf_and_no_control_characters() {
     let dir = std::env::temp_dir().join(format!("safe-mra-rel-{}", std::process::id()));
     let scenario = dir.join("open.toml");

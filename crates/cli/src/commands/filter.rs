@@ -84,13 +84,21 @@ pub fn parse_ellipsoid<const D: usize>(
     matrix: &[Vec<f64>],
     field: &str,
 ) -> Result<Ellipsoid<D>, Error> {
-    check_len(&format!("{field}.center"), center.len(), D)?;
-    check_finite(&format!("{field}.center"), center)?;
-    check_len(&format!("{field}.matrix"), matrix.len(), D)?;
+    // field names are formatted only for an error (this runs once per streamed line)
+    let bad = |v: &[f64]| v.len() != D || v.iter().any(|x| !x.is_finite());
+    if bad(center) {
+        check_len(&format!("{field}.center"), center.len(), D)?;
+        check_finite(&format!("{field}.center"), center)?;
+    }
+    if matrix.len() != D {
+        check_len(&format!("{field}.matrix"), matrix.len(), D)?;
+    }
     let mut m = Matrix::<D>::zeros();
     for (i, row) in matrix.iter().enumerate() {
-        check_len(&format!("{field}.matrix[{i}]"), row.len(), D)?;
-        check_finite(&format!("{field}.matrix[{i}]"), row)?;
+        if bad(row) {
+            check_len(&format!("{field}.matrix[{i}]"), row.len(), D)?;
+            check_finite(&format!("{field}.matrix[{i}]"), row)?;
+        }
         for j in 0..D {
             m[(i, j)] = row[j];
         }
@@ -285,13 +293,22 @@ impl<'de, W: Write> Visitor<'de> for ArrayAnswers<'_, W> {
     }
 }
 
-fn open(input: &str) -> CliResult<(Box<dyn BufRead>, String)> {
+/// The input, buffered (the stream looks into the buffer to decide when to flush).
+type Input = BufReader<Box<dyn Read>>;
+
+fn open(input: &str) -> CliResult<(Input, String)> {
     if input == "-" {
-        Ok((Box::new(BufReader::new(std::io::stdin())), "<stdin>".into()))
+        Ok((
+            BufReader::new(Box::new(std::io::stdin()) as Box<dyn Read>),
+            "<stdin>".into(),
+        ))
     } else {
         let f = std::fs::File::open(input)
             .map_err(|e| CliError(format!("{input}: cannot read: {e}")))?;
-        Ok((Box::new(BufReader::new(f)), input.to_string()))
+        Ok((
+            BufReader::new(Box::new(f) as Box<dyn Read>),
+            input.to_string(),
+        ))
     }
 }
 
@@ -319,11 +336,13 @@ fn starts_with_array(r: &mut dyn BufRead) -> std::io::Result<bool> {
 /// Longest line a stream accepts (bytes): a request is small; this bounds memory.
 const MAX_LINE: usize = 64 << 20;
 
-fn stream(mut input: Box<dyn BufRead>, name: &str) -> CliResult<ExitCode> {
+fn stream(mut input: Input, name: &str) -> CliResult<ExitCode> {
     let mut server = Server::default();
     let stdout = std::io::stdout();
-    let mut out = stdout.lock();
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
     let mut line = Vec::new();
+    // each answer is serialized here and written with one call
+    let mut answer: Vec<u8> = Vec::with_capacity(4096);
     let io = |e: std::io::Error| CliError(format!("{name}: {e}"));
     let mut lineno = 0;
     loop {
@@ -356,20 +375,26 @@ fn stream(mut input: Box<dyn BufRead>, name: &str) -> CliResult<ExitCode> {
                 "line {lineno}: longer than {MAX_LINE} bytes"
             )))
         } else {
-            let text = String::from_utf8_lossy(&line);
-            if text.trim().is_empty() {
-                continue;
+            match std::str::from_utf8(&line) {
+                Ok(text) if text.trim().is_empty() => continue,
+                Ok(text) => server
+                    .answer_text(text)
+                    .map_err(|e| CliError(format!("line {lineno}: {e}"))),
+                Err(e) => Err(CliError(format!("line {lineno}: not UTF-8 ({e})"))),
             }
-            server
-                .answer_text(&text)
-                .map_err(|e| CliError(format!("line {lineno}: {e}")))
         };
+        answer.clear();
         match reply {
-            Ok(r) => write_json(&mut out, &r)?,
-            Err(e) => write_json(&mut out, &serde_json::json!({"error": e.0}))?,
+            Ok(r) => write_json(&mut answer, &r)?,
+            Err(e) => write_json(&mut answer, &serde_json::json!({"error": e.0}))?,
         }
-        out.write_all(b"\n").map_err(io)?;
-        out.flush().map_err(io)?;
+        answer.push(b'\n');
+        out.write_all(&answer).map_err(io)?;
+        // flushed before anything could block: unless the next request is already here whole
+        // (a client that waits for this answer cannot have sent it), answers go out at once
+        if !input.buffer().contains(&b'\n') {
+            out.flush().map_err(io)?;
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
