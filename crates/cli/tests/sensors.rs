@@ -408,3 +408,15 @@ fn run_reuses_saved_regions_and_refuses_regions_of_another_scene() {
     assert!(err.contains("malformed JSON"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn regions_with_seeds_take_a_built_in_scenario_too() {
+    let (code, out, err) = safe_mra(&["regions", "maze2d", "--seeds", "1,1;9,9"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["scenario"], "maze2d");
+    assert_eq!(v["regions"].as_array().unwrap().len(), 2);
+    let (code, _, err) = safe_mra(&["regions", "nope", "--seeds", "1,1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no such file and no such built-in"), "{err}");
+}

@@ -126,7 +126,28 @@ pub fn run(
     {
         return Err(CliError(format!("--radius: {r}; must be >= 0")));
     }
-    let file = scenario.ok_or_else(|| CliError("--seeds needs a scene file".into()))?;
+    let file = scenario.ok_or_else(|| {
+        CliError("--seeds needs a scene file or a built-in scenario's name".into())
+    })?;
+    if !Path::new(file).is_file() {
+        // a built-in scenario: its scene, its robot's radius
+        return match load(Some(file), n_ep)? {
+            Scenario::D2(p) => seeded(
+                &p.name,
+                &p.scene,
+                seeds_arg,
+                radius.unwrap_or(p.radius),
+                json,
+            ),
+            Scenario::D3(p) => seeded(
+                &p.name,
+                &p.scene,
+                seeds_arg,
+                radius.unwrap_or(p.radius),
+                json,
+            ),
+        };
+    }
     let (name, scene, file_radius) = parse_scene_file(Path::new(file))?;
     let r = radius.or(file_radius).unwrap_or(0.0);
     match scene {
