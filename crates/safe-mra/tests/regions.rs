@@ -1,9 +1,9 @@
 //! Region inflation on random scenes: exact obstacle-freedom (checked by Clarabel as an
 //! independent LP), ellipsoid inside its polytope, seed containment.
 
-use mra_qp::{Problem, reference};
+mod common;
+
 use nalgebra::SVector;
-use safe_mra::geometry::Polytope;
 use safe_mra::regions::{Inflator, IrisSettings, Region};
 use safe_mra::scene::Scene;
 use safe_mra::testing::SplitMix;
@@ -41,49 +41,8 @@ pub fn free_point<const D: usize>(rng: &mut SplitMix, s: &Scene<D>) -> SVector<f
     }
 }
 
-/// True when `P` shrunk by `eps` and obstacle `O` have a common point (Clarabel LP).
-fn intersects<const D: usize>(p: &Polytope<D>, o: &Polytope<D>, eps: f64) -> bool {
-    // feasibility: min 1/2 |x|^2 s.t. -a x >= -(b - eps) for P, -a x >= -b for O
-    let mut a = Vec::new();
-    let mut b = Vec::new();
-    for (n, off) in p.normals.iter().zip(&p.offsets) {
-        a.extend(n.iter().map(|v| -v));
-        b.push(-(off - eps));
-    }
-    for (n, off) in o.normals.iter().zip(&o.offsets) {
-        a.extend(n.iter().map(|v| -v));
-        b.push(-off);
-    }
-    let k = vec![0.0; D];
-    match reference::solve(&Problem::new(&k, &a, &b)).solution {
-        // a witness must really lie in both (Clarabel's tolerances are looser than eps)
-        Some(x) => {
-            let x = SVector::<f64, D>::from_column_slice(&x);
-            p.max_violation(&x) <= -0.5 * eps && o.max_violation(&x) <= 1e-10
-        }
-        None => false,
-    }
-}
-
 fn check_region<const D: usize>(s: &Scene<D>, r: &Region<D>) {
-    for (i, o) in s.obstacles.iter().enumerate() {
-        assert!(
-            !intersects(&r.polytope, &o.polytope, 1e-7),
-            "region intersects obstacle {i}"
-        );
-    }
-    let (l, d) = &r.shape;
-    for (a, b) in r.polytope.normals.iter().zip(&r.polytope.offsets) {
-        assert!(
-            (l.transpose() * a).norm() + a.dot(d) <= *b + 1e-12,
-            "ellipsoid pokes out"
-        );
-    }
-    let c = r.seed.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / r.seed.len() as f64;
-    assert!(r.ellipsoid.contains(&c), "seed center not in ellipsoid");
-    for p in &r.seed {
-        assert!(r.polytope.contains(p, 1e-12), "seed point outside polytope");
-    }
+    common::check_region(s, r, "region");
 }
 
 #[test]

@@ -2,8 +2,9 @@
 //! collisions by the verifier, and regions built from a sampled box field hold no cloud point
 //! (checked point by point, independently of the voxel merge) and no merged box (Clarabel LP).
 
-use mra_qp::{Problem, reference};
-use safe_mra::geometry::{Polytope, Vector};
+mod common;
+
+use safe_mra::geometry::Vector;
 use safe_mra::pipeline;
 use safe_mra::regions::{Inflator, IrisSettings, Region};
 use safe_mra::scenario::{self, AnyScene, Scenario};
@@ -129,27 +130,6 @@ fn free_seeds(
     out
 }
 
-/// True when `p` and `o` share a point deeper than `eps` inside `p` (Clarabel LP).
-fn intersects(p: &Polytope<3>, o: &Polytope<3>, eps: f64) -> bool {
-    let mut a = Vec::new();
-    let mut b = Vec::new();
-    for (n, off) in p.normals.iter().zip(&p.offsets) {
-        a.extend(n.iter().map(|v| -v));
-        b.push(-(off - eps));
-    }
-    for (n, off) in o.normals.iter().zip(&o.offsets) {
-        a.extend(n.iter().map(|v| -v));
-        b.push(-off);
-    }
-    match reference::solve(&Problem::new(&[0.0; 3], &a, &b)).solution {
-        Some(x) => {
-            let x = Vector::<3>::from_column_slice(&x);
-            p.max_violation(&x) <= -0.5 * eps && o.max_violation(&x) <= 1e-10
-        }
-        None => false,
-    }
-}
-
 /// No cloud point is inside the region's polytope (some face has it on or beyond).
 fn assert_no_point_inside(r: &Region<3>, points: &[[f64; 3]], what: &str) {
     for (j, p) in points.iter().enumerate() {
@@ -205,7 +185,7 @@ fn check_regions(scene: &Scene<3>, points: &[[f64; 3]], seeds: &[Vector<3>], wha
         assert_no_point_inside(&r, points, &format!("{what} seed {i}"));
         for (k, o) in scene.obstacles.iter().enumerate() {
             assert!(
-                !intersects(&r.polytope, &o.polytope, 1e-7),
+                !common::intersects(&r.polytope, &o.polytope, 1e-7),
                 "{what} seed {i}: obstacle {k}"
             );
         }
