@@ -320,6 +320,22 @@ fn scan_then_regions_from_the_cloud_exclude_the_obstacle() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `safe-mra run SCENARIO --no-figures --no-viewer --out OUT [--regions FILE]`.
+fn run_quietly(scenario: &str, out: &Path, regions: Option<&Path>) -> (i32, String, String) {
+    let mut args = vec![
+        "run",
+        scenario,
+        "--no-figures",
+        "--no-viewer",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    if let Some(r) = regions {
+        args.extend(["--regions", r.to_str().unwrap()]);
+    }
+    safe_mra(&args)
+}
+
 #[test]
 fn run_reuses_saved_regions_and_refuses_regions_of_another_scene() {
     let dir = fresh_dir("saved");
@@ -328,27 +344,11 @@ fn run_reuses_saved_regions_and_refuses_regions_of_another_scene() {
         "/../safe-mra/scenarios/sensors/office2d.toml"
     );
     let first = dir.join("first");
-    let (code, _, err) = safe_mra(&[
-        "run",
-        office,
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        first.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run_quietly(office, &first, None);
     assert_eq!(code, 0, "{err}");
     let saved = first.join("regions.json");
     let again = dir.join("again");
-    let (code, out, err) = safe_mra(&[
-        "run",
-        office,
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        again.to_str().unwrap(),
-        "--regions",
-        saved.to_str().unwrap(),
-    ]);
+    let (code, out, err) = run_quietly(office, &again, Some(&saved));
     assert_eq!(code, 0, "{err}");
     assert!(
         out.contains("reached the goal") && out.contains("0 colliding steps"),
@@ -356,54 +356,19 @@ fn run_reuses_saved_regions_and_refuses_regions_of_another_scene() {
     );
     // the maze's regions cross the office's walls
     let maze = dir.join("maze");
-    let (code, _, err) = safe_mra(&[
-        "run",
-        "maze2d",
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        maze.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run_quietly("maze2d", &maze, None);
     assert_eq!(code, 0, "{err}");
-    let maze_regions = maze.join("regions.json");
-    let (code, _, err) = safe_mra(&[
-        "run",
-        office,
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        again.to_str().unwrap(),
-        "--regions",
-        maze_regions.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run_quietly(office, &again, Some(&maze.join("regions.json")));
     assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("maze/regions.json") && err.contains("regions[") && err.contains("obstacle"),
         "{err}"
     );
     // a 2D file for a 3D scene, and a file that is not JSON
-    let (code, _, err) = safe_mra(&[
-        "run",
-        "mra3d",
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        again.to_str().unwrap(),
-        "--regions",
-        saved.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run_quietly("mra3d", &again, Some(&saved));
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("the regions are 2D"), "{err}");
-    let (code, _, err) = safe_mra(&[
-        "run",
-        office,
-        "--no-figures",
-        "--no-viewer",
-        "--out",
-        again.to_str().unwrap(),
-        "--regions",
-        office,
-    ]);
+    let (code, _, err) = run_quietly(office, &again, Some(Path::new(office)));
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("malformed JSON"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
