@@ -45,7 +45,7 @@ pub struct IrisSettings {
     /// `false` stops at the first that loses it (route planning: regions stay centred on their
     /// seeds, which consecutive regions' overlap around the arm relies on).
     pub keep_growing: bool,
-    /// At most this many hyperplane/MVIE iterations.
+    /// At most this many hyperplane/MVIE iterations (0 counts as 1).
     pub max_iterations: usize,
     /// Clearance kept from obstacles and workspace faces (the link radius).
     pub margin: f64,
@@ -204,11 +204,11 @@ impl<const D: usize> Inflator<D> {
         // iterations go on from the ellipsoids that miss it (their planes still keep the seed in
         // the polytope; a later, larger one usually holds it); after one has, the first that
         // loses it ends the growth unless `keep_growing`
-        let mut best: Option<(Polytope<D>, Mvie<D>, usize)> = None;
+        let mut best: Option<(Polytope<D>, Mvie<D>)> = None;
         let mut first_poly: Option<Polytope<D>> = None;
         let mut prev_logdet = f64::NEG_INFINITY;
         let mut iterations = 0;
-        for it in 0..settings.max_iterations {
+        for it in 0..settings.max_iterations.max(1) {
             iterations = it + 1;
             let poly = self.separate(scene, seed, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
@@ -222,7 +222,7 @@ impl<const D: usize> Inflator<D> {
             }
             if holds_seed {
                 if best.as_ref().is_none_or(|b| logdet > b.1.log_det) {
-                    best = Some((poly, sol, it + 1));
+                    best = Some((poly, sol));
                 }
             } else if best.is_some() && !settings.keep_growing {
                 break;
@@ -234,7 +234,7 @@ impl<const D: usize> Inflator<D> {
             prev_logdet = logdet;
         }
         let (mut poly, mut sol) = match best {
-            Some((poly, sol, _)) => (poly, sol),
+            Some(b) => b,
             // no iterate held the seed: clip the first polytope around it
             None => self.seed_guard(
                 first_poly.as_ref().expect("at least one iteration"),

@@ -7,6 +7,8 @@
 //!   definite ellipsoid matrix;
 //! - the ellipsoid lies in its polytope (`a.c + |L^T a| <= b` per face, `L L^T = B^-1`) and in
 //!   the workspace shrunk by the margin;
+//! - with `margin = 0`, the polytope shrunk by 1e-7 m meets no obstacle (IRIS planes pass
+//!   through obstacle vertices, so touching is expected); with a margin,
 //! - the polytope keeps `margin` (the link radius) from every obstacle: the exact distance
 //!   between the two convex sets, a QP in `(z, y)` with `z = x - y`, `x` in the polytope and `y`
 //!   in the obstacle (`min |z|^2`; `y` carries a weight of 1e-10 so the problem is strictly
@@ -168,6 +170,32 @@ fn distance<const D: usize>(
     }
 }
 
+/// Whether `p` shrunk by [`TOL`] and `o` have a common point: a QP feasibility test
+/// (`min |x - y0|^2` over both sets; the solver detects infeasibility exactly).
+fn overlaps<const D: usize>(
+    p: &Polytope<D>,
+    o: &Polytope<D>,
+    y0: &Vector<D>,
+    qp: &mut QpWorkspace,
+) -> bool {
+    let mut a = Vec::with_capacity((p.offsets.len() + o.offsets.len()) * D);
+    let mut b = Vec::with_capacity(p.offsets.len() + o.offsets.len());
+    for (f, off) in p.normals.iter().zip(&p.offsets) {
+        a.extend(f.iter().map(|v| -v));
+        b.push(-(off - TOL));
+    }
+    for (f, off) in o.normals.iter().zip(&o.offsets) {
+        a.extend(f.iter().map(|v| -v));
+        b.push(-off);
+    }
+    let mut x = [0.0; 3];
+    qp.reset_warm_start();
+    matches!(
+        qp.solve(&Problem::new(y0.as_slice(), &a, &b), &mut x[..D]),
+        Ok(Status::Optimal)
+    )
+}
+
 /// Checks `r` against `scene` with clearance `margin`; `field` names it in errors.
 pub fn check_region<const D: usize>(
     r: &Region<D>,
@@ -211,8 +239,19 @@ pub fn check_region<const D: usize>(
     for (j, o) in scene.obstacles.iter().enumerate() {
         let y0 =
             o.vertices.iter().fold(Vector::<D>::zeros(), |s, v| s + v) / o.vertices.len() as f64;
+        if margin <= TOL {
+            // no clearance asked: IRIS planes pass through obstacle vertices, so the sets may
+            // share boundary points; what is refused is an overlap deeper than TOL
+            if overlaps(&r.polytope, &o.polytope, &y0, qp) {
+                return Err(Error::invalid(
+                    field,
+                    format!("its polytope overlaps obstacle {j}"),
+                ));
+            }
+            continue;
+        }
         match distance(&r.polytope, &o.polytope, &y0, qp) {
-            Some(d) if d <= TOL && margin > TOL || d == 0.0 => {
+            Some(d) if d <= TOL => {
                 return Err(Error::invalid(
                     field,
                     format!("its polytope touches obstacle {j}"),
@@ -322,6 +361,22 @@ mod tests {
     }
 
     #[test]
+    fn regions_without_margin_touch_obstacles_and_pass() {
+        // margin 0: the planes pass through the box's vertices, so polytope and box share
+        // boundary points; that is not an overlap
+        let s = scene();
+        let mut inf = Inflator::<2>::new();
+        let r: Vec<_> = [[2.0, 3.0], [7.0, 3.0], [4.5, 8.0]]
+            .iter()
+            .map(|p| {
+                inf.inflate(&s, &[Vector::<2>::from(*p)], &IrisSettings::default())
+                    .unwrap()
+            })
+            .collect();
+        assert_eq!(read_regions::<2>(&saved(&r), &s, 0.0).unwrap().len(), 3);
+    }
+
+    #[test]
     fn a_region_over_an_obstacle_is_refused() {
         let s = scene();
         let mut inf = Inflator::<2>::new();
@@ -334,7 +389,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("regions[0]") && e.contains("touches obstacle 0"),
+            e.contains("regions[0]") && e.contains("overlaps obstacle 0"),
             "{e}"
         );
     }
