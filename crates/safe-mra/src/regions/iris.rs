@@ -7,8 +7,8 @@
 //!    solved by the project's QP solver); obstacles are taken nearest first, those already cut off
 //!    by an earlier plane are skipped (lazily: a bounding-box lower bound on the metric distance
 //!    orders them, so an obstacle cut off before its turn costs no QP: a cloud of 15,000 boxes
-//!    needs hundreds of QPs per iteration, not 15,000), and each plane is tangent to the scaled ellipsoid at the
-//!    closest point. Its offset is `min over the obstacle's vertices of a.v - margin`, so the
+//!    needs hundreds of QPs per iteration, not 15,000), and each plane is tangent to the scaled
+//!    ellipsoid at the closest point. Its offset is `min over the obstacle's vertices of a.v - margin`, so the
 //!    obstacle inflated by the margin (the link radius) lies exactly outside. Workspace faces
 //!    (moved in by the margin) are added too. If a tangent plane would cut the seed, a maximum-
 //!    margin plane between the seed points and the obstacle's vertices (a small QP) replaces it.
