@@ -266,3 +266,86 @@ fn a_cloud_outside_the_workspace_is_clipped_and_a_transform_moves_it() {
         );
     }
 }
+
+/// A scene file in a fresh folder next to copies of the shipped office map, with `origin`
+/// replaced in the map's YAML.
+fn office_scene(tag: &str, workspace: &str, obstacle: &str, origin: &str) -> AnyScene {
+    let dir = std::env::temp_dir().join(format!("safe-mra-office-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let src = sensors_dir();
+    std::fs::copy(src.join("office.pgm"), dir.join("office.pgm")).unwrap();
+    let yaml = std::fs::read_to_string(src.join("office.yaml"))
+        .unwrap()
+        .replace("origin: [-1.0, -1.0, 0.0]", origin);
+    std::fs::write(dir.join("office.yaml"), yaml).unwrap();
+    std::fs::write(
+        dir.join("s.toml"),
+        format!("{workspace}\n[[obstacles]]\nmap = \"office.yaml\"\n{obstacle}\n"),
+    )
+    .unwrap();
+    let (_, scene, _) = scenario::parse_scene_file(&dir.join("s.toml")).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    scene
+}
+
+#[test]
+fn a_map_is_the_floor_plan_of_a_3d_scene_and_a_rotated_origin_turns_it() {
+    let plan = office_scene(
+        "2d",
+        "[workspace]\nmin = [-1.0, -1.0]\nmax = [21.0, 13.0]",
+        "",
+        "origin: [-1.0, -1.0, 0.0]",
+    );
+    let AnyScene::D2(plan) = plan else {
+        panic!("2D")
+    };
+    let tall = office_scene(
+        "3d",
+        "[workspace]\nmin = [-1.0, -1.0, 0.0]\nmax = [21.0, 13.0, 3.0]",
+        "height = 2.0",
+        "origin: [-1.0, -1.0, 0.0]",
+    );
+    let AnyScene::D3(tall) = tall else {
+        panic!("3D")
+    };
+    // the same merged cells, extruded from the floor to 2 m
+    assert_eq!(plan.obstacles.len(), tall.obstacles.len());
+    for (a, b) in plan.obstacles.iter().zip(&tall.obstacles) {
+        assert_eq!((a.lower[0], a.lower[1]), (b.lower[0], b.lower[1]));
+        assert_eq!((a.upper[0], a.upper[1]), (b.upper[0], b.upper[1]));
+        assert_eq!((b.lower[2], b.upper[2]), (0.0, 2.0));
+    }
+    // the outer south wall (y in [0, 0.15]) at x = 5: inside below 2 m, free above
+    let wall = Vector::<3>::new(5.0, 0.07, 1.0);
+    assert!(tall.point_clearance(&wall, 0.0).is_err());
+    assert!(
+        tall.point_clearance(&Vector::<3>::new(5.0, 0.07, 2.5), 0.0)
+            .is_ok()
+    );
+    // the map turned a quarter about its origin (0, 0): the wall point (5, 0.07) moves to
+    // (-0.07, 5)
+    let turned = office_scene(
+        "rot",
+        "[workspace]\nmin = [-15.0, -1.0]\nmax = [1.0, 23.0]",
+        "",
+        "origin: [0.0, 0.0, 1.5707963267948966]",
+    );
+    let AnyScene::D2(turned) = turned else {
+        panic!("2D")
+    };
+    assert!(
+        turned.obstacles.iter().all(|o| !o.is_box),
+        "rotated cells are polytopes"
+    );
+    // in the unturned map with origin (0, 0) the wall point is at (6, 1.07) of the image frame;
+    // turned, it is at (-1.07, 6)
+    assert!(
+        turned
+            .point_clearance(&nalgebra::Vector2::new(-1.07, 6.0), 0.0)
+            .is_err()
+    );
+    assert!(
+        plan.point_clearance(&nalgebra::Vector2::new(5.0, 0.07), 0.0)
+            .is_err()
+    );
+}
