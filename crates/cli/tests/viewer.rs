@@ -31,6 +31,11 @@ fn chromium() -> Option<PathBuf> {
 }
 
 fn browser(exe: &Path, profile: &Path, args: &[&str], url: &str) -> String {
+    browser_for(exe, profile, args, url, 3000)
+}
+
+/// Chromium headless with a virtual-time budget of `budget_ms`.
+fn browser_for(exe: &Path, profile: &Path, args: &[&str], url: &str, budget_ms: u32) -> String {
     let out = Command::new(exe)
         .args([
             "--headless",
@@ -40,8 +45,8 @@ fn browser(exe: &Path, profile: &Path, args: &[&str], url: &str) -> String {
             "--enable-unsafe-swiftshader",
             "--hide-scrollbars",
             "--window-size=900,700",
-            "--virtual-time-budget=3000",
         ])
+        .arg(format!("--virtual-time-budget={budget_ms}"))
         .arg(format!("--user-data-dir={}", profile.display()))
         .args(args)
         .arg(url)
@@ -138,32 +143,39 @@ fn check(scenario: &str, times: [f64; 2]) {
         moved > 10.0,
         "{scenario}: the arm moved {moved} px between the two times"
     );
-    // opened without a time it plays; no error reached the page's counter
-    let dom = browser(&exe, &profile, &["--dump-dom"], &url);
-    let status = dom
-        .split("id=\"status\"")
-        .nth(1)
-        .and_then(|s| s.split('>').next())
-        .unwrap_or_else(|| panic!("{scenario}: no status element in {dom:.300}"));
-    let attr = |name: &str| -> usize {
-        status
-            .split(&format!("{name}=\""))
+    // opened without a time it plays; no error reached the page's counter. A loaded machine
+    // (CI runs tests in parallel; WebGL is software-rendered) can spend the virtual-time budget
+    // on the first frame, so a page that has not advanced yet is given a longer budget before
+    // the test fails
+    let mut last = String::new();
+    for budget in [3000, 10_000, 30_000] {
+        let dom = browser_for(&exe, &profile, &["--dump-dom"], &url, budget);
+        let status = dom
+            .split("id=\"status\"")
             .nth(1)
-            .and_then(|s| s.split('"').next())
-            .and_then(|v| v.parse().ok())
-            .unwrap_or_else(|| panic!("{scenario}: {name} missing in {status}"))
-    };
-    assert_eq!(
-        attr("data-errors"),
-        0,
-        "{scenario}: the page reported errors"
-    );
-    assert!(attr("data-frames") >= 2, "{scenario}: {status}");
-    assert!(
-        attr("data-frame") > 0,
-        "{scenario}: did not animate: {status}"
-    );
-    std::fs::remove_dir_all(&dir).ok();
+            .and_then(|s| s.split('>').next())
+            .unwrap_or_else(|| panic!("{scenario}: no status element in {dom:.300}"))
+            .to_string();
+        let attr = |name: &str| -> usize {
+            status
+                .split(&format!("{name}=\""))
+                .nth(1)
+                .and_then(|s| s.split('"').next())
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("{scenario}: {name} missing in {status}"))
+        };
+        assert_eq!(
+            attr("data-errors"),
+            0,
+            "{scenario}: the page reported errors"
+        );
+        if attr("data-frames") >= 2 && attr("data-frame") > 0 {
+            std::fs::remove_dir_all(&dir).ok();
+            return;
+        }
+        last = status;
+    }
+    panic!("{scenario}: did not animate within 30 s of virtual time: {last}");
 }
 
 #[test]
