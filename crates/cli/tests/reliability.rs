@@ -145,15 +145,20 @@ fn arrays_are_answered_while_they_are_read() {
     assert!(child.wait().unwrap().success());
 }
 
-#[test]
-fn a_stream_survives_bad_lines_and_answers_each_at_once() {
-    let mut child = bin()
+/// `safe-mra filter --stream` with piped stdin and stdout.
+fn filter_stream() -> std::process::Child {
+    bin()
         .args(["filter", "--stream"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn a_stream_survives_bad_lines_and_answers_each_at_once() {
+    let mut child = filter_stream();
     let mut stdin = child.stdin.take().unwrap();
     let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
     let one_line = REQ.replace('\n', " ");
@@ -176,18 +181,12 @@ fn a_stream_survives_bad_lines_and_answers_each_at_once() {
 fn a_stream_answers_a_request_while_the_next_one_is_half_sent() {
     // answers may be batched only while whole requests are waiting: a request followed by
     // part of the next must still be answered at once
-    let mut child = bin()
-        .args(["filter", "--stream"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = filter_stream();
     let mut stdin = child.stdin.take().unwrap();
     let stdout = child.stdout.take().unwrap();
     let one_line = REQ.replace('\n', " ");
     let (half, rest) = one_line.split_at(one_line.len() / 2);
-    // three whole requests at once (batched), then one and a half
+    // four whole requests at once (batched), then half of a fifth
     write!(
         stdin,
         "{one_line}\n{one_line}\n{one_line}\n{one_line}\n{half}"
