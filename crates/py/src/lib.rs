@@ -219,7 +219,8 @@ impl PyRobot {
         package_dirs: Vec<PathBuf>,
         radius: Option<f64>,
     ) -> PyResult<Self> {
-        use safe_mra::kinematics::{BaseModel, Model, UrdfOptions, urdf};
+        use safe_mra::import::{UrdfOptions, urdf};
+        use safe_mra::kinematics::{BaseModel, Model};
         let base = match base {
             "fixed" => BaseModel::Fixed,
             "holonomic" => BaseModel::Holonomic,

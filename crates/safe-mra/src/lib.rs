@@ -9,7 +9,8 @@
 //! [`verify`] (independent collision check) -> [`report`].
 //!
 //! The control core ([`geometry`], [`kinematics`], [`control`]) does no I/O and does not allocate
-//! per control step.
+//! per control step; robot files (URDF, meshes) are read by [`import`], every input file through
+//! the bounded readers of [`input`].
 #![warn(missing_docs)]
 // Index loops mirror the math (rows, columns, axes) in the numeric kernels.
 #![allow(clippy::needless_range_loop)]
@@ -21,6 +22,8 @@ pub mod error;
 #[cfg(feature = "figures")]
 pub mod figures;
 pub mod geometry;
+pub mod import;
+pub mod input;
 pub mod kinematics;
 pub mod pipeline;
 pub mod regions;

@@ -5,8 +5,9 @@
 //! passes, unless `SAFE_MRA_REQUIRE_ROBOTS` is set (as `.ci/run` does), when it fails.
 
 use nalgebra::Vector3;
+use safe_mra::import::{UrdfOptions, urdf};
 use safe_mra::kinematics::{
-    BaseModel, Config, KinState, Kinematics, Model, Robot, Serial, SerialPoint, UrdfOptions, urdf,
+    BaseModel, Config, KinState, Kinematics, Model, Robot, Serial, SerialPoint,
 };
 use safe_mra::pipeline;
 use safe_mra::scenario::{self, Scenario};

@@ -30,21 +30,35 @@
 //! model is safe between samples exactly when this bound is right; `tests.rs` checks it against
 //! the true motion of every model.
 
-pub mod mesh;
 mod mra;
 mod rod;
 mod serial;
 pub mod trig;
-pub mod urdf;
 
 pub use mra::Mra;
 pub use rod::Rod;
 pub use serial::{Joint, JointKind, Serial, SerialJoint, SerialPoint};
-pub use urdf::{BaseModel, CollisionBody, UrdfOptions, UrdfRobot};
 
 use crate::error::{Error, Result};
 use crate::geometry::Vector;
 use nalgebra::Vector3;
+
+/// How the mobile base moves `base_link`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BaseModel {
+    /// The base does not move.
+    Fixed,
+    /// The base translates in x and y.
+    Holonomic,
+    /// The base translates in x and y and turns about z.
+    HolonomicYaw,
+    /// The unicycle (`v [cos yaw, sin yaw]`, yaw rate `omega`): refused when loading. The
+    /// filter could take it (edge-point velocities stay linear in `(v, omega, q_dot)`), but
+    /// the planner's transition states (eq. 8) and detours move the base sideways, which a
+    /// unicycle cannot follow; a safe plan for it needs a nonholonomic planner, not yet here.
+    DiffDrive,
+}
 
 /// A configuration: base position (edge point 1) and joint coordinates.
 #[derive(Clone, Debug, PartialEq)]

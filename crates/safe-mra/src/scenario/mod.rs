@@ -108,8 +108,8 @@ pub enum AnyScene {
 /// Reads a scene file (a scenario whose robot, start and goal may be missing): its name, the
 /// scene, and the robot's `radius` if it gives one.
 pub fn parse_scene_file(path: &std::path::Path) -> Result<(String, AnyScene, Option<f64>)> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::invalid(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = crate::input::read_text(path, crate::input::Kind::Scenario)
+        .map_err(|e| Error::invalid(path.display().to_string(), e))?;
     let file: SceneFile = toml::from_str(&text).map_err(|e| {
         Error::invalid(
             path.display().to_string(),
@@ -294,8 +294,8 @@ impl Scenario {
 /// Reads, parses and validates a scenario file; files it names (a URDF) are relative to its
 /// folder. Errors name the key (TOML errors also the line).
 pub fn parse_file(path: &std::path::Path) -> Result<Scenario> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::invalid(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = crate::input::read_text(path, crate::input::Kind::Scenario)
+        .map_err(|e| Error::invalid(path.display().to_string(), e))?;
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
     from_file_in(toml_file(&text)?, dir.or(Some(std::path::Path::new("."))))
 }

@@ -1,9 +1,8 @@
 //! The `robot` table of scenario files and of `safe-mra filter` input.
 
 use crate::error::{Error, Result, check_finite};
-use crate::kinematics::{
-    BaseModel, CollisionBody, Joint, Kinematics, Model, Mra, Robot, Rod, Serial, UrdfOptions, urdf,
-};
+use crate::import::{CollisionBody, UrdfOptions, urdf};
+use crate::kinematics::{BaseModel, Joint, Kinematics, Model, Mra, Robot, Rod, Serial};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};

@@ -11,7 +11,8 @@ pub const MAX_CLOUD_POINTS: usize = 20_000_000;
 
 /// The points of the cloud at `path`. Errors name the file and the problem.
 pub fn read(path: &Path) -> Result<Vec<[f64; 3]>, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let bytes = crate::input::read_bytes(path, crate::input::Kind::Cloud)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     let ext = path
         .extension()
         .and_then(|e| e.to_str())

@@ -38,7 +38,8 @@ fn num(y: &Yaml) -> Option<f64> {
 /// Reads the map whose YAML is at `path`. Errors name the file and the key.
 pub fn read(path: &Path) -> Result<OccupancyMap, String> {
     let at = |e: String| format!("{}: {e}", path.display());
-    let text = std::fs::read_to_string(path).map_err(|e| at(format!("cannot read: {e}")))?;
+    let text = crate::input::read_text(path, crate::input::Kind::MapYaml).map_err(at)?;
+    crate::input::check_yaml_expansion(&text, crate::input::MAX_YAML_NODES).map_err(at)?;
     let docs = YamlLoader::load_from_str(&text).map_err(|e| at(format!("not valid YAML: {e}")))?;
     let doc = docs.first().ok_or_else(|| at("empty YAML".into()))?;
     let key = |k: &str| &doc[k];
@@ -127,7 +128,7 @@ pub fn read(path: &Path) -> Result<OccupancyMap, String> {
 
 /// A grey image: width, height, one value 0-255 per pixel, row 0 at the top.
 fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read: {e}"))?;
+    let bytes = crate::input::read_bytes(path, crate::input::Kind::Image)?;
     parse_image(&bytes)
 }
 

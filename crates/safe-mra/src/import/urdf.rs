@@ -26,28 +26,11 @@
 //! obstacle, with the largest body radius as `margin` every body is clear. `[robot] radius`
 //! overrides the fitted bodies (plain capsules of that radius along the chain).
 
-use super::serial::{JointKind, Serial, SerialJoint, SerialPoint};
 use crate::error::{Error, Result};
+use crate::kinematics::{BaseModel, JointKind, Serial, SerialJoint, SerialPoint};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-
-/// How the mobile base moves `base_link`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BaseModel {
-    /// The base does not move.
-    Fixed,
-    /// The base translates in x and y.
-    Holonomic,
-    /// The base translates in x and y and turns about z.
-    HolonomicYaw,
-    /// The unicycle (`v [cos yaw, sin yaw]`, yaw rate `omega`): refused when loading. The
-    /// filter could take it (edge-point velocities stay linear in `(v, omega, q_dot)`), but
-    /// the planner's transition states (eq. 8) and detours move the base sideways, which a
-    /// unicycle cannot follow; a safe plan for it needs a nonholonomic planner, not yet here.
-    DiffDrive,
-}
 
 /// Where to find the robot and which part of it to actuate.
 #[derive(Clone, Debug)]
@@ -242,6 +225,12 @@ fn link_items(
                 let path = resolve_mesh(filename, file, package_dirs)
                     .map_err(|e| err(file, format!("{what}: {e}")))?;
                 let s = scale.as_ref().map_or([1.0; 3], |s| s.0);
+                if !s.iter().all(|v| v.is_finite() && *v > 0.0) {
+                    return Err(err(
+                        file,
+                        format!("{what}: mesh scale {s:?} must be three positive finite numbers"),
+                    ));
+                }
                 mesh_items(&path, s, &tc, out).map_err(|e| err(file, format!("{what}: {e}")))?;
             }
         }
@@ -383,7 +372,8 @@ fn without_comments(text: &str) -> String {
 /// Loads the robot.
 pub fn load(opt: &UrdfOptions) -> Result<UrdfRobot> {
     let file = &opt.file;
-    let text = std::fs::read_to_string(file).map_err(|e| err(file, format!("cannot read: {e}")))?;
+    let text =
+        crate::input::read_text(file, crate::input::Kind::Robot).map_err(|e| err(file, e))?;
     load_text(&text, opt)
 }
 
@@ -398,6 +388,7 @@ pub fn load_text(text: &str, opt: &UrdfOptions) -> Result<UrdfRobot> {
             "is an unexpanded xacro file (it has <xacro:...> elements or ${...}); expand it first: xacro FILE.xacro > FILE.urdf",
         ));
     }
+    crate::input::check_xml_depth(text, crate::input::MAX_XML_DEPTH).map_err(|e| err(file, e))?;
     let robot =
         urdf_rs::read_from_string(text).map_err(|e| err(file, format!("not a valid URDF: {e}")))?;
     from_urdf(&robot, opt)
@@ -1012,6 +1003,30 @@ mod tests {
             e.contains("joint \"shoulder\"") && e.contains("limit"),
             "{e}"
         );
+        write("tri.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nf 1 2 3\n");
+        for scale in ["nan 1 1", "1 0 1", "1 -1 1"] {
+            let e = error_of(
+                "scale.urdf",
+                &ARM.replace(
+                    "<sphere radius=\"0.06\"/>",
+                    &format!("<mesh filename=\"tri.obj\" scale=\"{scale}\"/>"),
+                ),
+            );
+            assert!(e.contains("mesh scale"), "{scale}: {e}");
+        }
+        // an OBJ collision mesh loads
+        let f = write(
+            "obj_ok.urdf",
+            &ARM.replace("<sphere radius=\"0.06\"/>", "<mesh filename=\"tri.obj\"/>"),
+        );
+        assert!(load(&opts(f)).is_ok());
+        // nesting that would overflow a recursive parser is refused before it runs
+        let deep = ARM.replace(
+            "</robot>",
+            &format!("{}{}</robot>", "<x>".repeat(20_000), "</x>".repeat(20_000)),
+        );
+        let e = error_of("deep.urdf", &deep);
+        assert!(e.contains("nested more than"), "{e}");
         let e = error_of("bad.urdf", "<robot name=\"t\"><link name=");
         assert!(e.contains("not a valid URDF"), "{e}");
         let mut o = opts(write("arm2.urdf", ARM));
