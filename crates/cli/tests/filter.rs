@@ -210,3 +210,35 @@ fn bad_filter_input_is_named() {
         "[1].ellipsoid.center",
     );
 }
+
+/// An overflowing barrier (a base or centre at 1e155, a link of 1e300) was answered "optimal"
+/// with the nominal input passed through; it must be the stop fallback.
+#[test]
+fn overflowing_barriers_fail_closed_with_the_stop() {
+    let req = |base: f64, centre: f64, link: f64| {
+        json!({
+            "robot": {"model": "mra", "links": [link, 0.6, 0.6, 0.6]},
+            "base": [base, 0.0, 0.2], "angles": [0.1, 0.2, 0.3, 0.4],
+            "ellipsoid": {"center": [centre, 0.1, 1.0],
+                          "matrix": [[0.11, 0, 0], [0, 0.25, 0], [0, 0, 0.16]]},
+            "nominal": [0.5, -0.2, 0.1, 0.3, 0.0, -0.4]
+        })
+        .to_string()
+    };
+    for (base, centre, link) in [(1e155, 0.3, 1.0), (0.0, 1e155, 1.0), (0.0, 0.3, 1e300)] {
+        let (code, out, err) = run_filter(&req(base, centre, link));
+        let v: Value = serde_json::from_str(out.trim()).unwrap_or(Value::Null);
+        if code == 0 {
+            assert_eq!(v["status"], "numerical_failure", "{out}");
+            assert_eq!(v["fallback"], "stop", "{out}");
+            assert!(v["u"].as_array().unwrap().iter().all(|x| x == 0.0), "{out}");
+        } else {
+            // refused as bad input is also closed
+            assert_eq!(code, 2, "{out} {err}");
+        }
+    }
+    // and an ordinary request is still optimal
+    let (code, out, _) = run_filter(&req(0.0, 0.3, 1.0));
+    assert_eq!(code, 0);
+    assert!(out.contains("\"optimal\""), "{out}");
+}

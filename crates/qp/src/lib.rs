@@ -266,6 +266,9 @@ pub struct Settings {
     pub dependence_tol: f64,
     /// Try the previous solve's active constraints first.
     pub warm_start: bool,
+    /// Most additions and removals of active constraints in one solve, `None` for the default
+    /// `20 (n + m) + 100`; past it the solve ends with [`Status::IterationLimit`].
+    pub max_iterations: Option<usize>,
 }
 
 impl Default for Settings {
@@ -274,6 +277,7 @@ impl Default for Settings {
             feasibility_tol: 1e-11,
             dependence_tol: 1e-11,
             warm_start: true,
+            max_iterations: None,
         }
     }
 }
@@ -536,7 +540,7 @@ impl QpWorkspace {
         self.act_len = 0;
         self.iterations = 0;
         let tol = self.settings.feasibility_tol;
-        let max_iter = 20 * (n + mt) + 100;
+        let max_iter = self.settings.max_iterations.unwrap_or(20 * (n + mt) + 100);
         loop {
             // Step 1: choose a violated constraint (hinted ones first).
             let mut p = usize::MAX;

@@ -140,6 +140,23 @@ impl<const D: usize> DenseFilter<D> {
             self.lo[j] = params.lower.map_or(f64::NEG_INFINITY, |l| l[j] * inv);
             self.hi[j] = params.upper.map_or(f64::INFINITY, |h| h[j] * inv);
         }
+        if !(self
+            .a
+            .iter()
+            .chain(&self.b)
+            .chain(&self.h)
+            .all(|v| v.is_finite()))
+        {
+            // an overflowing barrier is no constraint: fail closed, as the fast path does
+            self.u.fill(0.0);
+            self.active.clear();
+            return Ok(FilterOutput {
+                u: &self.u,
+                barrier: &self.h,
+                active: &self.active,
+                status: FilterStatus::NumericalFailure,
+            });
+        }
         let mut problem = Problem::new(&self.target, &self.a, &self.b);
         problem.weights = params.weights;
         if params.lower.is_some() || params.upper.is_some() {
@@ -170,12 +187,18 @@ impl<const D: usize> DenseFilter<D> {
                 self.active.push(point);
             }
         }
+        let mut status = status;
         if status == FilterStatus::Optimal {
             for v in self.u.iter_mut() {
                 *v *= scale;
             }
-        } else {
+            if !self.u.iter().all(|v| v.is_finite()) {
+                status = FilterStatus::NumericalFailure;
+            }
+        }
+        if status != FilterStatus::Optimal {
             self.u.fill(0.0);
+            self.active.clear();
         }
         Ok(FilterOutput {
             u: &self.u,

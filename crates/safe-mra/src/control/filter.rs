@@ -471,6 +471,7 @@ impl<const D: usize> SafetyFilter<D> {
             self.h.resize(n * k, 0.0);
             self.grad.resize(n * k, Vector::<D>::zeros());
         }
+        let mut finite = true;
         for i in 0..n {
             let x = self.kin.points[i];
             let mut hmin = f64::INFINITY;
@@ -478,9 +479,15 @@ impl<const D: usize> SafetyFilter<D> {
                 let (h, g) = set.barrier_and_gradient(j, &x);
                 self.h[i * k + j] = h;
                 self.grad[i * k + j] = g;
+                finite &= h.is_finite() && g.iter().all(|v| v.is_finite());
                 hmin = hmin.min(h);
             }
             self.hmin[i] = hmin;
+        }
+        if !finite {
+            // an overflowing barrier (a base or centre at 1e155, a link of 1e300) is no
+            // constraint at all: fail closed
+            return Ok(self.stopped(FilterStatus::NumericalFailure));
         }
         let inv = 1.0 / scale;
         let b_of_h = -params.alpha * inv;
@@ -526,12 +533,14 @@ impl<const D: usize> SafetyFilter<D> {
             Outcome::IterationLimit => FilterStatus::IterationLimit,
             Outcome::NumericalFailure => FilterStatus::NumericalFailure,
         };
-        if status == FilterStatus::Optimal {
-            for v in self.u.iter_mut() {
-                *v *= scale;
-            }
-        } else {
-            self.u.fill(0.0);
+        if status != FilterStatus::Optimal {
+            return Ok(self.stopped(status));
+        }
+        for v in self.u.iter_mut() {
+            *v *= scale;
+        }
+        if !self.u.iter().all(|v| v.is_finite()) {
+            return Ok(self.stopped(FilterStatus::NumericalFailure));
         }
         self.active.clear();
         for c in self.qp.active() {
@@ -547,5 +556,17 @@ impl<const D: usize> SafetyFilter<D> {
             active: &self.active,
             status,
         })
+    }
+
+    /// The safety-first fallback: `u = 0` (stop), no active edge point, with `status`.
+    fn stopped(&mut self, status: FilterStatus) -> FilterOutput<'_> {
+        self.u.fill(0.0);
+        self.active.clear();
+        FilterOutput {
+            u: &self.u,
+            barrier: &self.hmin,
+            active: &self.active,
+            status,
+        }
     }
 }

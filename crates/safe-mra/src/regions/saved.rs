@@ -45,7 +45,46 @@ fn numbers<const D: usize>(v: &Value, field: &str) -> Result<Vector<D>> {
     Ok(out)
 }
 
+/// The keys a region of `regions.json` has ([`report::region_json`](crate::report::region_json)).
+const REGION_KEYS: [&str; 6] = [
+    "seed",
+    "halfspaces",
+    "ellipsoid",
+    "time_ms",
+    "iterations",
+    "mvie_gap",
+];
+
+/// Refuses a key of `v` not in `known` (a misspelt `halfspace` must not be read as "none").
+fn known_keys(v: &Value, known: &[&str], field: &str) -> Result<()> {
+    if v.is_null() {
+        // missing: the field's own check says so
+        return Ok(());
+    }
+    let obj = v
+        .as_object()
+        .ok_or_else(|| Error::invalid(field, "must be an object"))?;
+    match obj.keys().find(|k| !known.contains(&k.as_str())) {
+        Some(k) => Err(Error::invalid(
+            format!("{field}.{k}"),
+            format!("unknown key (expected one of {})", known.join(", ")),
+        )),
+        None => Ok(()),
+    }
+}
+
 fn region_of<const D: usize>(v: &Value, field: &str) -> Result<Region<D>> {
+    known_keys(v, &REGION_KEYS, field)?;
+    known_keys(
+        &v["halfspaces"],
+        &["a", "b"],
+        &format!("{field}.halfspaces"),
+    )?;
+    known_keys(
+        &v["ellipsoid"],
+        &["center", "matrix"],
+        &format!("{field}.ellipsoid"),
+    )?;
     let h = &v["halfspaces"];
     let normals = h["a"]
         .as_array()
@@ -137,13 +176,26 @@ fn region_of<const D: usize>(v: &Value, field: &str) -> Result<Region<D>> {
     })
 }
 
-/// The exact distance between polytope `p` and obstacle `o` (`None`: they intersect).
+/// What a QP check of two convex sets found. A solver that gives up (iteration limit,
+/// rounding) is [`Probe::Inconclusive`], which every caller refuses: fail closed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Probe {
+    /// The sets are apart by this distance (0 for [`overlaps`]' "no common point").
+    Apart(f64),
+    /// They have a common point.
+    Meet,
+    /// The solver could not tell.
+    Inconclusive,
+}
+
+/// The exact distance between polytope `p` and obstacle `o` ([`Probe::Meet`]: they
+/// intersect).
 fn distance<const D: usize>(
     p: &Polytope<D>,
     o: &Polytope<D>,
     y0: &Vector<D>,
     qp: &mut QpWorkspace,
-) -> Option<f64> {
+) -> Probe {
     // variables (z, y): a (z + y) <= b for p's faces, c y <= d for o's; min |z|^2 + eps |y - y0|^2
     let n = 2 * D;
     let mut a = Vec::with_capacity((p.offsets.len() + o.offsets.len()) * n);
@@ -165,19 +217,28 @@ fn distance<const D: usize>(
     let mut x = vec![0.0; n];
     qp.reset_warm_start();
     match qp.solve(&Problem::new(&target, &a, &b).with_weights(&w), &mut x) {
-        Ok(Status::Optimal) => Some(x[..D].iter().map(|v| v * v).sum::<f64>().sqrt()),
-        _ => None,
+        Ok(Status::Optimal) => {
+            let d = x[..D].iter().map(|v| v * v).sum::<f64>().sqrt();
+            if d.is_finite() {
+                Probe::Apart(d)
+            } else {
+                Probe::Inconclusive
+            }
+        }
+        Ok(Status::Infeasible { .. }) => Probe::Meet,
+        _ => Probe::Inconclusive,
     }
 }
 
 /// Whether `p` shrunk by [`TOL`] and `o` have a common point: a QP feasibility test
-/// (`min |x - y0|^2` over both sets; the solver detects infeasibility exactly).
+/// (`min |x - y0|^2` over both sets; the solver detects infeasibility exactly). Infeasible is
+/// [`Probe::Apart`], a solution [`Probe::Meet`].
 fn overlaps<const D: usize>(
     p: &Polytope<D>,
     o: &Polytope<D>,
     y0: &Vector<D>,
     qp: &mut QpWorkspace,
-) -> bool {
+) -> Probe {
     let mut a = Vec::with_capacity((p.offsets.len() + o.offsets.len()) * D);
     let mut b = Vec::with_capacity(p.offsets.len() + o.offsets.len());
     for (f, off) in p.normals.iter().zip(&p.offsets) {
@@ -190,9 +251,20 @@ fn overlaps<const D: usize>(
     }
     let mut x = [0.0; 3];
     qp.reset_warm_start();
-    matches!(
-        qp.solve(&Problem::new(y0.as_slice(), &a, &b), &mut x[..D]),
-        Ok(Status::Optimal)
+    match qp.solve(&Problem::new(y0.as_slice(), &a, &b), &mut x[..D]) {
+        Ok(Status::Optimal) => Probe::Meet,
+        Ok(Status::Infeasible { .. }) => Probe::Apart(0.0),
+        _ => Probe::Inconclusive,
+    }
+}
+
+/// The error for a check the solver could not decide.
+fn inconclusive(field: &str, what: &str) -> Error {
+    Error::invalid(
+        field,
+        format!(
+            "the solver could not decide whether {what} (iteration limit or rounding); refused, since an undecided check is not a pass"
+        ),
     )
 }
 
@@ -236,34 +308,86 @@ pub fn check_region<const D: usize>(
             ));
         }
     }
+    // the polytope itself stays in the workspace shrunk by the margin (a region that lost a
+    // workspace face is unbounded: a polytope safe set would let the arm out)
+    for k in 0..D {
+        for upper in [false, true] {
+            let mut beyond = Polytope::new();
+            let mut e = Vector::<D>::zeros();
+            // {x : x_k >= upper_k - margin + 2 TOL} or {x : x_k <= lower_k + margin - 2 TOL}
+            let (n, b) = if upper {
+                e[k] = -1.0;
+                (e, -(scene.upper[k] - margin + 2.0 * TOL))
+            } else {
+                e[k] = 1.0;
+                (e, scene.lower[k] + margin - 2.0 * TOL)
+            };
+            beyond.push(n, b);
+            let side = if upper { "upper" } else { "lower" };
+            match overlaps(&r.polytope, &beyond, c, qp) {
+                Probe::Apart(_) => {}
+                Probe::Meet => {
+                    return Err(Error::invalid(
+                        field,
+                        format!(
+                            "its polytope reaches past the workspace's {side} face along axis {k} (shrunk by the link radius {margin}): a workspace face is missing"
+                        ),
+                    ));
+                }
+                Probe::Inconclusive => {
+                    return Err(inconclusive(
+                        field,
+                        &format!(
+                            "its polytope stays inside the workspace's {side} face along axis {k}"
+                        ),
+                    ));
+                }
+            }
+        }
+    }
     for (j, o) in scene.obstacles.iter().enumerate() {
         let y0 =
             o.vertices.iter().fold(Vector::<D>::zeros(), |s, v| s + v) / o.vertices.len() as f64;
         if margin <= TOL {
             // no clearance asked: IRIS planes pass through obstacle vertices, so the sets may
             // share boundary points; what is refused is an overlap deeper than TOL
-            if overlaps(&r.polytope, &o.polytope, &y0, qp) {
-                return Err(Error::invalid(
-                    field,
-                    format!("its polytope overlaps obstacle {j}"),
-                ));
+            match overlaps(&r.polytope, &o.polytope, &y0, qp) {
+                Probe::Apart(_) => {}
+                Probe::Meet => {
+                    return Err(Error::invalid(
+                        field,
+                        format!("its polytope overlaps obstacle {j}"),
+                    ));
+                }
+                Probe::Inconclusive => {
+                    return Err(inconclusive(
+                        field,
+                        &format!("its polytope overlaps obstacle {j}"),
+                    ));
+                }
             }
             continue;
         }
         match distance(&r.polytope, &o.polytope, &y0, qp) {
-            Some(d) if d <= TOL => {
+            Probe::Inconclusive => {
+                return Err(inconclusive(
+                    field,
+                    &format!("its polytope keeps the link radius from obstacle {j}"),
+                ));
+            }
+            Probe::Apart(d) if d <= TOL => {
                 return Err(Error::invalid(
                     field,
                     format!("its polytope touches obstacle {j}"),
                 ));
             }
-            None => {
+            Probe::Meet => {
                 return Err(Error::invalid(
                     field,
                     format!("its polytope touches obstacle {j}"),
                 ));
             }
-            Some(d) if d < margin - TOL => {
+            Probe::Apart(d) if d < margin - TOL => {
                 return Err(Error::invalid(
                     field,
                     format!(
@@ -421,5 +545,76 @@ mod tests {
             let e = read_regions::<2>(text, &s, 0.0).unwrap_err().to_string();
             assert!(e.contains(needle), "{text}: {e}");
         }
+    }
+
+    /// A solver that gives up was counted as "no overlap" (margin 0) and as "touching" with
+    /// a margin: both must be refused as undecided.
+    #[test]
+    fn an_undecided_solver_refuses_the_region() {
+        let s = scene();
+        let mut inf = Inflator::<2>::new();
+        for margin in [0.0, 0.2] {
+            let settings = IrisSettings {
+                margin,
+                ..IrisSettings::default()
+            };
+            let r = inf
+                .inflate(&s, &[Vector::<2>::new(2.0, 3.0)], &settings)
+                .unwrap();
+            let mut qp = QpWorkspace::new(4, 64);
+            assert!(check_region(&r, &s, margin, "regions[0]", &mut qp).is_ok());
+            qp.settings.max_iterations = Some(0);
+            let e = check_region(&r, &s, margin, "regions[0]", &mut qp)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("could not decide"), "{margin}: {e}");
+        }
+    }
+
+    #[test]
+    fn unknown_keys_and_a_missing_workspace_face_are_refused() {
+        let s = scene();
+        let mut inf = Inflator::<2>::new();
+        let r = inf
+            .inflate(&s, &[Vector::<2>::new(2.0, 3.0)], &IrisSettings::default())
+            .unwrap();
+        let mut v: Value = serde_json::from_str(&saved(std::slice::from_ref(&r))).unwrap();
+        v["regions"][0]["halfspace"] = json!({"a": [[1, 0]], "b": [1]});
+        let e = read_regions::<2>(&v.to_string(), &s, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("regions[0].halfspace") && e.contains("unknown key"),
+            "{e}"
+        );
+        let mut v: Value = serde_json::from_str(&saved(std::slice::from_ref(&r))).unwrap();
+        v["regions"][0]["ellipsoid"]["centre"] = json!([1, 1]);
+        let e = read_regions::<2>(&v.to_string(), &s, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ellipsoid.centre"), "{e}");
+        // drop the region's face on the workspace's lower x side
+        let mut cut = r.clone();
+        let keep: Vec<usize> = (0..cut.polytope.offsets.len())
+            .filter(|&i| {
+                !(cut.polytope.normals[i][0] < -0.999 && cut.polytope.offsets[i].abs() < 1e-9)
+            })
+            .collect();
+        assert!(
+            keep.len() < cut.polytope.offsets.len(),
+            "the region has no x = 0 face"
+        );
+        let mut p = Polytope::new();
+        for i in keep {
+            p.push(cut.polytope.normals[i], cut.polytope.offsets[i]);
+        }
+        cut.polytope = p;
+        let e = read_regions::<2>(&saved(&[cut]), &s, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("workspace face is missing") && e.contains("lower"),
+            "{e}"
+        );
     }
 }
