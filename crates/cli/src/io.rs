@@ -22,15 +22,24 @@ impl From<safe_mra::Error> for CliError {
 /// Result of a CLI command.
 pub type CliResult<T> = Result<T, CliError>;
 
-/// Reads a file, or stdin for `-`.
-pub fn read_input(path: &str) -> CliResult<String> {
+/// Reads a file (a regular file within the size cap of `kind`), or stdin for `-` (at most
+/// the same number of bytes).
+pub fn read_input(path: &str, kind: safe_mra::input::Kind) -> CliResult<String> {
     if path == "-" {
         let mut s = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+        let cap = kind.cap();
+        std::io::Read::read_to_string(&mut std::io::Read::take(std::io::stdin(), cap + 1), &mut s)
             .map_err(|e| CliError(format!("<stdin>: cannot read: {e}")))?;
+        if s.len() as u64 > cap {
+            return Err(CliError(format!(
+                "<stdin>: more than {} MiB; refused",
+                cap >> 20
+            )));
+        }
         Ok(s)
     } else {
-        std::fs::read_to_string(path).map_err(|e| CliError(format!("{path}: cannot read: {e}")))
+        safe_mra::input::read_text(std::path::Path::new(path), kind)
+            .map_err(|e| CliError(format!("{path}: {e}")))
     }
 }
 

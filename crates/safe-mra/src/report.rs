@@ -93,6 +93,10 @@ pub struct Summary {
     pub min_clearance_at_samples: Option<f64>,
     /// Samples with a collision (independent check).
     pub collisions: usize,
+    /// The independent verifier's verdict: no sample in collision, the clearance bound between
+    /// samples not negative, every joint within its limits
+    /// ([`Verdict::is_safe`](crate::verify::Verdict::is_safe)).
+    pub verified_safe: bool,
     /// Steps with a joint outside its position limits (independent check).
     pub joint_limit_steps: usize,
     /// The largest distance a joint was outside its limits (rad or m; 0: always inside).
@@ -120,9 +124,45 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Whether the run succeeded: goal reached, no collision.
+    /// Whether the run succeeded: goal reached and the independent verifier found it safe at
+    /// every sample and between samples.
     pub fn ok(&self) -> bool {
-        self.reached_goal && self.collisions == 0 && self.joint_limit_steps == 0
+        self.reached_goal
+            && self.verified_safe
+            && self.collisions == 0
+            && self.joint_limit_steps == 0
+    }
+
+    /// Why the run failed, one reason per line (`None` when [`ok`](Self::ok)).
+    pub fn failure(&self) -> Option<String> {
+        if self.ok() {
+            return None;
+        }
+        let num = |v: Option<f64>| v.map_or("-inf or NaN".into(), |v| format!("{v:.4}"));
+        let mut why = Vec::new();
+        if self.collisions > 0 {
+            why.push(format!(
+                "the independent check found {} colliding steps (min clearance {} m)",
+                self.collisions,
+                num(self.min_clearance_at_samples)
+            ));
+        }
+        if self.joint_limit_steps > 0 {
+            why.push(format!(
+                "the independent check found {} steps with a joint outside its limits (by up to {:.3e})",
+                self.joint_limit_steps, self.max_joint_limit_excess
+            ));
+        }
+        if self.collisions == 0 && self.joint_limit_steps == 0 && !self.verified_safe {
+            why.push(format!(
+                "the independent check cannot certify the motion between samples: its clearance bound is {} m (negative or not finite)",
+                num(self.min_clearance)
+            ));
+        }
+        if !self.reached_goal {
+            why.push(self.message.clone());
+        }
+        Some(why.join("\n"))
     }
 }
 
@@ -141,6 +181,7 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         min_clearance: finite(o.verdict.min_clearance_continuous),
         min_clearance_at_samples: finite(o.verdict.min_clearance),
         collisions: o.verdict.colliding_steps,
+        verified_safe: o.verdict.is_safe(),
         joint_limit_steps: o.verdict.joint_limit_steps,
         max_joint_limit_excess: o.verdict.max_joint_limit_excess,
         qp: Qp {

@@ -100,3 +100,27 @@ fn segment_seeds_stay_in_their_polytope() {
         done += 1;
     }
 }
+
+/// The Clarabel oracle read "gave up" (no solution, not infeasible) as "no intersection", so
+/// a region it could not decide passed the region tests.
+#[test]
+#[should_panic(expected = "undecided")]
+fn the_clarabel_oracle_fails_the_test_when_it_gives_up() {
+    common::oracle_verdict(None, false, "MaxIterations", |_| true);
+}
+
+#[test]
+fn the_clarabel_oracle_reads_witnesses_and_certified_infeasibility() {
+    assert!(common::oracle_verdict(
+        Some(&[0.0]),
+        false,
+        "Solved",
+        |_| true
+    ));
+    assert!(!common::oracle_verdict(
+        None,
+        true,
+        "PrimalInfeasible",
+        |_| true
+    ));
+}

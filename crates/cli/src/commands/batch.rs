@@ -75,13 +75,7 @@ fn run_job(job: &Job, out: Option<&Path>) -> Row {
     });
     match result {
         Ok(s) => {
-            let error = (!s.ok()).then(|| {
-                if s.collisions > 0 {
-                    format!("{} colliding steps", s.collisions)
-                } else {
-                    s.message.clone()
-                }
-            });
+            let error = s.failure().map(|why| why.replace('\n', "; "));
             Row {
                 file: job.label(),
                 summary: Some(s),

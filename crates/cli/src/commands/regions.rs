@@ -36,7 +36,8 @@ const MAX_SEEDS: usize = 100_000;
 fn seeds(arg: &str, dim: usize) -> CliResult<Vec<Vec<f64>>> {
     let (text, what) = if Path::new(arg).is_file() {
         (
-            std::fs::read_to_string(arg).map_err(|e| CliError(format!("--seeds {arg}: {e}")))?,
+            safe_mra::input::read_text(Path::new(arg), safe_mra::input::Kind::Text)
+                .map_err(|e| CliError(format!("--seeds {arg}: {e}")))?,
             arg.to_string(),
         )
     } else {

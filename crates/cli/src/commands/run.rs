@@ -33,7 +33,7 @@ pub fn load(scenario: Option<&str>, n_ep: Option<usize>) -> CliResult<Scenario> 
         )));
     }
     if name == "-" {
-        let text = read_input(name)?;
+        let text = read_input(name, safe_mra::input::Kind::Scenario)?;
         return parse(&text).map_err(|e| CliError(format!("<stdin>: {e}")));
     }
     parse_file(Path::new(name)).map_err(|e| match e {
@@ -129,20 +129,14 @@ fn go<const D: usize>(
         summary.wall_time_s,
         dir.display()
     );
-    if summary.ok() {
-        Ok(ExitCode::SUCCESS)
-    } else {
-        if summary.collisions > 0 {
-            eprintln!(
-                "error: the independent check found {} colliding steps (min clearance {} m)",
-                summary.collisions,
-                num(summary.min_clearance_at_samples)
-            );
+    match summary.failure() {
+        None => Ok(ExitCode::SUCCESS),
+        Some(why) => {
+            for line in why.lines() {
+                eprintln!("error: {line}");
+            }
+            Ok(ExitCode::from(1))
         }
-        if !summary.reached_goal {
-            eprintln!("error: {}", summary.message);
-        }
-        Ok(ExitCode::from(1))
     }
 }
 
@@ -155,8 +149,8 @@ fn with_saved_regions<const D: usize>(p: &mut Problem<D>, file: &Path) -> CliRes
             file.display()
         )));
     }
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| CliError(format!("--regions {}: cannot read: {e}", file.display())))?;
+    let text = safe_mra::input::read_text(file, safe_mra::input::Kind::Regions)
+        .map_err(|e| CliError(format!("--regions {}: {e}", file.display())))?;
     let regions = read_regions::<D>(&text, &p.scene, p.radius)
         .map_err(|e| CliError(format!("--regions {}: {e}", file.display())))?;
     p.regions = Some(regions);

@@ -39,6 +39,18 @@ pub struct Verdict {
     pub max_joint_limit_excess: f64,
 }
 
+impl Verdict {
+    /// Whether the verifier found the run safe: no sample in collision, the lower bound on the
+    /// clearance between samples not negative, every joint within its limits. This, not the
+    /// controller's own view, decides a run's exit code.
+    pub fn is_safe(&self) -> bool {
+        self.colliding_steps == 0
+            && self.joint_limit_steps == 0
+            && self.min_clearance >= 0.0
+            && self.min_clearance_continuous >= 0.0
+    }
+}
+
 /// An obstacle as the verifier sees it.
 #[derive(Clone, Debug)]
 pub struct VerifyObstacle<const D: usize> {
@@ -161,8 +173,41 @@ fn solve_small(m: &mut [[f64; 6]; 6], r: &mut [f64; 6], n: usize) -> bool {
     true
 }
 
-/// Minimum-norm point of `conv(points)` (Wolfe's algorithm); returns its norm.
+/// Most major iterations of Wolfe's algorithm in [`min_norm`].
+const WOLFE_ITERATIONS: usize = 200;
+
+/// The distance from the origin to `conv(points)`, as a **certified lower bound**: Wolfe's
+/// algorithm finds a hull point `x`, and every hull point `y` then has
+/// `|y| >= x.y / |x| >= min_j x.p_j / |x|` (the plane through the nearest vertex along `x`
+/// supports the hull), so `max(0, min_j x.p_j / |x|)` never exceeds the true distance, however
+/// the iteration ended. When Wolfe's algorithm converges it equals `|x|` to rounding; when it
+/// stops early (the iteration cap, a degenerate affine system) the bound is smaller, never
+/// larger: an inconclusive search reads as closer, never as clear.
 pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
+    min_norm_within(points, WOLFE_ITERATIONS)
+}
+
+/// [`min_norm`] with at most `iterations` major iterations.
+fn min_norm_within<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> f64 {
+    if points.is_empty() || points.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
+        // nothing certifiable: closed
+        return 0.0;
+    }
+    let x = wolfe(points, iterations);
+    let n = x.norm();
+    if !(n > 0.0) {
+        return 0.0;
+    }
+    let support = points
+        .iter()
+        .map(|p| p.dot(&x))
+        .fold(f64::INFINITY, f64::min);
+    (support / n).clamp(0.0, n)
+}
+
+/// Wolfe's algorithm: a point of `conv(points)`, the minimum-norm one when it converges
+/// within `iterations`.
+fn wolfe<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> SVector<f64, D> {
     let scale = points
         .iter()
         .map(|p| p.norm_squared())
@@ -178,7 +223,7 @@ pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
     let mut set: Vec<usize> = vec![first];
     let mut lam: Vec<f64> = vec![1.0];
     let mut x = points[first];
-    for _ in 0..200 {
+    for _ in 0..iterations {
         let j = (0..points.len())
             .min_by(|&a, &b| points[a].dot(&x).total_cmp(&points[b].dot(&x)))
             .unwrap();
@@ -250,7 +295,16 @@ pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
                 acc + points[i] * l
             });
     }
-    x.norm()
+    x
+}
+
+fn finite<const D: usize>(pts: &[SVector<f64, D>]) -> bool {
+    pts.iter().all(|p| p.iter().all(|v| v.is_finite()))
+}
+
+/// A clearance as the verdict counts it: NaN (an overflow somewhere) is a collision.
+fn closed(c: f64) -> f64 {
+    if c.is_nan() { f64::NEG_INFINITY } else { c }
 }
 
 /// Exact clearance between segment `[p, q]` with radius `r` and an obstacle.
@@ -372,12 +426,19 @@ impl<'a, const D: usize> Verifier<'a, D> {
         let mut collides = false;
         for (l, body) in self.bodies.iter().enumerate() {
             let (p, q) = (&pts[body.a], &pts[body.b]);
+            if !finite(&[*p, *q]) {
+                // a pose that overflowed is no pose: a collision
+                self.verdict.min_clearance = f64::NEG_INFINITY;
+                self.verdict.worst = Some((step, l, 0));
+                collides = true;
+                continue;
+            }
             for (o, ob) in self.obstacles.iter().enumerate() {
-                let lb = aabb_gap(&[*p, *q], ob) - body.radius;
+                let lb = closed(aabb_gap(&[*p, *q], ob) - body.radius);
                 if lb > self.verdict.min_clearance && lb > 0.0 {
                     continue;
                 }
-                let c = segment_clearance(p, q, body.radius, ob);
+                let c = closed(segment_clearance(p, q, body.radius, ob));
                 if c < self.verdict.min_clearance {
                     self.verdict.min_clearance = c;
                     self.verdict.worst = Some((step, l, o));
@@ -401,12 +462,16 @@ impl<'a, const D: usize> Verifier<'a, D> {
         for body in &self.bodies {
             let hull = [before[body.a], before[body.b], after[body.a], after[body.b]];
             let slack = body.radius + eps[body.a].max(eps[body.b]);
+            if !finite(&hull) || !slack.is_finite() {
+                self.verdict.min_clearance_continuous = f64::NEG_INFINITY;
+                continue;
+            }
             for ob in self.obstacles {
-                let lb = aabb_gap(&hull, ob) - slack;
+                let lb = closed(aabb_gap(&hull, ob) - slack);
                 if lb > self.verdict.min_clearance_continuous && lb > 0.0 {
                     continue;
                 }
-                let c = hull_distance(&hull, ob) - slack;
+                let c = closed(hull_distance(&hull, ob) - slack);
                 self.verdict.min_clearance_continuous =
                     self.verdict.min_clearance_continuous.min(c);
             }
@@ -421,7 +486,13 @@ impl<'a, const D: usize> Verifier<'a, D> {
         let excess = q
             .iter()
             .zip(limits)
-            .map(|(v, [lo, hi])| (lo - v).max(v - hi).max(0.0))
+            .map(|(v, [lo, hi])| {
+                if v.is_nan() {
+                    f64::INFINITY
+                } else {
+                    (lo - v).max(v - hi).max(0.0)
+                }
+            })
             .fold(0.0, f64::max);
         if excess > 1e-9 {
             self.verdict.joint_limit_steps += 1;
@@ -514,5 +585,53 @@ mod tests {
             &ob,
         );
         assert!((d - 1.0).abs() < 1e-12, "{d}");
+    }
+
+    /// The min-norm routine gave up after 200 iterations and returned the norm of wherever it
+    /// was: an upper bound, which reads a close obstacle as far. Whatever the iterations, the
+    /// value must never exceed the true distance.
+    #[test]
+    fn min_norm_is_a_lower_bound_however_early_it_stops() {
+        let mut rng = crate::rng::SplitMix::new(7);
+        for _ in 0..500 {
+            let c = Vector3::new(
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+                rng.range(0.5, 3.0),
+            );
+            let pts: Vec<_> = (0..12)
+                .map(|_| {
+                    c + Vector3::new(
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                        rng.range(-0.4, 0.4),
+                    )
+                })
+                .collect();
+            let truth = min_norm_within(&pts, 10_000);
+            for it in [0, 1, 2, 3] {
+                let lb = min_norm_within(&pts, it);
+                assert!(lb <= truth + 1e-12, "{it} iterations: {lb} > {truth}");
+            }
+            assert!((min_norm(&pts) - truth).abs() < 1e-9);
+        }
+        assert_eq!(min_norm(&[Vector3::new(f64::NAN, 0.0, 1.0)]), 0.0);
+    }
+
+    #[test]
+    fn a_nan_pose_is_a_collision_and_unsafe() {
+        let obs = [VerifyObstacle::from_box(
+            Vector2::new(0.0, 0.0),
+            Vector2::new(1.0, 1.0),
+        )];
+        let mut v = Verifier::new(&obs, Body::chain(2, 0.1));
+        v.check_pose(0, &[Vector2::new(3.0, 3.0), Vector2::new(4.0, 3.0)]);
+        assert!(v.verdict().is_safe());
+        v.check_pose(1, &[Vector2::new(f64::NAN, 3.0), Vector2::new(4.0, 3.0)]);
+        assert_eq!(v.verdict().colliding_steps, 1);
+        assert!(!v.verdict().is_safe());
+        let mut v = Verifier::new(&obs, Body::chain(2, 0.1));
+        v.check_joints(&[f64::NAN], &[[-1.0, 1.0]]);
+        assert!(!v.verdict().is_safe());
     }
 }
