@@ -166,7 +166,8 @@ fn the_unmutated_samples_parse() {
     for (format, bytes) in samples() {
         match format {
             "pgm" | "png" => {
-                let (w, h, v) = map::parse_image(&bytes).unwrap();
+                let img = map::parse_image(&bytes).unwrap();
+                let (w, h, v) = (img.width, img.height, img.grey);
                 assert_eq!((w, h, v.len()), (8, 6, 48), "{format}");
             }
             f => assert_eq!(cloud::parse(&bytes, f).unwrap().len(), 20, "{f}"),

@@ -20,6 +20,9 @@ pub struct Grid<const D: usize> {
     pub clearance: Vec<f64>,
 }
 
+/// Most samples along one collapsed axis of a grid column.
+const MAX_COLUMN_SAMPLES: usize = 256;
+
 impl<const D: usize> Grid<D> {
     /// A grid of about `cells` cells per axis over the axes in `free`; every other axis `k` is
     /// collapsed to the span `fixed[k] = (lo, hi)`, and a cell's clearance is then that of the
@@ -27,7 +30,20 @@ impl<const D: usize> Grid<D> {
     /// 1-Lipschitz). This is how a robot whose base moves only along some axes plans its path.
     pub fn new(scene: &Scene<D>, cells: usize, free: &[usize], fixed: &[(f64, f64)]) -> Self {
         let size = scene.upper - scene.lower;
-        let h = free.iter().map(|&k| size[k]).fold(0.0, f64::max) / cells as f64;
+        let cells = cells.max(1);
+        // the cell side along the free axes; with none free (a fixed base) the columns' own
+        // spans set the sampling, and a degenerate span samples once
+        let free_span = free.iter().map(|&k| size[k]).fold(0.0, f64::max);
+        let fixed_span = (0..D)
+            .filter(|k| !free.contains(k))
+            .map(|k| fixed[k].1 - fixed[k].0)
+            .fold(0.0, f64::max);
+        let h = if free_span > 0.0 {
+            free_span
+        } else {
+            fixed_span
+        } / cells as f64;
+        let h = if h > 0.0 && h.is_finite() { h } else { 1.0 };
         let mut dims = [1usize; 3];
         for &k in free {
             dims[k] = ((size[k] / h).round() as usize).max(2);
@@ -44,7 +60,9 @@ impl<const D: usize> Grid<D> {
             let (lo, hi) = fixed[k];
             origin[k] = lo;
             cell[k] = (hi - lo).max(1e-9);
-            let n = ((hi - lo) / h).ceil().max(1.0) as usize;
+            // at most MAX_COLUMN_SAMPLES along a collapsed axis (a span far longer than the
+            // free axes' cells is sampled coarser, with the larger slack that implies)
+            let n = ((hi - lo) / h).ceil().clamp(1.0, MAX_COLUMN_SAMPLES as f64) as usize;
             let step = (hi - lo) / n as f64;
             slack = slack.max(0.5 * step);
             let mut next = Vec::new();
@@ -281,5 +299,25 @@ impl Ord for Node {
 impl PartialOrd for Node {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fixed base (no driven axis) gave a cell size of 0 and sampled its column without
+    /// bound (killed at 24 GB); a tall span over a narrow floor sampled it far too finely.
+    #[test]
+    fn grids_without_driven_axes_or_with_long_columns_stay_small() {
+        let s = Scene::<3>::new(Vector::<3>::zeros(), Vector::<3>::new(1e-3, 1e-3, 100.0)).unwrap();
+        let spans = [(0.0, 1e-3), (0.0, 1e-3), (0.0, 100.0)];
+        let g = Grid::new(&s, 40, &[], &spans);
+        assert_eq!(g.clearance.len(), 1);
+        let g = Grid::new(&s, 40, &[0, 1], &spans);
+        assert!(g.clearance.len() <= 41 * 41);
+        assert!(g.clearance.iter().all(|c| !c.is_nan()));
+        let flat = [(0.5e-3, 0.5e-3), (0.5e-3, 0.5e-3), (50.0, 50.0)];
+        assert_eq!(Grid::new(&s, 40, &[], &flat).clearance.len(), 1);
     }
 }

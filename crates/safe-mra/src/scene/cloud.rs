@@ -180,6 +180,16 @@ fn ascii_points(
             out.len()
         ));
     }
+    let extra = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .count()
+        .saturating_sub(n);
+    if extra > 0 {
+        return Err(format!(
+            "the data has {extra} lines beyond the {n} points the header counts"
+        ));
+    }
     Ok(out)
 }
 
@@ -218,16 +228,73 @@ fn binary_points(
         .collect())
 }
 
+/// A PLY property: a scalar, or a list (its count's type and its items' type).
+#[derive(Clone, Copy, Debug)]
+enum PlyProp {
+    Scalar(Scalar),
+    List(Scalar, Scalar),
+}
+
+/// A PLY element of the header: name, count, properties (name, kind).
+struct PlyElement {
+    name: String,
+    count: usize,
+    props: Vec<(String, PlyProp)>,
+}
+
+impl PlyElement {
+    /// The size of one record when every property is a scalar.
+    fn fixed_size(&self) -> Option<usize> {
+        self.props.iter().try_fold(0usize, |s, (_, p)| match p {
+            PlyProp::Scalar(t) => Some(s + t.size()),
+            PlyProp::List(..) => None,
+        })
+    }
+
+    /// The bytes of this element's `count` records starting at `at` in a binary body (lists
+    /// read record by record, bounded by the body).
+    fn binary_len(&self, body: &[u8], at: usize) -> Result<usize, String> {
+        let trunc = || format!("truncated inside element `{}`", self.name);
+        if let Some(size) = self.fixed_size() {
+            return self.count.checked_mul(size).ok_or_else(trunc);
+        }
+        let mut off = at;
+        for _ in 0..self.count {
+            for (_, p) in &self.props {
+                match p {
+                    PlyProp::Scalar(t) => off += t.size(),
+                    PlyProp::List(ct, it) => {
+                        let b = body.get(off..off + ct.size()).ok_or_else(trunc)?;
+                        let n = ct.read(b);
+                        if !(n >= 0.0 && n.fract() == 0.0) {
+                            return Err(format!("element `{}`: a list count of {n}", self.name));
+                        }
+                        off = (n as usize)
+                            .checked_mul(it.size())
+                            .and_then(|l| l.checked_add(off + ct.size()))
+                            .filter(|&e| e <= body.len())
+                            .ok_or_else(trunc)?;
+                    }
+                }
+            }
+            if off > body.len() {
+                return Err(trunc());
+            }
+        }
+        Ok(off - at)
+    }
+}
+
+/// PLY, ASCII or binary little-endian. The header's elements must account for the data
+/// exactly: a header that counts fewer vertices than the file holds would drop obstacles, so
+/// data beyond the declared elements is an error, as is a second `element vertex`.
 fn ply(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
     if !bytes.starts_with(b"ply") {
         return Err("not a PLY file (it does not start with `ply`)".into());
     }
     let (lines, start) = header(bytes, "end_header")?;
     let mut format = None;
-    // elements before `vertex`, as (count, fixed record size or None when it has lists)
-    let mut before: Vec<(usize, Option<usize>)> = Vec::new();
-    let mut vertex: Option<(usize, Vec<(String, Scalar)>)> = None;
-    let mut current_is_vertex = false;
+    let mut elements: Vec<PlyElement> = Vec::new();
     for line in &lines[1..] {
         let w: Vec<&str> = line.split_whitespace().collect();
         match w.first().copied() {
@@ -237,76 +304,127 @@ fn ply(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
                     (Some(a), Some(b)) => (*a, count(b, "element count")?),
                     _ => return Err(format!("malformed line {line:?}")),
                 };
-                current_is_vertex = name == "vertex";
-                if current_is_vertex {
-                    vertex = Some((n, Vec::new()));
-                } else if vertex.is_none() {
-                    before.push((n, Some(0)));
+                if name == "vertex" && elements.iter().any(|e| e.name == "vertex") {
+                    return Err("two `element vertex` in the header".into());
                 }
+                elements.push(PlyElement {
+                    name: name.to_string(),
+                    count: n,
+                    props: Vec::new(),
+                });
             }
             Some("property") => {
-                let list = w.get(1) == Some(&"list");
-                if current_is_vertex {
-                    if list {
-                        return Err("a list property on `vertex` is not supported".into());
-                    }
-                    let (t, name) = match (w.get(1), w.get(2)) {
-                        (Some(t), Some(n)) => (*t, *n),
+                let el = elements.last_mut().ok_or("a property before any element")?;
+                let ty =
+                    |t: &str| Scalar::ply(t).ok_or_else(|| format!("unknown property type {t:?}"));
+                let (prop, name) = if w.get(1) == Some(&"list") {
+                    match (w.get(2), w.get(3), w.get(4)) {
+                        (Some(c), Some(i), Some(n)) => (PlyProp::List(ty(c)?, ty(i)?), *n),
                         _ => return Err(format!("malformed line {line:?}")),
-                    };
-                    let s = Scalar::ply(t).ok_or_else(|| format!("unknown property type {t:?}"))?;
-                    if let Some((_, props)) = vertex.as_mut() {
-                        props.push((name.to_string(), s));
                     }
-                } else if vertex.is_none() {
-                    let last = before.last_mut().ok_or("a property before any element")?;
-                    if list {
-                        last.1 = None;
-                    } else if let (Some(size), Some(t)) = (last.1, w.get(1)) {
-                        let s =
-                            Scalar::ply(t).ok_or_else(|| format!("unknown property type {t:?}"))?;
-                        last.1 = Some(size + s.size());
+                } else {
+                    match (w.get(1), w.get(2)) {
+                        (Some(t), Some(n)) => (PlyProp::Scalar(ty(t)?), *n),
+                        _ => return Err(format!("malformed line {line:?}")),
                     }
+                };
+                if el.name == "vertex" && matches!(prop, PlyProp::List(..)) {
+                    return Err("a list property on `vertex` is not supported".into());
                 }
+                el.props.push((name.to_string(), prop));
             }
             _ => {}
         }
     }
-    let (n, props) = vertex.ok_or("no `element vertex`")?;
-    let names: Vec<&str> = props.iter().map(|p| p.0.as_str()).collect();
+    let vi = elements
+        .iter()
+        .position(|e| e.name == "vertex")
+        .ok_or("no `element vertex`")?;
+    let vertex = &elements[vi];
+    let n = vertex.count;
+    let names: Vec<&str> = vertex.props.iter().map(|p| p.0.as_str()).collect();
     let slots = xyz_slots(&names)?;
     let body = &bytes[start..];
     match format.as_deref() {
         Some("ascii") => {
-            // skip the lines of the elements before `vertex`
-            let skip: usize = before.iter().map(|b| b.0).sum();
             let text =
                 std::str::from_utf8(body).map_err(|_| "the PLY data is not text".to_string())?;
-            let mut offset = 0;
-            for _ in 0..skip {
-                offset += text[offset..]
-                    .find('\n')
-                    .map_or(text.len() - offset, |p| p + 1);
+            // one record per non-blank line
+            let mut records = text.lines().filter(|l| !l.trim().is_empty());
+            let before: usize = elements[..vi].iter().map(|e| e.count).sum();
+            for _ in 0..before {
+                records
+                    .next()
+                    .ok_or("truncated before the vertices".to_string())?;
             }
-            ascii_points(&body[offset..], n, props.len(), slots, "PLY")
+            let mut out = Vec::with_capacity(n.min(1 << 20));
+            for line in records.by_ref().take(n) {
+                let vals: Vec<&str> = line.split_ascii_whitespace().collect();
+                if vals.len() != vertex.props.len() {
+                    return Err(format!(
+                        "point {}: {} values, the header says {}",
+                        out.len(),
+                        vals.len(),
+                        vertex.props.len()
+                    ));
+                }
+                let mut p = [0.0; 3];
+                for k in 0..3 {
+                    let v = vals[slots[k]];
+                    p[k] = parse_number(v)
+                        .ok_or_else(|| format!("point {}: {v:?} is not a number", out.len()))?;
+                }
+                out.push(p);
+            }
+            if out.len() < n {
+                return Err(format!(
+                    "truncated: the header says {n} points, the file has {}",
+                    out.len()
+                ));
+            }
+            let after: usize = elements[vi + 1..].iter().map(|e| e.count).sum();
+            let rest = records.count();
+            if rest != after {
+                return Err(format!(
+                    "the data has {rest} lines after the {n} vertices where the header's later elements have {after}: the header counts the vertices wrong"
+                ));
+            }
+            Ok(out)
         }
         Some("binary_little_endian") => {
             let mut offset = 0usize;
-            for (c, size) in &before {
-                let size =
-                    size.ok_or("an element with a list property before `vertex` in a binary PLY")?;
+            for e in &elements[..vi] {
                 offset = offset
-                    .checked_add(c.checked_mul(size).ok_or("too large")?)
+                    .checked_add(e.binary_len(body, offset)?)
                     .ok_or("too large")?;
             }
-            let body = body.get(offset..).ok_or("truncated before the vertices")?;
+            let data = body.get(offset..).ok_or("truncated before the vertices")?;
             let mut at = Vec::new();
             let mut off = 0;
-            for (_, s) in &props {
-                at.push((off, *s));
-                off += s.size();
+            for (_, p) in &vertex.props {
+                if let PlyProp::Scalar(s) = p {
+                    at.push((off, *s));
+                    off += s.size();
+                }
             }
-            binary_points(body, n, off, [at[slots[0]], at[slots[1]], at[slots[2]]])
+            let out = binary_points(data, n, off, [at[slots[0]], at[slots[1]], at[slots[2]]])?;
+            let mut end = offset + n * off;
+            for e in &elements[vi + 1..] {
+                end = end
+                    .checked_add(e.binary_len(body, end)?)
+                    .ok_or("too large")?;
+            }
+            // a writer's trailing newline is not data; anything else is
+            let trailing = &body[end.min(body.len())..];
+            if end > body.len()
+                || (trailing.len() >= off.max(1) || !trailing.iter().all(u8::is_ascii_whitespace))
+            {
+                return Err(format!(
+                    "the data has {} bytes beyond the elements the header declares: the header counts the vertices wrong",
+                    body.len() - end.min(body.len())
+                ));
+            }
+            Ok(out)
         }
         Some("binary_big_endian") => Err(
             "binary big-endian PLY is not supported (ASCII and binary little-endian are)".into(),
@@ -405,6 +523,13 @@ fn pcd(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
             }
             let xyz = [at[slots[0]], at[slots[1]], at[slots[2]]];
             if data == "binary" {
+                let need = n.checked_mul(off).ok_or("too many points")?;
+                if body.len() > need && !body[need..].iter().all(u8::is_ascii_whitespace) {
+                    return Err(format!(
+                        "the data has {} bytes beyond the {n} points the header counts",
+                        body.len() - need
+                    ));
+                }
                 return binary_points(body, n, off, xyz);
             }
             // PCL's binary_compressed: u32 compressed and uncompressed sizes, then LZF data of
@@ -460,6 +585,7 @@ fn decompress_pcd(body: &[u8], n: usize, point_size: usize) -> Result<Vec<u8>, S
 fn text(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
     let text = std::str::from_utf8(bytes).map_err(|_| "not a text file".to_string())?;
     let mut out = Vec::new();
+    let mut columns: Option<usize> = None;
     for (lineno, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') || line.starts_with("//") {
@@ -471,10 +597,28 @@ fn text(bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
             .collect();
         let nums: Option<Vec<f64>> = vals.iter().take(3).map(|v| parse_number(v)).collect();
         match nums {
-            Some(v) if v.len() == 3 => out.push([v[0], v[1], v[2]]),
-            Some(v) if v.len() == 2 => out.push([v[0], v[1], 0.0]),
+            Some(v) if v.len() == 3 => {
+                // every line has as many values as the first: a line missing one is a
+                // shifted column, never a point at z = 0
+                let c = *columns.get_or_insert(vals.len());
+                if vals.len() != c {
+                    return Err(format!(
+                        "line {}: {} values where the first point's line has {c}",
+                        lineno + 1,
+                        vals.len()
+                    ));
+                }
+                out.push([v[0], v[1], v[2]]);
+            }
             // a header line (column names) may come first
             None if out.is_empty() && lineno == 0 => continue,
+            Some(v) if v.len() < 3 => {
+                return Err(format!(
+                    "line {}: {line:?} has {} values; every point needs x y z",
+                    lineno + 1,
+                    v.len()
+                ));
+            }
             _ => return Err(format!("line {}: {line:?} is not x y z", lineno + 1)),
         }
         if out.len() > MAX_CLOUD_POINTS {
@@ -623,5 +767,67 @@ mod tests {
             let e = read(&path).unwrap_err();
             assert!(e.contains(needle) && e.contains(name), "{name}: {e}");
         }
+    }
+
+    /// Readers that read silently wrong: a line missing its z became a point at z = 0; a PLY
+    /// header that counts fewer vertices than the data dropped the rest (obstacles lost); a
+    /// second `element vertex` was misread. Each now refuses, naming the problem.
+    #[test]
+    fn short_lines_miscounted_headers_and_two_vertex_elements_are_refused() {
+        let e = parse(b"1 2 3\n4 5\n7 8 9\n", "xyz").unwrap_err();
+        assert!(e.contains("line 2") && e.contains("x y z"), "{e}");
+        let e = parse(b"1 2 3 0.5\n4 5 6\n", "xyz").unwrap_err();
+        assert!(e.contains("line 2") && e.contains("3 values"), "{e}");
+        assert_eq!(parse(b"x,y,z\n1,2,3\n4,5,6\n", "csv").unwrap().len(), 2);
+        let ascii = |count: usize, rows: usize| {
+            let mut t = format!(
+                "ply\nformat ascii 1.0\nelement vertex {count}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+            );
+            for i in 0..rows {
+                t += &format!("{i} 0 1\n");
+            }
+            t
+        };
+        assert_eq!(parse(ascii(3, 3).as_bytes(), "ply").unwrap().len(), 3);
+        let e = parse(ascii(2, 3).as_bytes(), "ply").unwrap_err();
+        assert!(e.contains("counts the vertices wrong"), "{e}");
+        let binary = |count: usize, rows: usize| {
+            let mut b = format!("ply\nformat binary_little_endian 1.0\nelement vertex {count}\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n").into_bytes();
+            for i in 0..rows {
+                for c in [i as f32, 0.0, 1.0] {
+                    b.extend(c.to_le_bytes());
+                }
+            }
+            b.push(3);
+            for k in 0..3i32 {
+                b.extend(k.to_le_bytes());
+            }
+            b
+        };
+        assert_eq!(parse(&binary(4, 4), "ply").unwrap().len(), 4);
+        let e = parse(&binary(3, 4), "ply").unwrap_err();
+        assert!(e.contains("counts the vertices wrong"), "{e}");
+        let two = ascii(1, 2).replace(
+            "end_header",
+            "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header",
+        );
+        assert!(
+            parse(two.as_bytes(), "ply")
+                .unwrap_err()
+                .contains("two `element vertex`")
+        );
+        let pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1\nDATA ascii\n1 2 3\n4 5 6\n";
+        assert!(
+            parse(pcd.as_bytes(), "pcd")
+                .unwrap_err()
+                .contains("beyond the 1 points")
+        );
+        let mut bin = b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1\nDATA binary\n".to_vec();
+        bin.extend([0u8; 24]);
+        assert!(
+            parse(&bin, "pcd")
+                .unwrap_err()
+                .contains("beyond the 1 points")
+        );
     }
 }

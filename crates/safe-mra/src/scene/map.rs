@@ -3,6 +3,9 @@
 //! PNG). As `map_server` reads it: a pixel's occupancy is `p = (255 - v) / 255` (`v / 255` with
 //! `negate: 1`, `v` the mean of the colour channels); `p > occupied_thresh` is occupied,
 //! `p < free_thresh` free, anything between unknown, and **unknown counts as occupied** here.
+//! A pixel of a PNG with alpha that is not fully opaque is unknown too, in every mode (stricter
+//! than `map_server`, which reads alpha only between the thresholds). `resolution` must be at
+//! least [`MIN_RESOLUTION`] and a billionth of the map's reach, so every cell is a cell.
 //! Row 0 of the image is the map's top (largest y); `origin` is the pose of the lower-left
 //! pixel's corner `(x, y, yaw)`.
 
@@ -11,6 +14,9 @@ use yaml_rust2::{Yaml, YamlLoader};
 
 /// Most pixels of one map image.
 pub const MAX_MAP_PIXELS: usize = 100_000_000;
+
+/// The finest map resolution accepted (m): a micrometre.
+pub const MIN_RESOLUTION: f64 = 1e-6;
 
 /// A map read from its YAML.
 #[derive(Clone, Debug)]
@@ -100,18 +106,32 @@ pub fn read(path: &Path) -> Result<OccupancyMap, String> {
             path.parent().unwrap_or(Path::new(".")).join(p)
         }
     };
-    let (width, height, values) =
+    let img =
         read_image(&image_path).map_err(|e| at(format!("image {}: {e}", image_path.display())))?;
+    let (width, height) = (img.width, img.height);
+    // every cell must be a cell: representable next to the origin and the map's far side
+    let extent = (width.max(height) as f64) * resolution;
+    let reach = origin[0].abs().max(origin[1].abs()) + extent;
+    if resolution < MIN_RESOLUTION || !(resolution > 1e-9 * reach) || !extent.is_finite() {
+        return Err(at(format!(
+            "`resolution` {resolution} m is too fine: cells must be at least {MIN_RESOLUTION} m and a billionth of the map's reach from the origin ({reach:.3e} m)"
+        )));
+    }
     let mut occupied = Vec::new();
     for row in 0..height {
         for col in 0..width {
-            let v = values[row * width + col] as f64;
+            let k = row * width + col;
+            let v = img.grey[k] as f64;
             let p = if negate {
                 v / 255.0
             } else {
                 (255.0 - v) / 255.0
             };
-            if p >= free_thresh {
+            // a pixel that is not fully opaque is unknown (stricter than map_server, which
+            // looks at alpha only between the thresholds: a wall painted transparent must not
+            // become free space), and unknown counts as occupied
+            let transparent = img.alpha.as_ref().is_some_and(|a| a[k] < 255);
+            if p >= free_thresh || transparent {
                 // occupied, or unknown (counted as occupied)
                 occupied.push([col as u32, (height - 1 - row) as u32]);
             }
@@ -126,15 +146,27 @@ pub fn read(path: &Path) -> Result<OccupancyMap, String> {
     })
 }
 
-/// A grey image: width, height, one value 0-255 per pixel, row 0 at the top.
-fn read_image(path: &Path) -> Result<(usize, usize, Vec<u8>), String> {
+/// A map image: one grey value 0-255 per pixel, row 0 at the top, and each pixel's alpha when
+/// the image has an alpha channel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapImage {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// The mean of the colour channels of each pixel.
+    pub grey: Vec<u8>,
+    /// Each pixel's alpha (255 = opaque), if the image has an alpha channel.
+    pub alpha: Option<Vec<u8>>,
+}
+
+fn read_image(path: &Path) -> Result<MapImage, String> {
     let bytes = crate::input::read_bytes(path, crate::input::Kind::Image)?;
     parse_image(&bytes)
 }
 
-/// A map image's contents (PGM P5/P2 or PNG) as width, height and one grey value 0-255 per
-/// pixel, row 0 at the top.
-pub fn parse_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
+/// A map image's contents (PGM P5/P2 or PNG), row 0 at the top.
+pub fn parse_image(bytes: &[u8]) -> Result<MapImage, String> {
     if bytes.starts_with(b"\x89PNG") {
         return png_image(bytes);
     }
@@ -144,7 +176,7 @@ pub fn parse_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
     Err("not a PGM (P5, P2) or PNG image".into())
 }
 
-fn pgm(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
+fn pgm(bytes: &[u8]) -> Result<MapImage, String> {
     // header: magic, width, height, maxval, separated by whitespace, `#` comments
     let mut fields = Vec::new();
     let mut i = 2;
@@ -221,10 +253,15 @@ fn pgm(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
         }
         vals
     };
-    Ok((w, h, out))
+    Ok(MapImage {
+        width: w,
+        height: h,
+        grey: out,
+        alpha: None,
+    })
 }
 
-fn png_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
+fn png_image(bytes: &[u8]) -> Result<MapImage, String> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
     let mut reader = decoder
@@ -242,13 +279,21 @@ fn png_image(bytes: &[u8]) -> Result<(usize, usize, Vec<u8>), String> {
         .next_frame(&mut buf)
         .map_err(|e| format!("not a valid PNG: {e}"))?;
     let ch = info.color_type.samples();
-    // grey, grey + alpha, RGB, RGBA: the mean of the colour channels (alpha ignored)
+    // grey, grey + alpha, RGB, RGBA: the mean of the colour channels, and the alpha apart
     let colours = if ch >= 3 { 3 } else { 1 };
-    let out = buf[..info.buffer_size()]
+    let px = &buf[..info.buffer_size()];
+    let grey = px
         .chunks(ch)
         .map(|c| (c[..colours].iter().map(|&v| v as u32).sum::<u32>() / colours as u32) as u8)
         .collect();
-    Ok((w, h, out))
+    // EXPAND turns a tRNS chunk into an alpha channel too
+    let alpha = (ch == 2 || ch == 4).then(|| px.chunks(ch).map(|c| c[ch - 1]).collect());
+    Ok(MapImage {
+        width: w,
+        height: h,
+        grey,
+        alpha,
+    })
 }
 
 #[cfg(test)]
@@ -329,5 +374,47 @@ mod tests {
         )
         .unwrap();
         assert!(read(&d.join("t.yaml")).unwrap_err().contains("truncated"));
+    }
+
+    /// PNG alpha was ignored: a wall painted transparent (white, alpha 0) read as free and a
+    /// robot drove through it. A pixel that is not fully opaque is unknown, hence occupied.
+    #[test]
+    fn transparent_pixels_are_unknown_and_so_occupied() {
+        let d = dir();
+        // 3 x 1 grey + alpha: free opaque, white transparent, white half-transparent
+        let px: [u8; 6] = [254, 255, 255, 0, 255, 128];
+        {
+            let f = std::fs::File::create(d.join("a.png")).unwrap();
+            let mut e = png::Encoder::new(f, 3, 1);
+            e.set_color(png::ColorType::GrayscaleAlpha);
+            e.set_depth(png::BitDepth::Eight);
+            e.write_header().unwrap().write_image_data(&px).unwrap();
+        }
+        let y = d.join("a.yaml");
+        std::fs::write(&y, "image: a.png\nresolution: 1.0\norigin: [0, 0, 0]\n").unwrap();
+        let mut occ = read(&y).unwrap().occupied;
+        occ.sort();
+        assert_eq!(occ, vec![[1, 0], [2, 0]]);
+    }
+
+    #[test]
+    fn resolutions_too_fine_to_make_cells_are_refused() {
+        let d = dir();
+        let mut pgm = b"P5\n2 1\n255\n".to_vec();
+        pgm.extend([0u8, 254]);
+        std::fs::write(d.join("r.pgm"), &pgm).unwrap();
+        for (res, origin) in [("1e-300", "0"), ("1e-7", "0"), ("1e-5", "1e5")] {
+            let y = d.join("r.yaml");
+            std::fs::write(
+                &y,
+                format!("image: r.pgm\nresolution: {res}\norigin: [{origin}, 0, 0]\n"),
+            )
+            .unwrap();
+            let e = read(&y).unwrap_err();
+            assert!(e.contains("too fine"), "{res}: {e}");
+        }
+        let y = d.join("r.yaml");
+        std::fs::write(&y, "image: r.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n").unwrap();
+        assert_eq!(read(&y).unwrap().occupied, vec![[0, 0]]);
     }
 }
