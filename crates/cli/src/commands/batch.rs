@@ -64,6 +64,17 @@ fn run_problem<const D: usize>(p: &Problem<D>, out: Option<&Path>) -> CliResult<
     Ok(summary)
 }
 
+/// Stack of each batch worker (bytes).
+const WORKER_STACK: usize = 64 << 20;
+
+/// The message of a caught panic.
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic".into())
+}
+
 fn run_job(job: &Job, out: Option<&Path>) -> Row {
     let scenario = match job {
         Job::File(f) => load(Some(f), None),
@@ -116,19 +127,35 @@ pub fn run_jobs(jobs: Vec<Job>, threads: usize, out: &Path, outputs: bool) -> Cl
     let next = std::sync::atomic::AtomicUsize::new(0);
     let slots: Vec<std::sync::Mutex<Option<Row>>> =
         jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
-    std::thread::scope(|scope| {
+    std::thread::scope(|scope| -> CliResult<()> {
         for _ in 0..threads.min(jobs.len()) {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(j) = jobs.get(i) else { break };
-                    let r = run_job(j, per_scene);
-                    *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
-                    bar.inc(1);
-                }
-            });
+            // a roomy stack and a caught panic: one scenario that trips a bug in a reader
+            // costs its own row, never the others'
+            std::thread::Builder::new()
+                .stack_size(WORKER_STACK)
+                .spawn_scoped(scope, || {
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(j) = jobs.get(i) else { break };
+                        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                            run_job(j, per_scene)
+                        }))
+                        .unwrap_or_else(|p| Row {
+                            file: j.label(),
+                            summary: None,
+                            error: Some(format!(
+                                "internal error (a bug in safe-mra; please report it): {}",
+                                panic_text(&*p)
+                            )),
+                        });
+                        *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
+                        bar.inc(1);
+                    }
+                })
+                .map_err(|e| CliError(format!("cannot start a worker thread: {e}")))?;
         }
-    });
+        Ok(())
+    })?;
     let rows: Vec<Row> = slots
         .into_iter()
         .map(|m| {

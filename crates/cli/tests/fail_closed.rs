@@ -1,0 +1,145 @@
+//! Inputs that crashed a reader, ran memory out or aborted a whole batch (issue: fail closed):
+//! each is now refused with a message naming the file and the problem, exit 2, and a batch
+//! over them still writes every row.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_safe-mra"))
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("safe-mra-fc-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn scenarios() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../safe-mra/scenarios")
+}
+
+/// `mobile_arm` with its URDF replaced by `urdf` (written beside it).
+fn arm_with_urdf(d: &Path, name: &str, urdf: &str) -> PathBuf {
+    std::fs::write(d.join(format!("{name}.urdf")), urdf).unwrap();
+    let toml = std::fs::read_to_string(scenarios().join("mobile_arm.toml"))
+        .unwrap()
+        .replace(
+            "file = \"mobile_arm.urdf\"",
+            &format!("file = \"{name}.urdf\""),
+        )
+        .replace("name = \"mobile_arm\"", &format!("name = \"{name}\""));
+    let p = d.join(format!("{name}.toml"));
+    std::fs::write(&p, toml).unwrap();
+    p
+}
+
+/// `office2d` with its map YAML replaced by `yaml`.
+fn office_with_map(d: &Path, name: &str, yaml: &str) -> PathBuf {
+    std::fs::copy(scenarios().join("sensors/office.pgm"), d.join("office.pgm")).unwrap();
+    std::fs::write(d.join(format!("{name}.yaml")), yaml).unwrap();
+    let toml = std::fs::read_to_string(scenarios().join("sensors/office2d.toml"))
+        .unwrap()
+        .replace("map = \"office.yaml\"", &format!("map = \"{name}.yaml\""))
+        .replace("name = \"office2d\"", &format!("name = \"{name}\""));
+    let p = d.join(format!("{name}.toml"));
+    std::fs::write(&p, toml).unwrap();
+    p
+}
+
+fn deep_urdf() -> String {
+    let urdf = std::fs::read_to_string(scenarios().join("mobile_arm.urdf")).unwrap();
+    urdf.replace(
+        "</robot>",
+        &format!("{}{}</robot>", "<a>".repeat(30_000), "</a>".repeat(30_000)),
+    )
+}
+
+fn alias_bomb() -> String {
+    let mut y = String::from(
+        "image: office.pgm\nresolution: 0.05\norigin: [-1.0, -1.0, 0.0]\na: &a [x, x, x, x, x, x, x, x, x, x]\n",
+    );
+    for k in 1..9u8 {
+        let (p, t) = ((b'a' + k - 1) as char, (b'a' + k) as char);
+        y += &format!("{t}: &{t} [*{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}, *{p}]\n");
+    }
+    y
+}
+
+fn run(args: &[&str]) -> (i32, String) {
+    let out = bin().args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr),
+    )
+}
+
+#[test]
+fn hostile_files_are_refused_with_exit_2_naming_the_problem() {
+    let d = dir("single");
+    let deep = arm_with_urdf(&d, "deep", &deep_urdf());
+    let (code, msg) = run(&["run", deep.to_str().unwrap(), "--no-figures", "--no-viewer"]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(
+        msg.contains("deep.urdf") && msg.contains("nested more than"),
+        "{msg}"
+    );
+    let bomb = office_with_map(&d, "bomb", &alias_bomb());
+    let (code, msg) = run(&["run", bomb.to_str().unwrap(), "--no-figures", "--no-viewer"]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(
+        msg.contains("bomb.yaml") && msg.contains("aliases expand"),
+        "{msg}"
+    );
+    // a device and an oversized sparse file are refused before a byte is read
+    let (code, msg) = run(&["run", "/dev/zero"]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(msg.contains("not a regular file"), "{msg}");
+    let big = d.join("big.toml");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(20 << 30)
+        .unwrap();
+    let (code, msg) = run(&["run", big.to_str().unwrap()]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(msg.contains("more than the 16 MiB"), "{msg}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn a_batch_with_files_that_crashed_readers_still_writes_every_row() {
+    let d = dir("batch");
+    let deep = arm_with_urdf(&d, "deep", &deep_urdf());
+    let bomb = office_with_map(&d, "bomb", &alias_bomb());
+    let good = scenarios().join("maze2d.toml");
+    let out = d.join("out");
+    let (code, msg) = run(&[
+        "batch",
+        deep.to_str().unwrap(),
+        good.to_str().unwrap(),
+        bomb.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{msg}");
+    let rows: Vec<serde_json::Value> = std::fs::read_to_string(out.join("batch.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(rows.len(), 3, "{rows:?}");
+    assert!(
+        rows[0]["error"]
+            .as_str()
+            .unwrap()
+            .contains("nested more than")
+    );
+    assert!(rows[1]["error"].is_null(), "{:?}", rows[1]);
+    assert!(
+        rows[2]["error"]
+            .as_str()
+            .unwrap()
+            .contains("aliases expand")
+    );
+    std::fs::remove_dir_all(&d).ok();
+}
