@@ -143,3 +143,23 @@ fn a_batch_with_files_that_crashed_readers_still_writes_every_row() {
     );
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// A joint given by name was reported as `start.angles[1]`.
+#[test]
+fn a_joint_outside_its_limits_is_named_as_the_file_names_it() {
+    let d = dir("joint");
+    std::fs::copy(
+        scenarios().join("mobile_arm.urdf"),
+        d.join("mobile_arm.urdf"),
+    )
+    .unwrap();
+    let toml = std::fs::read_to_string(scenarios().join("mobile_arm.toml"))
+        .unwrap()
+        .replace("elbow_joint = 1.6", "elbow_joint = 9.0");
+    let p = d.join("s.toml");
+    std::fs::write(&p, toml).unwrap();
+    let (code, msg) = run(&["run", p.to_str().unwrap(), "--no-figures", "--no-viewer"]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(msg.contains("start.joints.elbow_joint"), "{msg}");
+    std::fs::remove_dir_all(&d).ok();
+}

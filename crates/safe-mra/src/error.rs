@@ -87,6 +87,8 @@ pub enum PlanError {
         what: &'static str,
         /// The edge point (1-based) with no room, and where it is.
         point: Option<(usize, Vec<f64>)>,
+        /// The clearance every region keeps from the obstacles (the largest body radius).
+        radius: f64,
     },
     /// With explicit seeds, the start's region does not connect to the goal's.
     NoRoute {
@@ -161,18 +163,24 @@ impl fmt::Display for PlanError {
                 None => write!(f, "seed {} is not free: {why}", pt(point)),
             },
             PlanError::Inflation(m) => write!(f, "{m}"),
-            PlanError::ArmDoesNotFit { what, point } => match point {
+            PlanError::ArmDoesNotFit {
+                what,
+                point,
+                radius,
+            } => match point {
                 Some((i, p)) => write!(
                     f,
                     "the {what} configuration does not fit inside an obstacle-free ellipsoid \
-                     (edge point {i} at {} has no room); move it away from the obstacles or \
-                     set [regions] safe_set = \"polytope\"",
+                     kept {radius} m (the largest body radius) from every obstacle (edge point \
+                     {i} at {} has no room); move it away from the obstacles or set [regions] \
+                     safe_set = \"polytope\"",
                     pt(p)
                 ),
                 None => write!(
                     f,
-                    "the {what} configuration does not fit inside an obstacle-free ellipsoid; \
-                     move it away from the obstacles or set [regions] safe_set = \"polytope\""
+                    "the {what} configuration does not fit inside an obstacle-free ellipsoid \
+                     kept {radius} m (the largest body radius) from every obstacle; move it \
+                     away from the obstacles or set [regions] safe_set = \"polytope\""
                 ),
             },
             PlanError::NoRoute { reached, regions } => write!(
@@ -214,13 +222,24 @@ impl fmt::Display for PlanError {
                 max_regions,
                 clearance,
             } => {
-                write!(
-                    f,
-                    "no route: the arm cannot pass between {} and {} (consecutive regions there \
-                     cannot both hold the whole arm with margin {margin}",
-                    pt(from),
-                    pt(to)
-                )?;
+                if from == to {
+                    // the gap is at the very start: name it as such, not "between p and p"
+                    write!(
+                        f,
+                        "no route: the arm cannot leave its start configuration at {} (no region \
+                         grown along the base path there shares a pose with the start's region \
+                         that holds the whole arm with margin {margin}",
+                        pt(from)
+                    )?;
+                } else {
+                    write!(
+                        f,
+                        "no route: the arm cannot pass between {} and {} (consecutive regions \
+                         there cannot both hold the whole arm with margin {margin}",
+                        pt(from),
+                        pt(to)
+                    )?;
+                }
                 if let Some(c) = clearance {
                     write!(f, "; the base path's clearance there is {c:.3} m")?;
                 }
@@ -342,5 +361,41 @@ pub fn check_len(field: &str, got: usize, n: usize) -> Result<()> {
         ))
     } else {
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::*;
+
+    /// The gap at the very start was named "between (1.0, 2.5, 0.85) and (1.0, 2.5, 0.85)";
+    /// the margin refusing a pose (the largest body radius) was never named.
+    #[test]
+    fn a_gap_at_the_start_and_the_refusing_radius_are_named() {
+        let gap = |to: Vec<f64>| {
+            PlanError::Gap {
+                from: vec![1.0, 2.5, 0.85],
+                to,
+                margin: 0.01,
+                regions: 3,
+                max_regions: 400,
+                clearance: None,
+            }
+            .to_string()
+        };
+        let at_start = gap(vec![1.0, 2.5, 0.85]);
+        assert!(!at_start.contains("between"), "{at_start}");
+        assert!(
+            at_start.contains("cannot leave its start configuration"),
+            "{at_start}"
+        );
+        assert!(gap(vec![2.0, 2.5, 0.85]).contains("between"));
+        let fit = PlanError::ArmDoesNotFit {
+            what: "start",
+            point: None,
+            radius: 0.35,
+        }
+        .to_string();
+        assert!(fit.contains("0.35 m (the largest body radius)"), "{fit}");
     }
 }

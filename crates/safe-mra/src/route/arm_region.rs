@@ -47,7 +47,12 @@ pub fn arm_region<const D: usize>(
         };
         let region = inflator.inflate(scene, &pts, &uncapped)?;
         if !inside(&region) {
-            return Err(PlanError::ArmDoesNotFit { what, point: None }.into());
+            return Err(PlanError::ArmDoesNotFit {
+                what,
+                point: None,
+                radius: iris.margin,
+            }
+            .into());
         }
         return Ok(region);
     };
@@ -67,12 +72,17 @@ pub fn arm_region<const D: usize>(
             best = Some((score, ls, ds));
         }
     }
-    let (_, ls, ds) = best.ok_or(PlanError::ArmDoesNotFit { what, point: None })?;
+    let (_, ls, ds) = best.ok_or(PlanError::ArmDoesNotFit {
+        what,
+        point: None,
+        radius: iris.margin,
+    })?;
     let ellipsoid = Ellipsoid::from_shape(&ls, ds)?;
     if let Some(i) = pts.iter().position(|p| ellipsoid.barrier(p) < margin) {
         return Err(PlanError::ArmDoesNotFit {
             what,
             point: Some((i + 1, pts[i].as_slice().to_vec())),
+            radius: iris.margin,
         }
         .into());
     }

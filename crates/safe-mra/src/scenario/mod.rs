@@ -605,8 +605,14 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         for j in 0..robot.joint_count() {
             let [lo, hi] = robot.joint_limits(j);
             if !(lo..=hi).contains(&q.joints[j]) {
+                // name the field the way the file gave it
+                let field = match built.urdf_names.get(j) {
+                    Some(n) if n == "base_yaw" => format!("{what}.base[{D}] (the yaw)"),
+                    Some(n) => format!("{what}.joints.{n}"),
+                    None => format!("{what}.angles[{j}]"),
+                };
                 return Err(Error::invalid(
-                    format!("{what}.angles[{j}]"),
+                    field,
                     format!("{} is outside the joint's limits [{lo}, {hi}]", q.joints[j]),
                 ));
             }
