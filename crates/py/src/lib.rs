@@ -18,8 +18,8 @@ use numpy::{
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use safe_mra::control::{FilterParams, FilterStatus, SafetyFilter};
-use safe_mra::geometry::{Ellipsoid, Matrix, Polytope, Vector};
+use safe_mra::control::{FilterParams, FilterStatus, SafetyFilter, StepGuard, StepOutcome};
+use safe_mra::geometry::{Ellipsoid, Matrix, Polytope, SafeSet, Vector};
 use safe_mra::kinematics::{Config, Joint, KinState, Kinematics, Mra, Robot, Rod, Serial};
 use safe_mra::pipeline::{Outcome, execute, plan_problem};
 use safe_mra::regions::{Inflator, IrisSettings, Region};
@@ -389,6 +389,8 @@ struct PyFilterResult {
     barrier: Vec<f64>,
     active: Vec<usize>,
     infeasible_constraint: Option<String>,
+    guard: Option<&'static str>,
+    halvings: u32,
 }
 
 #[pymethods]
@@ -418,6 +420,17 @@ impl PyFilterResult {
     fn infeasible_constraint(&self) -> Option<String> {
         self.infeasible_constraint.clone()
     }
+    /// With `dt`: how the step guard certified holding `u` for `dt` (`"full"`, `"scaled"`:
+    /// `u` halved `halvings` times, or `"stopped"`: `u = 0`); `None` without `dt`.
+    #[getter]
+    fn guard(&self) -> Option<&'static str> {
+        self.guard
+    }
+    /// How many times the step guard halved `u` (0 without `dt`).
+    #[getter]
+    fn halvings(&self) -> u32 {
+        self.halvings
+    }
     fn __repr__(&self) -> String {
         format!(
             "FilterResult(status={:?}, u={:?}, active={:?})",
@@ -427,8 +440,48 @@ impl PyFilterResult {
 }
 
 enum AnyFilter {
-    D2(Box<SafetyFilter<2>>, Option<(Vec<f64>, Ellipsoid<2>)>),
-    D3(Box<SafetyFilter<3>>, Option<(Vec<f64>, Ellipsoid<3>)>),
+    D2(
+        Box<SafetyFilter<2>>,
+        Option<(Vec<f64>, Ellipsoid<2>)>,
+        Box<StepGuard<2>>,
+    ),
+    D3(
+        Box<SafetyFilter<3>>,
+        Option<(Vec<f64>, Ellipsoid<3>)>,
+        Box<StepGuard<3>>,
+    ),
+}
+
+/// One filter call, then (with `dt`) the sampled-data step guard on its output: `u` halved
+/// until holding it for `dt` is certified to keep every edge point in `set`, or stopped.
+#[allow(clippy::too_many_arguments)]
+fn filter_and_guard<const D: usize>(
+    f: &mut SafetyFilter<D>,
+    g: &mut StepGuard<D>,
+    r: &Robot<D>,
+    q: &Config<D>,
+    set: &impl SafeSet<D>,
+    k: &[f64],
+    params: &FilterParams<'_>,
+    dt: Option<f64>,
+) -> PyResult<PyFilterResult> {
+    if let Some(dt) = dt
+        && !(dt > 0.0 && dt.is_finite())
+    {
+        return Err(PyValueError::new_err(format!(
+            "dt: must be a positive finite number of seconds, got {dt}"
+        )));
+    }
+    let mut res = result(f.filter(r, q, set, k, params))?;
+    if let Some(dt) = dt {
+        let outcome = g.certify(r, q, &f.kinematics().points, &mut res.u, set, dt);
+        (res.guard, res.halvings) = match outcome {
+            StepOutcome::Full => (Some("full"), 0),
+            StepOutcome::Scaled(h) => (Some("scaled"), h),
+            StepOutcome::Stopped => (Some("stopped"), g.max_halvings + 1),
+        };
+    }
+    Ok(res)
 }
 
 /// The MRA CBF-QP (eq. 12) for one robot, keeping its workspace between calls (warm start, no
@@ -536,8 +589,16 @@ impl PySafetyFilter {
             o.map(|v| vec1(v, name, Some(m))).transpose()
         };
         let filter = match &robot.inner {
-            AnyRobot::D2(r) => AnyFilter::D2(Box::new(SafetyFilter::new(r)), None),
-            AnyRobot::D3(r) => AnyFilter::D3(Box::new(SafetyFilter::new(r)), None),
+            AnyRobot::D2(r) => AnyFilter::D2(
+                Box::new(SafetyFilter::new(r)),
+                None,
+                Box::new(StepGuard::new(r)),
+            ),
+            AnyRobot::D3(r) => AnyFilter::D3(
+                Box::new(SafetyFilter::new(r)),
+                None,
+                Box::new(StepGuard::new(r)),
+            ),
         };
         let f = PySafetyFilter {
             robot: robot.inner.clone(),
@@ -555,13 +616,16 @@ impl PySafetyFilter {
 
     /// Filters `u_nominal` (shape `(m,)`) at configuration `q` (shape `(n_q,)`) against the
     /// ellipsoid `H(x) = 1 - (x-c)^T B (x-c)` with `center` `(dim,)` and `matrix` `B`
-    /// `(dim, dim)`.
+    /// `(dim, dim)`. With `dt` (s), the answer is also certified between samples: holding it
+    /// for `dt` keeps every edge point inside (the step guard, as the CLI's simulator does).
+    #[pyo3(signature = (q, u_nominal, center, matrix, dt = None))]
     fn filter(
         &mut self,
         q: &Bound<'_, PyAny>,
         u_nominal: &Bound<'_, PyAny>,
         center: &Bound<'_, PyAny>,
         matrix: &Bound<'_, PyAny>,
+        dt: Option<f64>,
     ) -> PyResult<PyFilterResult> {
         let m = self.robot_inputs();
         let qv = vec1(q, "q", None)?;
@@ -574,30 +638,32 @@ impl PySafetyFilter {
             margin: self.margin,
         };
         match (&self.robot, &mut self.filter) {
-            (AnyRobot::D2(r), AnyFilter::D2(f, cache)) => {
+            (AnyRobot::D2(r), AnyFilter::D2(f, cache, g)) => {
                 ellipsoid_cached(cache, center, matrix)?;
                 let c = config_of(r, &qv, "q")?;
                 let e = &cache.as_ref().expect("just set").1;
-                result(f.filter(r, &c, e, &k, &params))
+                filter_and_guard(f, g, r, &c, e, &k, &params, dt)
             }
-            (AnyRobot::D3(r), AnyFilter::D3(f, cache)) => {
+            (AnyRobot::D3(r), AnyFilter::D3(f, cache, g)) => {
                 ellipsoid_cached(cache, center, matrix)?;
                 let c = config_of(r, &qv, "q")?;
                 let e = &cache.as_ref().expect("just set").1;
-                result(f.filter(r, &c, e, &k, &params))
+                filter_and_guard(f, g, r, &c, e, &k, &params, dt)
             }
             _ => unreachable!("the filter is built for its robot"),
         }
     }
 
     /// Filters against the polytope `{x : A x <= b}` (`A` shape `(k, dim)`, `b` `(k,)`): one
-    /// linear barrier per face and edge point.
+    /// linear barrier per face and edge point. `dt` as for [`filter`](Self::filter).
+    #[pyo3(signature = (q, u_nominal, a, b, dt = None))]
     fn filter_polytope(
         &mut self,
         q: &Bound<'_, PyAny>,
         u_nominal: &Bound<'_, PyAny>,
         a: &Bound<'_, PyAny>,
         b: &Bound<'_, PyAny>,
+        dt: Option<f64>,
     ) -> PyResult<PyFilterResult> {
         let m = self.robot_inputs();
         let qv = vec1(q, "q", None)?;
@@ -610,15 +676,15 @@ impl PySafetyFilter {
             margin: self.margin,
         };
         match (&self.robot, &mut self.filter) {
-            (AnyRobot::D2(r), AnyFilter::D2(f, _)) => {
+            (AnyRobot::D2(r), AnyFilter::D2(f, _, g)) => {
                 let p = polytope_of::<2>(a, b)?;
                 let c = config_of(r, &qv, "q")?;
-                result(f.filter(r, &c, &p, &k, &params))
+                filter_and_guard(f, g, r, &c, &p, &k, &params, dt)
             }
-            (AnyRobot::D3(r), AnyFilter::D3(f, _)) => {
+            (AnyRobot::D3(r), AnyFilter::D3(f, _, g)) => {
                 let p = polytope_of::<3>(a, b)?;
                 let c = config_of(r, &qv, "q")?;
-                result(f.filter(r, &c, &p, &k, &params))
+                filter_and_guard(f, g, r, &c, &p, &k, &params, dt)
             }
             _ => unreachable!("the filter is built for its robot"),
         }
@@ -665,6 +731,8 @@ fn result(out: safe_mra::Result<safe_mra::control::FilterOutput<'_>>) -> PyResul
         barrier: o.barrier.to_vec(),
         active: o.active.to_vec(),
         infeasible_constraint,
+        guard: None,
+        halvings: 0,
     })
 }
 

@@ -113,6 +113,36 @@ def test_filter_polytope_keeps_points_inside_and_warm_starts():
         assert np.all(robot.edge_points(q) @ A.T <= b + 1e-3)
 
 
+def test_dt_certifies_the_whole_held_step():
+    """Without dt a Python loop had no safety between samples: a fast spin held for a long
+    period swings the rod tip out of the set between two samples that are both inside. With
+    dt the answer is halved until the held motion, checked here on 200 sub-steps, stays in."""
+    robot = safe_mra.Robot.rod(1.0)
+    A = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    b = np.array([0.5, 0.5, 1.05, 1.05])
+    q = np.array([0.0, 0.0, 0.0])
+    nominal = np.array([0.0, 0.0, 40.0])
+    dt = 0.16
+
+    def worst(u):
+        return max(
+            float(np.max(robot.edge_points(move(robot, q, u, t)) @ A.T - b))
+            for t in np.linspace(0.0, dt, 201)
+        )
+
+    f = safe_mra.SafetyFilter(robot, alpha=50.0)
+    plain = f.filter_polytope(q, nominal, A, b)
+    assert plain.status == "optimal" and plain.guard is None
+    assert worst(plain.u) > 0.1, "the case must leave the set between samples"
+    res = f.filter_polytope(q, nominal, A, b, dt=dt)
+    assert res.guard in ("scaled", "stopped") and res.halvings > 0
+    assert worst(res.u) <= 1e-9
+    assert np.linalg.norm(res.u) > 0.0
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="dt"):
+            f.filter_polytope(q, nominal, A, b, dt=bad)
+
+
 def test_regions_are_exact():
     for _ in range(10):
         lower, upper = np.zeros(3), np.full(3, 10.0)

@@ -1,14 +1,31 @@
 """Type stubs of safe_mra (the extension module safe_mra._safe_mra)."""
 
 from os import PathLike
-from typing import Any, List, Optional, Sequence, Tuple, Union
+from typing import Any, List, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
-F64 = npt.NDArray[np.float64]
+_F64 = npt.NDArray[np.float64]
 __version__: str
+__all__ = [
+    "FilterResult",
+    "Plan",
+    "Region",
+    "Robot",
+    "RunOutput",
+    "SafetyFilter",
+    "Scenario",
+    "Trajectory",
+    "builtin",
+    "inflate_region",
+    "load_scenario",
+    "plan",
+    "regions_from_cloud",
+    "run",
+]
 
+@final
 class Robot:
     """A kinematic model. q = (base coordinates, joints); u = (driven base axes, joint rates)."""
     @staticmethod
@@ -18,7 +35,7 @@ class Robot:
     @staticmethod
     def chain(
         joints: Sequence[Tuple[Sequence[float], Sequence[float]]],
-        base_axes: Sequence[int] = (0, 1),
+        base_axes: Sequence[int] = ...,
         dim: int = 3,
         radius: float = 0.0,
     ) -> "Robot": ...
@@ -28,7 +45,7 @@ class Robot:
         base_link: str,
         tip_link: str,
         base: str = "holonomic_yaw",
-        package_dirs: Sequence[Union[str, PathLike[str]]] = (),
+        package_dirs: Sequence[Union[str, PathLike[str]]] = ...,
         radius: Optional[float] = None,
     ) -> "Robot":
         """The chain base_link -> tip_link of a URDF, collision bodies fitted to its geometry;
@@ -51,41 +68,54 @@ class Robot:
     def radius(self) -> float: ...
     @property
     def model(self) -> str: ...
-    def edge_points(self, q: F64) -> F64:
+    def edge_points(self, q: _F64) -> _F64:
         """Shape (n_ep, dim)."""
-    def jacobians(self, q: F64) -> F64:
+    def jacobians(self, q: _F64) -> _F64:
         """Shape (n_ep, dim, n_inputs): dx_i/du."""
 
+@final
 class FilterResult:
     @property
-    def u(self) -> F64:
+    def u(self) -> _F64:
         """The safe input; the stop u = 0 unless status == "optimal"."""
     @property
     def status(self) -> str:
         """"optimal", "infeasible", "iteration_limit" or "numerical_failure"."""
     @property
-    def barrier(self) -> F64: ...
+    def barrier(self) -> _F64: ...
     @property
     def active(self) -> List[int]: ...
     @property
     def infeasible_constraint(self) -> Optional[str]: ...
+    @property
+    def guard(self) -> Optional[str]:
+        """With dt: "full", "scaled" (u halved `halvings` times) or "stopped" (u = 0)."""
+    @property
+    def halvings(self) -> int: ...
 
+@final
 class SafetyFilter:
     """The MRA CBF-QP (eq. 12); keeps its workspace between calls (warm start)."""
-    def __init__(
-        self,
+    def __new__(
+        cls,
         robot: Robot,
         alpha: float = 1.0,
-        weights: Optional[F64] = None,
-        lower: Optional[F64] = None,
-        upper: Optional[F64] = None,
+        weights: Optional[_F64] = None,
+        lower: Optional[_F64] = None,
+        upper: Optional[_F64] = None,
         margin: float = 0.0,
-    ) -> None: ...
-    def filter(self, q: F64, u_nominal: F64, center: F64, matrix: F64) -> FilterResult:
-        """Against the ellipsoid H(x) = 1 - (x-c)^T B (x-c)."""
-    def filter_polytope(self, q: F64, u_nominal: F64, A: F64, b: F64) -> FilterResult:
-        """Against the polytope {x : A x <= b}."""
+    ) -> "SafetyFilter": ...
+    def filter(
+        self, q: _F64, u_nominal: _F64, center: _F64, matrix: _F64, dt: Optional[float] = None
+    ) -> FilterResult:
+        """Against the ellipsoid H(x) = 1 - (x-c)^T B (x-c). With dt (s), u is also certified
+        for the whole held step (the step guard: halved until certified, else stopped)."""
+    def filter_polytope(
+        self, q: _F64, u_nominal: _F64, a: _F64, b: _F64, dt: Optional[float] = None
+    ) -> FilterResult:
+        """Against the polytope {x : a x <= b}; dt as for filter."""
 
+@final
 class Scenario:
     @property
     def name(self) -> str: ...
@@ -94,45 +124,49 @@ class Scenario:
     @property
     def robot(self) -> Robot: ...
     @property
-    def start(self) -> F64: ...
+    def start(self) -> _F64: ...
     @property
-    def goal(self) -> F64: ...
+    def goal(self) -> _F64: ...
 
+@final
 class Region:
     @property
-    def A(self) -> F64: ...
+    def A(self) -> _F64: ...
     @property
-    def b(self) -> F64: ...
+    def b(self) -> _F64: ...
     @property
-    def center(self) -> F64: ...
+    def center(self) -> _F64: ...
     @property
-    def matrix(self) -> F64: ...
+    def matrix(self) -> _F64: ...
     @property
-    def seed(self) -> F64: ...
+    def seed(self) -> _F64: ...
 
+@final
 class Plan:
     @property
     def regions(self) -> List[Region]: ...
     @property
     def route(self) -> List[int]: ...
     @property
-    def waypoints(self) -> List[F64]: ...
+    def waypoints(self) -> List[_F64]: ...
     @property
     def safe_set(self) -> str: ...
     @property
     def fallback_reason(self) -> Optional[str]: ...
 
+@final
 class Trajectory:
     @property
-    def t(self) -> F64: ...
+    def t(self) -> _F64: ...
     @property
-    def q(self) -> F64: ...
+    def q(self) -> _F64: ...
     @property
-    def points(self) -> F64: ...
+    def points(self) -> _F64: ...
     @property
-    def u(self) -> F64: ...
+    def u(self) -> _F64: ...
     def __len__(self) -> int: ...
 
+@final
 class RunOutput:
     @property
     def summary(self) -> dict[str, Any]: ...
@@ -144,10 +178,10 @@ class RunOutput:
 def load_scenario(path: Union[str, PathLike[str]]) -> Scenario: ...
 def builtin(name: str, n_ep: Optional[int] = None) -> Scenario: ...
 def inflate_region(
-    obstacles: List[F64], seed: F64, lower: F64, upper: F64, radius: float = 0.0
+    obstacles: List[_F64], seed: _F64, lower: _F64, upper: _F64, radius: float = 0.0
 ) -> Region: ...
 def regions_from_cloud(
-    cloud: F64, voxel: float, seeds: F64, lower: F64, upper: F64, radius: float = 0.0
+    cloud: _F64, voxel: float, seeds: _F64, lower: _F64, upper: _F64, radius: float = 0.0
 ) -> List[Region]:
     """Regions from a point cloud: each point of `cloud` (N, dim) is an occupied cube of side
     `voxel`; one region per row of `seeds` (s, dim), keeping `radius` from the merged boxes."""

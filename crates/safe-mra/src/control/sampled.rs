@@ -73,16 +73,20 @@ impl<const D: usize> StepGuard<D> {
     /// Whether the step to `next_points` is certified (the bound in the module docs), with the
     /// acceleration bounds already in `self.accel`.
     fn tube_ok(&self, points: &[Vector<D>], ell: &impl SafeSet<D>, dt: f64) -> bool {
+        // written so that NaN (an overflowed pose or bound) fails every test: fail closed
         for i in 0..points.len() {
             let x1 = &self.next_points[i];
-            if ell.min_barrier(x1) < 0.0 {
+            if !(ell.min_barrier(x1) >= 0.0) {
                 return false;
             }
             let eps = self.accel[i] * dt * dt / 8.0;
+            if !(eps >= 0.0 && eps.is_finite()) {
+                return false;
+            }
             if eps > 0.0 {
                 let c0 = ell.clearance_bound(&points[i]);
                 let c1 = ell.clearance_bound(x1);
-                if c0.min(c1) < eps {
+                if !(c0.min(c1) >= eps) || c0.is_nan() || c1.is_nan() {
                     return false;
                 }
             }
@@ -122,5 +126,44 @@ impl<const D: usize> StepGuard<D> {
         self.next.copy_from(q);
         self.next_points.copy_from_slice(points);
         StepOutcome::Stopped
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Ellipsoid;
+    use crate::kinematics::Rod;
+    use nalgebra::{Matrix2, Vector2};
+
+    /// NaN compared false in every test of the certificate, so an overflowed pose was
+    /// certified "full": it must stop.
+    #[test]
+    fn a_non_finite_step_is_never_certified() {
+        let rod = Rod::new(1.0).unwrap();
+        let ell = Ellipsoid::new(Vector2::new(0.0, 0.5), Matrix2::identity() * 0.25).unwrap();
+        let mut g = StepGuard::new(&rod);
+        let q = Config::new(Vector2::new(0.0, 0.0), vec![0.0]);
+        let mut pts = vec![Vector2::zeros(); 2];
+        rod.positions(&q, &mut pts);
+        let mut u = [0.1, 0.0, 0.1];
+        assert_eq!(
+            g.certify(&rod, &q, &pts, &mut u, &ell, 0.01),
+            StepOutcome::Full
+        );
+        let bad = Config::new(Vector2::new(f64::NAN, 0.0), vec![0.0]);
+        rod.positions(&bad, &mut pts);
+        let mut u = [0.1, 0.0, 0.1];
+        assert_eq!(
+            g.certify(&rod, &bad, &pts, &mut u, &ell, 0.01),
+            StepOutcome::Stopped
+        );
+        assert_eq!(u, [0.0; 3]);
+        let mut u = [f64::INFINITY, 0.0, 0.0];
+        rod.positions(&q, &mut pts);
+        assert_eq!(
+            g.certify(&rod, &q, &pts, &mut u, &ell, 0.01),
+            StepOutcome::Stopped
+        );
     }
 }
