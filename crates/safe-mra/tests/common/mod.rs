@@ -2,6 +2,8 @@
 //! solver), the ellipsoid inside its polytope, the seed inside its ellipsoid.
 #![allow(dead_code)]
 
+pub mod mutate;
+
 use mra_qp::{Problem, reference};
 use nalgebra::SVector;
 use safe_mra::geometry::Polytope;
