@@ -189,51 +189,83 @@ pub fn min_norm<const D: usize>(points: &[SVector<f64, D>]) -> f64 {
 
 /// [`min_norm`] with at most `iterations` major iterations.
 fn min_norm_within<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> f64 {
-    if points.is_empty() || points.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
+    if points.is_empty() || !finite(points) {
         // nothing certifiable: closed
         return 0.0;
     }
-    let x = wolfe(points, iterations);
+    let support = |x: &SVector<f64, D>| {
+        *points
+            .iter()
+            .min_by(|a, b| a.dot(x).total_cmp(&b.dot(x)))
+            .expect("not empty")
+    };
+    let start = *points
+        .iter()
+        .min_by(|a, b| a.norm_squared().total_cmp(&b.norm_squared()))
+        .expect("not empty");
+    let scale = points.iter().map(|p| p.norm_squared()).fold(0.0, f64::max);
+    certified(&wolfe(start, scale, support, iterations), support)
+}
+
+/// The distance between `conv(a)` and `conv(b)` as a certified lower bound (see
+/// [`min_norm`]): the min-norm point of their Minkowski difference `a - b`, whose support
+/// `min (a_i - b_k).x = min a_i.x - max b_k.x` costs `O(|a| + |b|)`, so a mesh of thousands of
+/// vertices against a box never forms the `|a| |b|` differences.
+pub fn hull_pair_distance<const D: usize>(a: &[SVector<f64, D>], b: &[SVector<f64, D>]) -> f64 {
+    if a.is_empty() || b.is_empty() || !finite(a) || !finite(b) {
+        return 0.0;
+    }
+    let support = |x: &SVector<f64, D>| {
+        let pa = a
+            .iter()
+            .min_by(|p, q| p.dot(x).total_cmp(&q.dot(x)))
+            .expect("not empty");
+        let pb = b
+            .iter()
+            .max_by(|p, q| p.dot(x).total_cmp(&q.dot(x)))
+            .expect("not empty");
+        pa - pb
+    };
+    let ca = a.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / a.len() as f64;
+    let cb = b.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / b.len() as f64;
+    let start = support(&(cb - ca));
+    let scale = a.iter().chain(b).map(|p| p.norm_squared()).fold(0.0, f64::max) * 4.0;
+    certified(&wolfe(start, scale, support, WOLFE_ITERATIONS), support)
+}
+
+/// `max(0, s(x).x / |x|)` for the support `s`: a lower bound on the distance from the origin
+/// to the hull whatever `x` in it is (the plane through the support point along `x` supports
+/// the hull).
+fn certified<const D: usize>(
+    x: &SVector<f64, D>,
+    support: impl Fn(&SVector<f64, D>) -> SVector<f64, D>,
+) -> f64 {
     let n = x.norm();
     if !(n > 0.0) {
         return 0.0;
     }
-    let support = points
-        .iter()
-        .map(|p| p.dot(&x))
-        .fold(f64::INFINITY, f64::min);
-    (support / n).clamp(0.0, n)
+    (support(x).dot(x) / n).clamp(0.0, n)
 }
 
-/// Wolfe's algorithm: a point of `conv(points)`, the minimum-norm one when it converges
-/// within `iterations`.
-fn wolfe<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> SVector<f64, D> {
-    let scale = points
-        .iter()
-        .map(|p| p.norm_squared())
-        .fold(0.0, f64::max)
-        .max(1e-300);
-    let first = (0..points.len())
-        .min_by(|&a, &b| {
-            points[a]
-                .norm_squared()
-                .total_cmp(&points[b].norm_squared())
-        })
-        .unwrap();
-    let mut set: Vec<usize> = vec![first];
+/// Wolfe's algorithm on the hull that `support` describes (`support(x)` is a hull point
+/// minimizing `p.x`), from the hull point `start`: a hull point, the minimum-norm one when it
+/// converges within `iterations`. `scale` is a squared length of the problem (tolerances).
+fn wolfe<const D: usize>(
+    start: SVector<f64, D>,
+    scale: f64,
+    support: impl Fn(&SVector<f64, D>) -> SVector<f64, D>,
+    iterations: usize,
+) -> SVector<f64, D> {
+    let scale = scale.max(1e-300);
+    let mut set: Vec<SVector<f64, D>> = vec![start];
     let mut lam: Vec<f64> = vec![1.0];
-    let mut x = points[first];
+    let mut x = start;
     for _ in 0..iterations {
-        let j = (0..points.len())
-            .min_by(|&a, &b| points[a].dot(&x).total_cmp(&points[b].dot(&x)))
-            .unwrap();
-        if x.norm_squared() - x.dot(&points[j]) <= 1e-14 * scale
-            || set.contains(&j)
-            || set.len() > D
-        {
+        let pj = support(&x);
+        if x.norm_squared() - x.dot(&pj) <= 1e-14 * scale || set.contains(&pj) || set.len() > D {
             break;
         }
-        set.push(j);
+        set.push(pj);
         lam.push(0.0);
         loop {
             // affine minimizer: [G 1; 1^T 0] [a; mu] = [0; 1]
@@ -242,7 +274,7 @@ fn wolfe<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> SVect
             let mut r = [0.0; 6];
             for a in 0..k {
                 for b in 0..k {
-                    m[a][b] = points[set[a]].dot(&points[set[b]]);
+                    m[a][b] = set[a].dot(&set[b]);
                 }
                 m[a][k] = 1.0;
                 m[k][a] = 1.0;
@@ -291,9 +323,7 @@ fn wolfe<const D: usize>(points: &[SVector<f64, D>], iterations: usize) -> SVect
         x = set
             .iter()
             .zip(&lam)
-            .fold(SVector::<f64, D>::zeros(), |acc, (&i, &l)| {
-                acc + points[i] * l
-            });
+            .fold(SVector::<f64, D>::zeros(), |acc, (p, &l)| acc + p * l);
     }
     x
 }
@@ -345,13 +375,7 @@ pub fn segment_clearance<const D: usize>(
 
 /// Exact distance between the convex hull of `pts` and an obstacle (0 when they meet).
 pub fn hull_distance<const D: usize>(pts: &[SVector<f64, D>], ob: &VerifyObstacle<D>) -> f64 {
-    let mut diff = Vec::with_capacity(pts.len() * ob.vertices.len());
-    for v in &ob.vertices {
-        for p in pts {
-            diff.push(p - v);
-        }
-    }
-    min_norm(&diff)
+    hull_pair_distance(pts, &ob.vertices)
 }
 
 /// A lower bound on the distance from the bounding box of `pts` to the obstacle's (cheap broad
@@ -633,5 +657,24 @@ mod tests {
         let mut v = Verifier::new(&obs, Body::chain(2, 0.1));
         v.check_joints(&[f64::NAN], &[[-1.0, 1.0]]);
         assert!(!v.verdict().is_safe());
+    }
+
+    #[test]
+    fn the_pair_distance_equals_the_explicit_minkowski_difference() {
+        let mut rng = crate::rng::SplitMix::new(11);
+        for _ in 0..300 {
+            let off = Vector3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+            let a: Vec<_> = (0..9)
+                .map(|_| Vector3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)))
+                .collect();
+            let b: Vec<_> = (0..7)
+                .map(|_| off + Vector3::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)))
+                .collect();
+            let diff: Vec<_> = a.iter().flat_map(|p| b.iter().map(move |q| p - q)).collect();
+            let explicit = min_norm_within(&diff, 10_000);
+            let pair = hull_pair_distance(&a, &b);
+            assert!(pair <= explicit + 1e-12, "{pair} > {explicit}");
+            assert!((pair - explicit).abs() < 1e-9, "{pair} vs {explicit}");
+        }
     }
 }
