@@ -163,3 +163,49 @@ fn a_joint_outside_its_limits_is_named_as_the_file_names_it() {
     assert!(msg.contains("start.joints.elbow_joint"), "{msg}");
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// The critical case: the controller's bodies missed part of the robot (there a COLLADA side
+/// arm placed by `<instance_node>`; here `[robot] radius` replaces the fitted bodies with thin
+/// capsules) and a run reported 0 collisions while the real geometry cut into a counter. The
+/// verifier now checks the true collision geometry with its own FK, and its verdict decides.
+#[test]
+fn the_true_geometry_decides_even_when_the_controllers_bodies_miss_it() {
+    let d = dir("counter");
+    std::fs::copy(
+        scenarios().join("mobile_arm.urdf"),
+        d.join("mobile_arm.urdf"),
+    )
+    .unwrap();
+    let toml = std::fs::read_to_string(scenarios().join("mobile_arm.toml"))
+        .unwrap()
+        .replace(
+            "[robot]",
+            "[[obstacles]]\nmin = [1.25, 2.0, -0.6]\nmax = [1.6, 4.0, 0.1]\n\n[robot]",
+        )
+        .replace(
+            "base = \"holonomic_yaw\"",
+            "base = \"holonomic_yaw\"\nradius = 0.005",
+        );
+    let p = d.join("s.toml");
+    std::fs::write(&p, toml).unwrap();
+    let out = d.join("out");
+    let (code, msg) = run(&[
+        "run",
+        p.to_str().unwrap(),
+        "--no-figures",
+        "--no-viewer",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{msg}");
+    assert!(msg.contains("true collision geometry"), "{msg}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(
+        s["collisions"], 0,
+        "the thin capsules clear the counter: {s}"
+    );
+    assert!(s["true_geometry_collisions"].as_u64().unwrap() > 0, "{s}");
+    assert_eq!(s["verified_safe"], false);
+    std::fs::remove_dir_all(&d).ok();
+}

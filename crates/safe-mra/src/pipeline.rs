@@ -16,7 +16,12 @@ use crate::kinematics::Kinematics;
 use crate::route::{Plan, plan, plan_through};
 use crate::scenario::Problem;
 use crate::sim::{Observer, SimReport, StepView, Trajectory, simulate_plan};
+use crate::verify::geometry::GeometryChecker;
 use crate::verify::{Body, Verdict, Verifier};
+
+/// Clearances of the true geometry beyond this (m) are taken from the broad phase, a lower
+/// bound, without the exact distance.
+const GEOMETRY_CUTOFF: f64 = 0.25;
 use std::time::Instant;
 
 /// Everything one run produced.
@@ -54,6 +59,8 @@ pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
 /// Feeds every simulated step to the independent verifier.
 struct Checking<'a, 'p, const D: usize> {
     verifier: Verifier<'a, D>,
+    /// the true geometry with the verifier's own FK (URDF robots)
+    geometry: Option<GeometryChecker<'a>>,
     problem: &'a Problem<D>,
     accel: Vec<f64>,
     eps: Vec<f64>,
@@ -66,6 +73,14 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
         (self.progress)(k, n);
     }
     fn on_step(&mut self, s: &StepView<'_, D>) {
+        if let Some(g) = self.geometry.as_mut() {
+            let three = |c: &crate::kinematics::Config<D>| {
+                nalgebra::Vector3::from_fn(|k, _| if k < D { c.base[k] } else { 0.0 })
+            };
+            let before = three(s.before);
+            let prev = (s.dt > 0.0).then_some((&before, s.before.joints.as_slice()));
+            g.check(s.step, prev, &three(s.after), &s.after.joints);
+        }
         self.verifier.check_pose(s.step, s.points_after);
         self.verifier.check_joints(&s.after.joints, &self.limits);
         if s.dt > 0.0 {
@@ -95,6 +110,10 @@ pub fn simulate_and_verify<const D: usize>(
     let n = p.robot.edge_points();
     let mut obs = Checking {
         verifier: Verifier::new(&p.verify_obstacles, bodies(p)),
+        geometry: p
+            .geometry
+            .as_ref()
+            .map(|(g, obstacles)| GeometryChecker::new(g, obstacles, GEOMETRY_CUTOFF)),
         problem: p,
         accel: vec![0.0; n],
         eps: vec![0.0; n],
@@ -104,7 +123,9 @@ pub fn simulate_and_verify<const D: usize>(
         progress,
     };
     let (trajectory, report) = simulate_plan(&p.robot, plan, &p.start, &p.sim, &mut obs)?;
-    Ok((trajectory, report, obs.verifier.verdict()))
+    let mut verdict = obs.verifier.verdict();
+    verdict.geometry = obs.geometry.map(|g| g.verdict());
+    Ok((trajectory, report, verdict))
 }
 
 /// Plans, simulates and verifies `p`; `progress(k, n)` is called on entering route region `k`.

@@ -93,6 +93,13 @@ pub struct Summary {
     pub min_clearance_at_samples: Option<f64>,
     /// Samples with a collision (independent check).
     pub collisions: usize,
+    /// URDF robots: the smallest clearance of the true collision geometry (meshes, primitives)
+    /// at the samples, by the verifier's own FK (`null` for the paper's models).
+    pub true_geometry_min_clearance: Option<f64>,
+    /// URDF robots: its certified lower bound between samples.
+    pub true_geometry_min_clearance_continuous: Option<f64>,
+    /// URDF robots: samples where the true geometry meets an obstacle.
+    pub true_geometry_collisions: usize,
     /// The independent verifier's verdict: no sample in collision, the clearance bound between
     /// samples not negative, every joint within its limits
     /// ([`Verdict::is_safe`](crate::verify::Verdict::is_safe)).
@@ -153,10 +160,22 @@ impl Summary {
                 self.joint_limit_steps, self.max_joint_limit_excess
             ));
         }
-        if self.collisions == 0 && self.joint_limit_steps == 0 && !self.verified_safe {
+        if self.true_geometry_collisions > 0 {
             why.push(format!(
-                "the independent check cannot certify the motion between samples: its clearance bound is {} m (negative or not finite)",
-                num(self.min_clearance)
+                "the independent check of the true collision geometry (own FK, meshes and primitives) found {} colliding steps (min clearance {} m)",
+                self.true_geometry_collisions,
+                num(self.true_geometry_min_clearance)
+            ));
+        }
+        if self.collisions == 0
+            && self.joint_limit_steps == 0
+            && self.true_geometry_collisions == 0
+            && !self.verified_safe
+        {
+            why.push(format!(
+                "the independent check cannot certify the motion between samples: its clearance bound is {} m (fitted bodies) and {} m (true geometry) (negative or not finite)",
+                num(self.min_clearance),
+                num(self.true_geometry_min_clearance_continuous)
             ));
         }
         if !self.reached_goal {
@@ -182,6 +201,17 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         min_clearance_at_samples: finite(o.verdict.min_clearance),
         collisions: o.verdict.colliding_steps,
         verified_safe: o.verdict.is_safe(),
+        true_geometry_min_clearance: o
+            .verdict
+            .geometry
+            .as_ref()
+            .and_then(|g| finite(g.min_clearance)),
+        true_geometry_min_clearance_continuous: o
+            .verdict
+            .geometry
+            .as_ref()
+            .and_then(|g| finite(g.min_clearance_continuous)),
+        true_geometry_collisions: o.verdict.geometry.as_ref().map_or(0, |g| g.colliding_steps),
         joint_limit_steps: o.verdict.joint_limit_steps,
         max_joint_limit_excess: o.verdict.max_joint_limit_excess,
         qp: Qp {

@@ -11,6 +11,7 @@ use safe_mra::kinematics::{
 };
 use safe_mra::pipeline;
 use safe_mra::scenario::{self, Scenario};
+use safe_mra::verify::geometry::TrueGeometry;
 use serde::Deserialize;
 use std::path::PathBuf;
 
@@ -105,6 +106,17 @@ fn forward_kinematics_matches_pinocchio_on_1000_configurations_per_robot() {
             worst = worst.max((pts[u.tip] - Vector3::from(r.tip[k])).norm());
         }
         assert!(worst <= 1e-9, "{}: largest FK error {worst:e} m", r.file);
+        // the verifier's own FK (the joint tree, not the chain model) against pinocchio too
+        let text = std::fs::read_to_string(&opt.file).unwrap();
+        let g = TrueGeometry::from_urdf(&text, &opt.file, &r.base_link, &[], &r.joints).unwrap();
+        let tip = g.link_index(&r.tip_link).unwrap();
+        let mut poses = Vec::new();
+        let mut worst = 0.0f64;
+        for (k, q) in r.configs.iter().enumerate() {
+            g.link_poses(&Vector3::zeros(), q, &mut poses);
+            worst = worst.max((poses[tip].translation.vector - Vector3::from(r.tip[k])).norm());
+        }
+        assert!(worst <= 1e-9, "{}: verifier FK error {worst:e} m", r.file);
     }
 }
 

@@ -95,7 +95,7 @@ fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
 /// Resolves a mesh path: `package://NAME/rest` against the package folders, then
 /// `ROS_PACKAGE_PATH`, then every folder above the URDF; `file://` and relative paths against
 /// the URDF's folder.
-fn resolve_mesh(
+pub(crate) fn resolve_mesh(
     name: &str,
     urdf: &Path,
     package_dirs: &[PathBuf],

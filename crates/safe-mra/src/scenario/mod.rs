@@ -264,6 +264,12 @@ pub struct Problem<const D: usize> {
     pub base_names: Vec<String>,
     /// The collision bodies the verifier checks (capsules between edge points, spheres).
     pub bodies: Vec<crate::verify::Body>,
+    /// For a URDF robot in 3D: its true collision geometry and the obstacles as the geometry
+    /// check sees them (the verifier's own FK; [`crate::verify::geometry`]).
+    pub geometry: Option<(
+        crate::verify::geometry::TrueGeometry,
+        Vec<crate::verify::geometry::GeometryObstacle>,
+    )>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -703,7 +709,25 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     } else {
         (0..D).map(|k| format!("base_{k}")).collect()
     };
+    let geometry = match (D, built.geometry) {
+        (3, Some(g)) => {
+            let obstacles = verify_obstacles
+                .iter()
+                .map(|o| {
+                    crate::verify::geometry::GeometryObstacle::new(
+                        o.vertices()
+                            .iter()
+                            .map(|v| nalgebra::Vector3::from_fn(|k, _| v[k]))
+                            .collect(),
+                    )
+                })
+                .collect();
+            Some((g, obstacles))
+        }
+        _ => None,
+    };
     Ok(Problem {
+        geometry,
         joint_names,
         base_names,
         bodies,

@@ -93,6 +93,8 @@ pub struct BuiltRobot<const D: usize> {
     pub radius: f64,
     /// The URDF base model, if any.
     pub base: Option<BaseModel>,
+    /// For a URDF robot: its true collision geometry, for the independent verifier.
+    pub geometry: Option<crate::verify::geometry::TrueGeometry>,
 }
 
 /// One joint of a `chain`.
@@ -150,6 +152,7 @@ impl RobotSpec {
                 robot,
                 joint_names,
                 urdf_names: vec![],
+                geometry: None,
                 radius: r,
                 base: None,
             });
@@ -183,10 +186,21 @@ impl RobotSpec {
             package_dirs: self.package_dirs.iter().map(|d| at(d)).collect(),
             radius: self.radius,
         };
-        let u = match self.embedded {
-            Some(text) => urdf::load_text(text, &opt)?,
-            None => urdf::load(&opt)?,
+        let text = match self.embedded {
+            Some(text) => text.to_string(),
+            None => crate::input::read_text(&opt.file, crate::input::Kind::Robot)
+                .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?,
         };
+        let u = urdf::load_text(&text, &opt)?;
+        // the verifier's own model of the same file: its FK and the true geometry
+        let geometry = crate::verify::geometry::TrueGeometry::from_urdf(
+            &text,
+            &opt.file,
+            &opt.base_link,
+            &opt.package_dirs,
+            &u.joint_names,
+        )
+        .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?;
         let radius = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
         let robot = Robot::new(Model::Serial(u.serial))?;
         Ok(BuiltRobot {
@@ -206,6 +220,7 @@ impl RobotSpec {
             bodies: u.bodies,
             radius,
             base: Some(u.base),
+            geometry: Some(geometry),
         })
     }
 

@@ -18,6 +18,8 @@
 //! continuous clearance reported is `dist(hull, obstacle) - r - eps`: a lower bound on the
 //! clearance over the whole motion, computed with the same exact minimum-norm machinery.
 
+pub mod geometry;
+
 use nalgebra::SVector;
 
 /// The outcome of a verification.
@@ -37,6 +39,10 @@ pub struct Verdict {
     pub joint_limit_steps: usize,
     /// The largest distance any joint was outside its limits (0: always inside).
     pub max_joint_limit_excess: f64,
+    /// For a URDF robot: the check of its true collision geometry with the verifier's own
+    /// forward kinematics ([`geometry`]); `None` for the paper's models, whose bodies are
+    /// their geometry.
+    pub geometry: Option<geometry::GeometryVerdict>,
 }
 
 impl Verdict {
@@ -48,6 +54,11 @@ impl Verdict {
             && self.joint_limit_steps == 0
             && self.min_clearance >= 0.0
             && self.min_clearance_continuous >= 0.0
+            && self.geometry.as_ref().is_none_or(|g| {
+                g.colliding_steps == 0
+                    && g.min_clearance >= 0.0
+                    && g.min_clearance_continuous >= 0.0
+            })
     }
 }
 
@@ -76,6 +87,11 @@ impl<const D: usize> VerifyObstacle<D> {
             hi,
             facets,
         }
+    }
+
+    /// The raw vertices.
+    pub fn vertices(&self) -> &[SVector<f64, D>] {
+        &self.vertices
     }
 
     /// The box `[lo, hi]`.
@@ -229,7 +245,12 @@ pub fn hull_pair_distance<const D: usize>(a: &[SVector<f64, D>], b: &[SVector<f6
     let ca = a.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / a.len() as f64;
     let cb = b.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / b.len() as f64;
     let start = support(&(cb - ca));
-    let scale = a.iter().chain(b).map(|p| p.norm_squared()).fold(0.0, f64::max) * 4.0;
+    let scale = a
+        .iter()
+        .chain(b)
+        .map(|p| p.norm_squared())
+        .fold(0.0, f64::max)
+        * 4.0;
     certified(&wolfe(start, scale, support, WOLFE_ITERATIONS), support)
 }
 
@@ -441,6 +462,7 @@ impl<'a, const D: usize> Verifier<'a, D> {
                 worst: None,
                 joint_limit_steps: 0,
                 max_joint_limit_excess: 0.0,
+                geometry: None,
             },
         }
     }
@@ -552,6 +574,7 @@ pub fn verify<'a, const D: usize>(
             worst: None,
             joint_limit_steps: 0,
             max_joint_limit_excess: 0.0,
+            geometry: None,
         },
         |v| v.verdict(),
     )
@@ -663,14 +686,33 @@ mod tests {
     fn the_pair_distance_equals_the_explicit_minkowski_difference() {
         let mut rng = crate::rng::SplitMix::new(11);
         for _ in 0..300 {
-            let off = Vector3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+            let off = Vector3::new(
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+            );
             let a: Vec<_> = (0..9)
-                .map(|_| Vector3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)))
+                .map(|_| {
+                    Vector3::new(
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                    )
+                })
                 .collect();
             let b: Vec<_> = (0..7)
-                .map(|_| off + Vector3::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)))
+                .map(|_| {
+                    off + Vector3::new(
+                        rng.range(-0.5, 0.5),
+                        rng.range(-0.5, 0.5),
+                        rng.range(-0.5, 0.5),
+                    )
+                })
                 .collect();
-            let diff: Vec<_> = a.iter().flat_map(|p| b.iter().map(move |q| p - q)).collect();
+            let diff: Vec<_> = a
+                .iter()
+                .flat_map(|p| b.iter().map(move |q| p - q))
+                .collect();
             let explicit = min_norm_within(&diff, 10_000);
             let pair = hull_pair_distance(&a, &b);
             assert!(pair <= explicit + 1e-12, "{pair} > {explicit}");

@@ -1,0 +1,632 @@
+//! The verifier's own view of a URDF robot: its own forward kinematics from the URDF's joint
+//! tree and the **true collision geometry** (every `<collision>` element: a box's corners, a
+//! cylinder's circumscribed 16-gon prism, a sphere or capsule as a point or segment with its
+//! radius, a mesh as its vertices, i.e. its convex hull), never the fitted bodies the
+//! controller keeps in its safe sets. It shares no kinematics with the planner or the
+//! controller: the chain model, the fitted capsules, the edge points and the acceleration
+//! bounds are not used here. (It reads mesh files with the same reader, [`mesh`].)
+//!
+//! # Forward kinematics
+//! `base_link` is placed at the recorded base position (and turned by the recorded `base_yaw`
+//! about z); every other link is reached through the joint tree, down a joint
+//! `T_child = T_parent O_j M_j(q_j)` and up one `T_parent = T_child (O_j M_j(q_j))^-1`, with
+//! `O_j` the joint's `<origin>` and `M_j` a rotation about (revolute, continuous) or a
+//! translation along (prismatic) its axis. A joint the recorded configuration does not name
+//! is held at 0 (as the robot holds it), a `<mimic>` joint follows its master.
+//!
+//! # Clearance
+//! An element's clearance to an obstacle is `dist(conv(element), conv(obstacle)) - radius`,
+//! the distance a certified lower bound ([`hull_pair_distance`]); a certified distance of 0
+//! (contact or overlap) is a collision, reported as a clearance of `-max(radius, 1e-9)` (the
+//! depth is not measured). A bounding sphere per element is the broad phase: its gap, itself a
+//! lower bound, stands for the clearance where it exceeds the cutoff (0.25 m in runs), so
+//! clearances above the cutoff are lower bounds, below it exact.
+//!
+//! # Between samples
+//! With `u` held the configuration moves linearly between two samples `q_a -> q_b`. A point of
+//! element `e` then travels at most `s_e = |Δbase| + Σ_j |Δq_j| R_je` (`R_je` bounds the
+//! distance from joint `j` to any point of `e` whatever the configuration: the lengths of the
+//! joint origins between them, the prismatic strokes, and `e`'s own extent), so its clearance
+//! at any time is at least `(c_a + c_b - s_e) / 2` (clearance is 1-Lipschitz and the point is
+//! within `t` of `x_a` and `s_e - t` of `x_b` along its path). Where that bound is negative
+//! the interval is bisected (the clearance at the midpoint computed exactly), to a depth of
+//! [`MAX_BISECTIONS`]; a bound still negative there is reported as it is: not certified.
+
+use super::hull_pair_distance;
+use crate::import::mesh;
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// Bisections of one step at most (64 sub-intervals).
+pub const MAX_BISECTIONS: usize = 6;
+
+/// The clearance reported for an element that touches or overlaps an obstacle (m, negated):
+/// a certified distance of 0 is a contact, and its depth is not measured.
+const CONTACT: f64 = 1e-9;
+
+/// Sides of the polygon circumscribing a cylinder's circles.
+const CYLINDER_SIDES: usize = 16;
+
+/// One collision element in its link's frame: the convex hull of `vertices`, swept by
+/// `radius`.
+#[derive(Clone, Debug)]
+struct Element {
+    link: usize,
+    vertices: Vec<Vector3<f64>>,
+    radius: f64,
+    /// bounding sphere in the link frame
+    centre: Vector3<f64>,
+    extent: f64,
+    /// `link name collision k`, for reports
+    name: String,
+}
+
+#[derive(Clone, Debug)]
+enum Motion {
+    Fixed,
+    Revolute(Unit<Vector3<f64>>),
+    Prismatic(Unit<Vector3<f64>>),
+}
+
+#[derive(Clone, Debug)]
+struct TreeJoint {
+    parent: usize,
+    child: usize,
+    origin: Isometry3<f64>,
+    motion: Motion,
+    /// where its value comes from: the recorded coordinate, a master joint, or nothing (0)
+    source: Source,
+    /// position limits (prismatic strokes bound the reach)
+    stroke: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Source {
+    Held,
+    Coordinate(usize),
+    Mimic {
+        master: usize,
+        multiplier: f64,
+        offset: f64,
+    },
+}
+
+/// A URDF robot as the verifier sees it.
+#[derive(Clone, Debug)]
+pub struct TrueGeometry {
+    links: Vec<String>,
+    base: usize,
+    /// joints in the order a walk from `base_link` meets them: (joint, walking down?)
+    order: Vec<(usize, bool)>,
+    joints: Vec<TreeJoint>,
+    elements: Vec<Element>,
+    /// the recorded coordinate of the base's yaw, if any
+    yaw: Option<usize>,
+    /// per element, per joint on its path (joint index, reach bound `R_je`)
+    reach: Vec<Vec<(usize, f64)>>,
+    /// per element, reach bound from `base_link`'s origin (for the yaw)
+    base_reach: Vec<f64>,
+}
+
+fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
+    let [x, y, z] = p.xyz.0;
+    let [r, pi, ya] = p.rpy.0;
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(r, pi, ya),
+    )
+}
+
+fn box_vertices(half: Vector3<f64>, t: &Isometry3<f64>, out: &mut Vec<Vector3<f64>>) {
+    for m in 0..8 {
+        let c = Vector3::from_fn(|k, _| if m >> k & 1 == 1 { half[k] } else { -half[k] });
+        out.push((t * Point3::from(c)).coords);
+    }
+}
+
+impl TrueGeometry {
+    /// The robot of URDF `text` (`file` names it and locates relative meshes), with
+    /// `base_link` at the recorded base and `coordinates` the names of the recorded joint
+    /// coordinates in order (`base_yaw` for the base's yaw).
+    pub fn from_urdf(
+        text: &str,
+        file: &Path,
+        base_link: &str,
+        package_dirs: &[PathBuf],
+        coordinates: &[String],
+    ) -> Result<Self, String> {
+        crate::input::check_xml_depth(text, crate::input::MAX_XML_DEPTH)?;
+        let robot =
+            urdf_rs::read_from_string(text).map_err(|e| format!("not a valid URDF: {e}"))?;
+        let links: Vec<String> = robot.links.iter().map(|l| l.name.clone()).collect();
+        let index: HashMap<&str, usize> = links
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.as_str(), i))
+            .collect();
+        let base = *index
+            .get(base_link)
+            .ok_or_else(|| format!("base_link {base_link:?} is not a link"))?;
+        let jindex: HashMap<&str, usize> = robot
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (j.name.as_str(), i))
+            .collect();
+        let mut joints = Vec::with_capacity(robot.joints.len());
+        for j in &robot.joints {
+            let parent = *index
+                .get(j.parent.link.as_str())
+                .ok_or_else(|| format!("joint {:?}: no parent link", j.name))?;
+            let child = *index
+                .get(j.child.link.as_str())
+                .ok_or_else(|| format!("joint {:?}: no child link", j.name))?;
+            let axis = Vector3::from(j.axis.xyz.0);
+            let unit = || {
+                Unit::try_new(axis, 1e-12).ok_or_else(|| format!("joint {:?}: zero axis", j.name))
+            };
+            let motion = match j.joint_type {
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    Motion::Revolute(unit()?)
+                }
+                urdf_rs::JointType::Prismatic => Motion::Prismatic(unit()?),
+                _ => Motion::Fixed,
+            };
+            let source = match (&j.mimic, coordinates.iter().position(|c| *c == j.name)) {
+                (_, Some(k)) => Source::Coordinate(k),
+                (Some(m), None) => match jindex.get(m.joint.as_str()) {
+                    Some(&master) => Source::Mimic {
+                        master,
+                        multiplier: m.multiplier.unwrap_or(1.0),
+                        offset: m.offset.unwrap_or(0.0),
+                    },
+                    None => Source::Held,
+                },
+                _ => Source::Held,
+            };
+            let stroke = match motion {
+                Motion::Prismatic(_) => j.limit.lower.abs().max(j.limit.upper.abs()),
+                _ => 0.0,
+            };
+            joints.push(TreeJoint {
+                parent,
+                child,
+                origin: pose(&j.origin),
+                motion,
+                source,
+                stroke: if stroke.is_finite() {
+                    stroke
+                } else {
+                    f64::INFINITY
+                },
+            });
+        }
+        // a walk over the tree from base_link, down and up
+        let mut order = Vec::new();
+        let mut seen = vec![false; links.len()];
+        seen[base] = true;
+        let mut stack = vec![base];
+        // per link: the joints on its path from base_link
+        let mut path: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+        while let Some(l) = stack.pop() {
+            for (k, j) in joints.iter().enumerate() {
+                let (next, down) = if j.parent == l {
+                    (j.child, true)
+                } else if j.child == l {
+                    (j.parent, false)
+                } else {
+                    continue;
+                };
+                if seen[next] {
+                    continue;
+                }
+                seen[next] = true;
+                order.push((k, down));
+                let mut p = path[l].clone();
+                p.push(k);
+                path[next] = p;
+                stack.push(next);
+            }
+        }
+        // the elements
+        let mut elements = Vec::new();
+        for (li, link) in robot.links.iter().enumerate() {
+            if !seen[li] {
+                continue; // not connected to base_link: not part of this robot
+            }
+            for (k, c) in link.collision.iter().enumerate() {
+                let t = pose(&c.origin);
+                let name = format!("link {:?} collision {k}", link.name);
+                let mut v = Vec::new();
+                let mut radius = 0.0;
+                match &c.geometry {
+                    urdf_rs::Geometry::Box { size } => {
+                        box_vertices(Vector3::from(size.0) * 0.5, &t, &mut v)
+                    }
+                    urdf_rs::Geometry::Cylinder { radius: r, length } => {
+                        // the circumscribed polygon holds the circle
+                        let rc = r / (std::f64::consts::PI / CYLINDER_SIDES as f64).cos();
+                        for s in 0..CYLINDER_SIDES {
+                            let a = std::f64::consts::TAU * s as f64 / CYLINDER_SIDES as f64;
+                            for z in [-length / 2.0, length / 2.0] {
+                                let p = Point3::new(rc * a.cos(), rc * a.sin(), z);
+                                v.push((t * p).coords);
+                            }
+                        }
+                    }
+                    urdf_rs::Geometry::Capsule { radius: r, length } => {
+                        for z in [-length / 2.0, length / 2.0] {
+                            v.push((t * Point3::new(0.0, 0.0, z)).coords);
+                        }
+                        radius = *r;
+                    }
+                    urdf_rs::Geometry::Sphere { radius: r } => {
+                        v.push(t.translation.vector);
+                        radius = *r;
+                    }
+                    urdf_rs::Geometry::Mesh { filename, scale } => {
+                        let path = crate::import::urdf::resolve_mesh(filename, file, package_dirs)
+                            .map_err(|e| format!("{name}: {e}"))?;
+                        let s = scale.as_ref().map_or([1.0; 3], |s| s.0);
+                        if !s.iter().all(|x| x.is_finite() && *x > 0.0) {
+                            return Err(format!("{name}: mesh scale {s:?} must be positive"));
+                        }
+                        for p in mesh::vertices(&path)? {
+                            let p = Point3::new(p.x * s[0], p.y * s[1], p.z * s[2]);
+                            v.push((t * p).coords);
+                        }
+                        radius = 1e-6; // f32 rounding of mesh files
+                    }
+                }
+                if v.is_empty() || !v.iter().all(|p| p.iter().all(|x| x.is_finite())) {
+                    return Err(format!("{name}: no finite geometry"));
+                }
+                if !(radius >= 0.0 && f64::is_finite(radius)) {
+                    return Err(format!("{name}: radius {radius}"));
+                }
+                let centre = v.iter().sum::<Vector3<f64>>() / v.len() as f64;
+                let extent = v.iter().map(|p| (p - centre).norm()).fold(0.0, f64::max) + radius;
+                elements.push(Element {
+                    link: li,
+                    vertices: v,
+                    radius,
+                    centre,
+                    extent,
+                    name,
+                });
+            }
+        }
+        // reach bounds: from each joint on an element's path to any point of the element
+        let mut reach = Vec::with_capacity(elements.len());
+        let mut base_reach = Vec::with_capacity(elements.len());
+        for e in &elements {
+            let p = &path[e.link];
+            let own = e.centre.norm() + e.extent;
+            let mut per = Vec::with_capacity(p.len());
+            for (i, &j) in p.iter().enumerate() {
+                let after: f64 = p[i + 1..]
+                    .iter()
+                    .map(|&k| joints[k].origin.translation.vector.norm() + joints[k].stroke)
+                    .sum();
+                per.push((
+                    j,
+                    after + joints[j].origin.translation.vector.norm() + joints[j].stroke + own,
+                ));
+            }
+            let all: f64 = p
+                .iter()
+                .map(|&k| joints[k].origin.translation.vector.norm() + joints[k].stroke)
+                .sum();
+            base_reach.push(all + own);
+            reach.push(per);
+        }
+        Ok(TrueGeometry {
+            links,
+            base,
+            order,
+            joints,
+            elements,
+            yaw: coordinates.iter().position(|c| c == "base_yaw"),
+            reach,
+            base_reach,
+        })
+    }
+
+    /// The index of link `name` in [`link_poses`](Self::link_poses)' output.
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.links.iter().position(|l| l == name)
+    }
+
+    /// The number of collision elements.
+    pub fn element_count(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// The name of element `e`.
+    pub fn element_name(&self, e: usize) -> &str {
+        &self.elements[e].name
+    }
+
+    fn joint_value(&self, k: usize, q: &[f64]) -> f64 {
+        match self.joints[k].source {
+            Source::Held => 0.0,
+            Source::Coordinate(i) => q.get(i).copied().unwrap_or(f64::NAN),
+            Source::Mimic {
+                master,
+                multiplier,
+                offset,
+            } => match self.joints[master].source {
+                Source::Coordinate(i) => {
+                    q.get(i).copied().unwrap_or(f64::NAN) * multiplier + offset
+                }
+                _ => offset,
+            },
+        }
+    }
+
+    /// Every link's world pose at base position `base` and joint coordinates `q`.
+    pub fn link_poses(&self, base: &Vector3<f64>, q: &[f64], out: &mut Vec<Isometry3<f64>>) {
+        out.clear();
+        out.resize(self.links.len(), Isometry3::identity());
+        let yaw = self.yaw.map_or(0.0, |i| q[i]);
+        out[self.base] = Isometry3::from_parts(
+            Translation3::from(*base),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw),
+        );
+        for &(k, down) in &self.order {
+            let j = &self.joints[k];
+            let v = self.joint_value(k, q);
+            let m = match &j.motion {
+                Motion::Fixed => Isometry3::identity(),
+                Motion::Revolute(a) => Isometry3::from_parts(
+                    Translation3::identity(),
+                    UnitQuaternion::from_axis_angle(a, v),
+                ),
+                Motion::Prismatic(a) => Isometry3::from_parts(
+                    Translation3::from(a.into_inner() * v),
+                    UnitQuaternion::identity(),
+                ),
+            };
+            let t = j.origin * m;
+            if down {
+                out[j.child] = out[j.parent] * t;
+            } else {
+                out[j.parent] = out[j.child] * t.inverse();
+            }
+        }
+    }
+
+    /// A bound on how far any point of element `e` travels from `(base_a, q_a)` to
+    /// `(base_b, q_b)` along the straight line in configuration space (module docs).
+    fn travel(
+        &self,
+        e: usize,
+        da: &Vector3<f64>,
+        db: &Vector3<f64>,
+        qa: &[f64],
+        qb: &[f64],
+    ) -> f64 {
+        let mut s = (db - da).norm();
+        if let Some(i) = self.yaw {
+            s += (qb[i] - qa[i]).abs() * self.base_reach[e];
+        }
+        for &(k, r) in &self.reach[e] {
+            let d = (self.joint_value(k, qb) - self.joint_value(k, qa)).abs();
+            if d > 0.0 {
+                s += d * r;
+            }
+        }
+        s
+    }
+}
+
+/// An obstacle as the geometry check sees it: vertices and bounding box.
+#[derive(Clone, Debug)]
+pub struct GeometryObstacle {
+    vertices: Vec<Vector3<f64>>,
+    lo: Vector3<f64>,
+    hi: Vector3<f64>,
+}
+
+impl GeometryObstacle {
+    /// From the obstacle's raw vertices.
+    pub fn new(vertices: Vec<Vector3<f64>>) -> Self {
+        let lo = vertices
+            .iter()
+            .fold(Vector3::repeat(f64::INFINITY), |a, v| a.inf(v));
+        let hi = vertices
+            .iter()
+            .fold(Vector3::repeat(f64::NEG_INFINITY), |a, v| a.sup(v));
+        GeometryObstacle { vertices, lo, hi }
+    }
+}
+
+/// What the geometry check found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeometryVerdict {
+    /// The smallest clearance of any element at any sample (negative: penetration).
+    pub min_clearance: f64,
+    /// The certified lower bound between samples (module docs).
+    pub min_clearance_continuous: f64,
+    /// Samples where some element meets some obstacle.
+    pub colliding_steps: usize,
+    /// Where the smallest sample clearance was: (step, element name, obstacle).
+    pub worst: Option<(usize, String, usize)>,
+}
+
+/// The geometry check of one run, step by step.
+#[derive(Clone, Debug)]
+pub struct GeometryChecker<'a> {
+    geometry: &'a TrueGeometry,
+    obstacles: &'a [GeometryObstacle],
+    poses: Vec<Isometry3<f64>>,
+    world: Vec<Vector3<f64>>,
+    /// per element clearance (lower bound) at the last sample
+    last: Vec<f64>,
+    next: Vec<f64>,
+    mid: Vec<f64>,
+    verdict: GeometryVerdict,
+    cutoff: f64,
+}
+
+impl<'a> GeometryChecker<'a> {
+    /// A check of `geometry` against `obstacles`; clearances beyond `cutoff` are taken from
+    /// the broad phase (a lower bound) without the exact distance.
+    pub fn new(geometry: &'a TrueGeometry, obstacles: &'a [GeometryObstacle], cutoff: f64) -> Self {
+        let n = geometry.elements.len();
+        GeometryChecker {
+            geometry,
+            obstacles,
+            poses: Vec::new(),
+            world: Vec::new(),
+            last: vec![f64::NAN; n],
+            next: vec![0.0; n],
+            mid: vec![0.0; n],
+            verdict: GeometryVerdict {
+                min_clearance: f64::INFINITY,
+                min_clearance_continuous: f64::INFINITY,
+                colliding_steps: 0,
+                worst: None,
+            },
+            cutoff,
+        }
+    }
+
+    /// Per element clearance lower bounds at `(base, q)` into `out`; the element and
+    /// obstacle of the smallest.
+    fn clearances(
+        &mut self,
+        base: &Vector3<f64>,
+        q: &[f64],
+        which: Which,
+    ) -> Option<(usize, usize)> {
+        self.geometry.link_poses(base, q, &mut self.poses);
+        let mut worst: Option<(f64, usize, usize)> = None;
+        for (ei, e) in self.geometry.elements.iter().enumerate() {
+            let t = &self.poses[e.link];
+            let c = (t * Point3::from(e.centre)).coords;
+            let mut best = f64::INFINITY;
+            let mut best_o = 0;
+            let mut transformed = false;
+            for (oi, o) in self.obstacles.iter().enumerate() {
+                let gap = (0..3)
+                    .map(|k| (o.lo[k] - c[k]).max(c[k] - o.hi[k]).max(0.0).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+                    - e.extent;
+                let lb = if gap > self.cutoff {
+                    gap
+                } else {
+                    if !transformed {
+                        self.world.clear();
+                        self.world
+                            .extend(e.vertices.iter().map(|v| (t * Point3::from(*v)).coords));
+                        transformed = true;
+                    }
+                    let d = hull_pair_distance(&self.world, &o.vertices);
+                    if d > 0.0 {
+                        d - e.radius
+                    } else {
+                        // in contact or overlapping (the depth is not measured): a collision
+                        -(e.radius.max(CONTACT))
+                    }
+                };
+                let lb = if lb.is_nan() { f64::NEG_INFINITY } else { lb };
+                if lb < best {
+                    best = lb;
+                    best_o = oi;
+                }
+            }
+            if !c.iter().all(|v| v.is_finite()) {
+                best = f64::NEG_INFINITY;
+            }
+            match which {
+                Which::Next => self.next[ei] = best,
+                Which::Mid => self.mid[ei] = best,
+            }
+            if worst.is_none_or(|w| best < w.0) {
+                worst = Some((best, ei, best_o));
+            }
+        }
+        worst.map(|w| (w.1, w.2))
+    }
+
+    /// Checks the sample `step` at `(base, q)`, and the motion from the previous sample
+    /// (`prev`, if any) to it.
+    pub fn check(
+        &mut self,
+        step: usize,
+        prev: Option<(&Vector3<f64>, &[f64])>,
+        base: &Vector3<f64>,
+        q: &[f64],
+    ) {
+        let worst = self.clearances(base, q, Which::Next);
+        let min = self.next.iter().copied().fold(f64::INFINITY, f64::min);
+        if min < 0.0 {
+            self.verdict.colliding_steps += 1;
+        }
+        if min < self.verdict.min_clearance {
+            self.verdict.min_clearance = min;
+            self.verdict.worst =
+                worst.map(|(e, o)| (step, self.geometry.elements[e].name.clone(), o));
+        }
+        if let Some((pb, pq)) = prev
+            && self.last.iter().all(|v| !v.is_nan())
+        {
+            let a = self.last.clone();
+            let b = self.next.clone();
+            let bound = self.interval(pb, pq, &a, base, q, &b, 0);
+            self.verdict.min_clearance_continuous =
+                self.verdict.min_clearance_continuous.min(bound);
+        }
+        self.last.copy_from_slice(&self.next);
+    }
+
+    /// The certified clearance over the straight motion from `(ba, qa)` (element clearances
+    /// `ca`) to `(bb, qb)` (`cb`), bisecting where the bound is negative.
+    #[allow(clippy::too_many_arguments)]
+    fn interval(
+        &mut self,
+        ba: &Vector3<f64>,
+        qa: &[f64],
+        ca: &[f64],
+        bb: &Vector3<f64>,
+        qb: &[f64],
+        cb: &[f64],
+        depth: usize,
+    ) -> f64 {
+        let g = self.geometry;
+        let bound = (0..g.elements.len())
+            .map(|e| 0.5 * (ca[e] + cb[e] - g.travel(e, ba, bb, qa, qb)))
+            .fold(f64::INFINITY, f64::min);
+        let bound = if bound.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            bound
+        };
+        if bound >= 0.0 || depth >= MAX_BISECTIONS {
+            return bound;
+        }
+        let bm = (ba + bb) * 0.5;
+        let qm: Vec<f64> = qa.iter().zip(qb).map(|(a, b)| 0.5 * (a + b)).collect();
+        self.clearances(&bm, &qm, Which::Mid);
+        let cm = self.mid.clone();
+        let left = self.interval(ba, qa, ca, &bm, &qm, &cm, depth + 1);
+        let right = self.interval(&bm, &qm, &cm, bb, qb, cb, depth + 1);
+        left.min(right)
+    }
+
+    /// The verdict so far.
+    pub fn verdict(&self) -> GeometryVerdict {
+        let mut v = self.verdict.clone();
+        v.min_clearance_continuous = v.min_clearance_continuous.min(v.min_clearance);
+        v
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Which {
+    Next,
+    Mid,
+}
