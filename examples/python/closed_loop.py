@@ -21,8 +21,9 @@ def main():
     args = ap.parse_args()
 
     robot = safe_mra.Robot.mra(links=[1.0, 0.6, 0.6, 0.6])
-    # a small barrier margin: this loop holds u for a whole step without the library's step
-    # guard, and the margin absorbs what leaves the set between samples
+    # a small barrier margin (so the arm settles inside, not on the boundary), and dt below:
+    # the library's step guard certifies each held step, so nothing leaves the set between
+    # samples
     f = safe_mra.SafetyFilter(robot, alpha=1.0, margin=0.01)
     center = np.array([0.5, 0.0, 1.0])
     matrix = np.diag([1 / 2.5**2, 1 / 1.5**2, 1 / 1.6**2])  # the safe ellipsoid
@@ -34,7 +35,7 @@ def main():
     t0 = time.perf_counter()
     for k in range(args.steps):
         nominal = gain * np.concatenate([(goal - q)[:nb], (goal - q)[robot.dim:]])
-        res = f.filter(q, nominal, center, matrix)
+        res = f.filter(q, nominal, center, matrix, dt=dt)
         u = res.u
         q[:nb] += dt * u[:nb]
         q[robot.dim:] += dt * u[nb:]
