@@ -12,11 +12,13 @@
 //! ```
 
 use crate::error::Result;
+use crate::geometry::Vector;
 use crate::kinematics::Kinematics;
 use crate::route::{Plan, plan, plan_through};
 use crate::scenario::Problem;
 use crate::sim::{Observer, SimReport, StepView, Trajectory, simulate_plan};
 use crate::verify::geometry::GeometryChecker;
+use crate::verify::paper_fk::PaperFk;
 use crate::verify::{Body, Verdict, Verifier};
 
 /// Clearances of the true geometry beyond this (m) are taken from the broad phase, a lower
@@ -61,6 +63,9 @@ struct Checking<'a, 'p, const D: usize> {
     verifier: Verifier<'a, D>,
     /// the true geometry with the verifier's own FK (URDF robots)
     geometry: Option<GeometryChecker<'a>>,
+    /// the verifier's own FK of the paper's models (the bodies placed from the recorded
+    /// configuration, not from the simulator's edge points), with its two pose buffers
+    own: Option<(PaperFk, Vec<Vector<D>>, Vec<Vector<D>>)>,
     problem: &'a Problem<D>,
     accel: Vec<f64>,
     eps: Vec<f64>,
@@ -81,7 +86,15 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
             let prev = (s.dt > 0.0).then_some((&before, s.before.joints.as_slice()));
             g.check(s.step, prev, &three(s.after), &s.after.joints);
         }
-        self.verifier.check_pose(s.step, s.points_after);
+        let (before, after) = match self.own.as_mut() {
+            Some((fk, before, after)) => {
+                fk.positions(&s.before.base, &s.before.joints, before);
+                fk.positions(&s.after.base, &s.after.joints, after);
+                (before.as_slice(), after.as_slice())
+            }
+            None => (s.points_before, s.points_after),
+        };
+        self.verifier.check_pose(s.step, after);
         self.verifier.check_joints(&s.after.joints, &self.limits);
         if s.dt > 0.0 {
             self.problem
@@ -90,8 +103,7 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
             for (e, a) in self.eps.iter_mut().zip(&self.accel) {
                 *e = a * s.dt * s.dt / 8.0;
             }
-            self.verifier
-                .check_motion(s.points_before, s.points_after, &self.eps);
+            self.verifier.check_motion(before, after, &self.eps);
         }
     }
 }
@@ -114,6 +126,8 @@ pub fn simulate_and_verify<const D: usize>(
             .geometry
             .as_ref()
             .map(|(g, obstacles)| GeometryChecker::new(g, obstacles, GEOMETRY_CUTOFF)),
+        own: PaperFk::of(&p.file.robot)
+            .map(|fk| (fk, Vec::with_capacity(n), Vec::with_capacity(n))),
         problem: p,
         accel: vec![0.0; n],
         eps: vec![0.0; n],

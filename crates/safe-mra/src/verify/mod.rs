@@ -19,6 +19,7 @@
 //! clearance over the whole motion, computed with the same exact minimum-norm machinery.
 
 pub mod geometry;
+pub mod paper_fk;
 
 use nalgebra::SVector;
 
