@@ -82,9 +82,7 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
             let three = |c: &crate::kinematics::Config<D>| {
                 nalgebra::Vector3::from_fn(|k, _| if k < D { c.base[k] } else { 0.0 })
             };
-            let before = three(s.before);
-            let prev = (s.dt > 0.0).then_some((&before, s.before.joints.as_slice()));
-            g.check(s.step, prev, &three(s.after), &s.after.joints);
+            g.check(s.step, s.dt > 0.0, &three(s.after), &s.after.joints);
         }
         let (before, after) = match self.own.as_mut() {
             Some((fk, before, after)) => {

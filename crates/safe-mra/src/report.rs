@@ -100,6 +100,14 @@ pub struct Summary {
     pub true_geometry_min_clearance_continuous: Option<f64>,
     /// URDF robots: samples where the true geometry meets an obstacle.
     pub true_geometry_collisions: usize,
+    /// URDF robots: samples where two parts of the robot that may not touch meet (pairs
+    /// disabled by the SRDF exempt; without one, links joined by a joint and pairs touching at
+    /// the start).
+    pub self_collision_steps: usize,
+    /// URDF robots: the smallest clearance between such a pair, at the samples.
+    pub min_self_clearance: Option<f64>,
+    /// URDF robots: its certified lower bound between samples.
+    pub min_self_clearance_continuous: Option<f64>,
     /// The independent verifier's verdict: no sample in collision, the clearance bound between
     /// samples not negative, every joint within its limits
     /// ([`Verdict::is_safe`](crate::verify::Verdict::is_safe)).
@@ -167,9 +175,17 @@ impl Summary {
                 num(self.true_geometry_min_clearance)
             ));
         }
+        if self.self_collision_steps > 0 {
+            why.push(format!(
+                "the independent check found {} steps where the robot meets itself (min self clearance {} m)",
+                self.self_collision_steps,
+                num(self.min_self_clearance)
+            ));
+        }
         if self.collisions == 0
             && self.joint_limit_steps == 0
             && self.true_geometry_collisions == 0
+            && self.self_collision_steps == 0
             && !self.verified_safe
         {
             why.push(format!(
@@ -212,6 +228,21 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
             .as_ref()
             .and_then(|g| finite(g.min_clearance_continuous)),
         true_geometry_collisions: o.verdict.geometry.as_ref().map_or(0, |g| g.colliding_steps),
+        self_collision_steps: o
+            .verdict
+            .geometry
+            .as_ref()
+            .map_or(0, |g| g.self_collision_steps),
+        min_self_clearance: o
+            .verdict
+            .geometry
+            .as_ref()
+            .and_then(|g| finite(g.min_self_clearance)),
+        min_self_clearance_continuous: o
+            .verdict
+            .geometry
+            .as_ref()
+            .and_then(|g| finite(g.min_self_clearance_continuous)),
         joint_limit_steps: o.verdict.joint_limit_steps,
         max_joint_limit_excess: o.verdict.max_joint_limit_excess,
         qp: Qp {

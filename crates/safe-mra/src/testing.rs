@@ -200,6 +200,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             tip_link: None,
             base: None,
             package_dirs: vec![],
+            srdf: None,
             embedded: None,
         },
         start: ConfigSpec {
@@ -292,6 +293,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
             tip_link: None,
             base: None,
             package_dirs: vec![],
+            srdf: None,
             embedded: None,
         },
         start,

@@ -108,7 +108,8 @@ fn forward_kinematics_matches_pinocchio_on_1000_configurations_per_robot() {
         assert!(worst <= 1e-9, "{}: largest FK error {worst:e} m", r.file);
         // the verifier's own FK (the joint tree, not the chain model) against pinocchio too
         let text = std::fs::read_to_string(&opt.file).unwrap();
-        let g = TrueGeometry::from_urdf(&text, &opt.file, &r.base_link, &[], &r.joints).unwrap();
+        let g =
+            TrueGeometry::from_urdf(&text, &opt.file, &r.base_link, &[], &r.joints, None).unwrap();
         let tip = g.link_index(&r.tip_link).unwrap();
         let mut poses = Vec::new();
         let mut worst = 0.0f64;
@@ -204,6 +205,14 @@ fn run_example(root: &std::path::Path, name: &str) {
     assert_eq!(o.verdict.colliding_steps, 0, "{name}");
     assert!(o.verdict.min_clearance_continuous > 0.0, "{name}");
     assert_eq!(o.verdict.joint_limit_steps, 0, "{name}");
+    // the true geometry, by the verifier's own FK, obstacles and self-collision pairs
+    let g = o
+        .verdict
+        .geometry
+        .as_ref()
+        .expect("a URDF robot's true geometry is checked");
+    assert!(g.self_pairs > 0, "{name}: no self-collision pair checked");
+    assert!(o.verdict.is_safe(), "{name}: {g:?}");
     // the verifier checked every collision body: more than the chain's segments
     assert!(p.bodies.len() >= 7, "{name}: {} bodies", p.bodies.len());
 }

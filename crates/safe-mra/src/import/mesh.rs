@@ -1,7 +1,7 @@
 //! Mesh vertices for fitting collision bodies: binary and ASCII STL (`stl_io`), Wavefront OBJ
 //! (`tobj`) and COLLADA (`.dae`, XML through `roxmltree`). Only the vertices matter (the bodies
 //! cover their convex hull), so faces, normals and materials are ignored. Every file is read
-//! through [`input`](crate::input) (a regular file, size-capped; XML depth-checked).
+//! through [`input`] (a regular file, size-capped; XML depth-checked).
 //!
 //! # COLLADA
 //! As the 1.4/1.5 spec says, not a subset silently: the scene is `<scene><instance_visual_scene>`

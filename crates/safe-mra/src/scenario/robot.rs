@@ -71,6 +71,11 @@ pub struct RobotSpec {
     /// scenario file.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub package_dirs: Vec<String>,
+    /// Urdf only: an SRDF whose `<disable_collisions>` pairs are exempt from the
+    /// self-collision check (relative to the scenario file). Without one, links joined by a
+    /// joint and pairs in contact at the start are exempt.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub srdf: Option<String>,
     /// Urdf only: the file's text when it is embedded in the program (built-in scenarios);
     /// `file` then only names it.
     #[serde(skip)]
@@ -127,6 +132,7 @@ impl RobotSpec {
                 (self.tip_link.is_some(), "tip_link"),
                 (self.base.is_some(), "base"),
                 (!self.package_dirs.is_empty(), "package_dirs"),
+                (self.srdf.is_some(), "srdf"),
             ] {
                 if set {
                     return Err(Error::invalid(
@@ -193,12 +199,23 @@ impl RobotSpec {
         };
         let u = urdf::load_text(&text, &opt)?;
         // the verifier's own model of the same file: its FK and the true geometry
+        let disabled =
+            match &self.srdf {
+                Some(f) => {
+                    let path = at(f);
+                    Some(crate::import::srdf::disabled_pairs(&path).map_err(|e| {
+                        Error::invalid(format!("robot.srdf ({})", path.display()), e)
+                    })?)
+                }
+                None => None,
+            };
         let geometry = crate::verify::geometry::TrueGeometry::from_urdf(
             &text,
             &opt.file,
             &opt.base_link,
             &opt.package_dirs,
             &u.joint_names,
+            disabled.as_deref(),
         )
         .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?;
         let radius = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);

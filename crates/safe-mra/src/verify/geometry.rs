@@ -107,6 +107,10 @@ pub struct TrueGeometry {
     reach: Vec<Vec<(usize, f64)>>,
     /// per element, reach bound from `base_link`'s origin (for the yaw)
     base_reach: Vec<f64>,
+    /// element pairs checked against each other (self-collision)
+    self_pairs: Vec<(usize, usize)>,
+    /// without an SRDF, pairs in contact at the first sample are exempt too
+    exempt_at_start: bool,
 }
 
 fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
@@ -135,6 +139,7 @@ impl TrueGeometry {
         base_link: &str,
         package_dirs: &[PathBuf],
         coordinates: &[String],
+        disabled: Option<&[(String, String)]>,
     ) -> Result<Self, String> {
         crate::input::check_xml_depth(text, crate::input::MAX_XML_DEPTH)?;
         let robot =
@@ -321,6 +326,32 @@ impl TrueGeometry {
             base_reach.push(all + own);
             reach.push(per);
         }
+        // self-collision pairs: elements of different links, except the SRDF's disabled pairs
+        // or, without an SRDF, links joined by a joint (and, later, pairs touching at the start)
+        let mut allowed = std::collections::HashSet::new();
+        match disabled {
+            Some(pairs) => {
+                for (a, b) in pairs {
+                    if let (Some(&i), Some(&j)) = (index.get(a.as_str()), index.get(b.as_str())) {
+                        allowed.insert((i.min(j), i.max(j)));
+                    }
+                }
+            }
+            None => {
+                for j in &joints {
+                    allowed.insert((j.parent.min(j.child), j.parent.max(j.child)));
+                }
+            }
+        }
+        let mut self_pairs = Vec::new();
+        for a in 0..elements.len() {
+            for b in a + 1..elements.len() {
+                let (la, lb) = (elements[a].link, elements[b].link);
+                if la != lb && !allowed.contains(&(la.min(lb), la.max(lb))) {
+                    self_pairs.push((a, b));
+                }
+            }
+        }
         Ok(TrueGeometry {
             links,
             base,
@@ -330,6 +361,8 @@ impl TrueGeometry {
             yaw: coordinates.iter().position(|c| c == "base_yaw"),
             reach,
             base_reach,
+            self_pairs,
+            exempt_at_start: disabled.is_none(),
         })
     }
 
@@ -453,180 +486,424 @@ pub struct GeometryVerdict {
     pub colliding_steps: usize,
     /// Where the smallest sample clearance was: (step, element name, obstacle).
     pub worst: Option<(usize, String, usize)>,
+    /// Samples where two elements of the robot that may not touch (not disabled by the SRDF;
+    /// without one, not joined by a joint and not touching at the start) meet.
+    pub self_collision_steps: usize,
+    /// The smallest clearance between such a pair at the samples (infinite: no pair).
+    pub min_self_clearance: f64,
+    /// Its certified lower bound between samples.
+    pub min_self_clearance_continuous: f64,
+    /// The element pairs checked.
+    pub self_pairs: usize,
+}
+
+/// One thing whose clearance is tracked: an element against every obstacle, or a pair of
+/// elements against each other.
+#[derive(Clone, Copy, Debug)]
+enum Item {
+    Element(usize),
+    Pair(usize, usize),
 }
 
 /// The geometry check of one run, step by step.
+///
+/// Each item's clearance is computed exactly where it matters and bounded cheaply elsewhere,
+/// always from below: the broad phase (bounding spheres) where it exceeds the cutoff, and
+/// between exact evaluations the last exact value less the travel bound since (clearance is
+/// 1-Lipschitz in every point's position), refreshed whenever that bound falls below the
+/// refresh level. Bisection between samples runs per item.
 #[derive(Clone, Debug)]
 pub struct GeometryChecker<'a> {
     geometry: &'a TrueGeometry,
     obstacles: &'a [GeometryObstacle],
+    items: Vec<Item>,
+    /// per item: a certified lower bound at the last sample
+    last: Vec<f64>,
+    /// per item: the bound carried forward (exact value less travel since)
+    carried: Vec<f64>,
     poses: Vec<Isometry3<f64>>,
     world: Vec<Vector3<f64>>,
-    /// per element clearance (lower bound) at the last sample
-    last: Vec<f64>,
-    next: Vec<f64>,
-    mid: Vec<f64>,
+    world_b: Vec<Vector3<f64>>,
     verdict: GeometryVerdict,
     cutoff: f64,
+    started: bool,
+    prev: Option<(Vector3<f64>, Vec<f64>)>,
 }
 
 impl<'a> GeometryChecker<'a> {
     /// A check of `geometry` against `obstacles`; clearances beyond `cutoff` are taken from
     /// the broad phase (a lower bound) without the exact distance.
     pub fn new(geometry: &'a TrueGeometry, obstacles: &'a [GeometryObstacle], cutoff: f64) -> Self {
-        let n = geometry.elements.len();
+        let mut items: Vec<Item> = (0..geometry.elements.len()).map(Item::Element).collect();
+        items.extend(geometry.self_pairs.iter().map(|&(a, b)| Item::Pair(a, b)));
+        let n = items.len();
         GeometryChecker {
             geometry,
             obstacles,
+            items,
+            last: vec![f64::NAN; n],
+            carried: vec![f64::NEG_INFINITY; n],
             poses: Vec::new(),
             world: Vec::new(),
-            last: vec![f64::NAN; n],
-            next: vec![0.0; n],
-            mid: vec![0.0; n],
+            world_b: Vec::new(),
             verdict: GeometryVerdict {
                 min_clearance: f64::INFINITY,
                 min_clearance_continuous: f64::INFINITY,
                 colliding_steps: 0,
                 worst: None,
+                self_collision_steps: 0,
+                min_self_clearance: f64::INFINITY,
+                min_self_clearance_continuous: f64::INFINITY,
+                self_pairs: geometry.self_pairs.len(),
             },
             cutoff,
+            started: false,
+            prev: None,
         }
     }
 
-    /// Per element clearance lower bounds at `(base, q)` into `out`; the element and
-    /// obstacle of the smallest.
-    fn clearances(
-        &mut self,
-        base: &Vector3<f64>,
-        q: &[f64],
-        which: Which,
-    ) -> Option<(usize, usize)> {
-        self.geometry.link_poses(base, q, &mut self.poses);
-        let mut worst: Option<(f64, usize, usize)> = None;
-        for (ei, e) in self.geometry.elements.iter().enumerate() {
-            let t = &self.poses[e.link];
-            let c = (t * Point3::from(e.centre)).coords;
-            let mut best = f64::INFINITY;
-            let mut best_o = 0;
-            let mut transformed = false;
-            for (oi, o) in self.obstacles.iter().enumerate() {
-                let gap = (0..3)
-                    .map(|k| (o.lo[k] - c[k]).max(c[k] - o.hi[k]).max(0.0).powi(2))
-                    .sum::<f64>()
-                    .sqrt()
-                    - e.extent;
-                let lb = if gap > self.cutoff {
-                    gap
-                } else {
-                    if !transformed {
-                        self.world.clear();
-                        self.world
-                            .extend(e.vertices.iter().map(|v| (t * Point3::from(*v)).coords));
-                        transformed = true;
-                    }
-                    let d = hull_pair_distance(&self.world, &o.vertices);
-                    if d > 0.0 {
-                        d - e.radius
-                    } else {
-                        // in contact or overlapping (the depth is not measured): a collision
-                        -(e.radius.max(CONTACT))
-                    }
+    fn place(&self, e: usize, out: &mut Vec<Vector3<f64>>) -> Vector3<f64> {
+        let el = &self.geometry.elements[e];
+        let t = &self.poses[el.link];
+        out.clear();
+        out.extend(el.vertices.iter().map(|v| (t * Point3::from(*v)).coords));
+        (t * Point3::from(el.centre)).coords
+    }
+
+    /// The clearance of `item` at the poses in `self.poses` (a certified lower bound; exact
+    /// below the cutoff), and the obstacle of an element's smallest.
+    fn clearance(&mut self, item: Item) -> (f64, usize) {
+        let g = self.geometry;
+        let mut world = std::mem::take(&mut self.world);
+        let out = match item {
+            Item::Element(e) => {
+                let el = &g.elements[e];
+                let c = {
+                    let t = &self.poses[el.link];
+                    (t * Point3::from(el.centre)).coords
                 };
-                let lb = if lb.is_nan() { f64::NEG_INFINITY } else { lb };
-                if lb < best {
-                    best = lb;
-                    best_o = oi;
+                if !c.iter().all(|v| v.is_finite()) {
+                    (f64::NEG_INFINITY, 0)
+                } else {
+                    let mut placed = false;
+                    let mut best = (f64::INFINITY, 0);
+                    for (oi, o) in self.obstacles.iter().enumerate() {
+                        let gap = (0..3)
+                            .map(|k| (o.lo[k] - c[k]).max(c[k] - o.hi[k]).max(0.0).powi(2))
+                            .sum::<f64>()
+                            .sqrt()
+                            - el.extent;
+                        let lb = if gap > self.cutoff {
+                            gap
+                        } else {
+                            if !placed {
+                                self.place(e, &mut world);
+                                placed = true;
+                            }
+                            contact_closed(hull_pair_distance(&world, &o.vertices), el.radius)
+                        };
+                        if lb < best.0 {
+                            best = (lb, oi);
+                        }
+                    }
+                    best
                 }
             }
-            if !c.iter().all(|v| v.is_finite()) {
-                best = f64::NEG_INFINITY;
+            Item::Pair(a, b) => {
+                let mut wb = std::mem::take(&mut self.world_b);
+                let ca = self.place(a, &mut world);
+                let cb = self.place(b, &mut wb);
+                let (ea, eb) = (&g.elements[a], &g.elements[b]);
+                let gap = (ca - cb).norm() - ea.extent - eb.extent;
+                let c = if gap > self.cutoff {
+                    gap
+                } else {
+                    contact_closed(hull_pair_distance(&world, &wb), ea.radius + eb.radius)
+                };
+                self.world_b = wb;
+                (c, 0)
             }
-            match which {
-                Which::Next => self.next[ei] = best,
-                Which::Mid => self.mid[ei] = best,
-            }
-            if worst.is_none_or(|w| best < w.0) {
-                worst = Some((best, ei, best_o));
-            }
-        }
-        worst.map(|w| (w.1, w.2))
+        };
+        self.world = world;
+        (
+            if out.0.is_nan() {
+                f64::NEG_INFINITY
+            } else {
+                out.0
+            },
+            out.1,
+        )
     }
 
-    /// Checks the sample `step` at `(base, q)`, and the motion from the previous sample
-    /// (`prev`, if any) to it.
-    pub fn check(
-        &mut self,
-        step: usize,
-        prev: Option<(&Vector3<f64>, &[f64])>,
-        base: &Vector3<f64>,
-        q: &[f64],
-    ) {
-        let worst = self.clearances(base, q, Which::Next);
-        let min = self.next.iter().copied().fold(f64::INFINITY, f64::min);
-        if min < 0.0 {
+    fn travel(
+        &self,
+        item: Item,
+        da: &Vector3<f64>,
+        db: &Vector3<f64>,
+        qa: &[f64],
+        qb: &[f64],
+    ) -> f64 {
+        match item {
+            Item::Element(e) => self.geometry.travel(e, da, db, qa, qb),
+            Item::Pair(a, b) => {
+                self.geometry.travel(a, da, db, qa, qb) + self.geometry.travel(b, da, db, qa, qb)
+            }
+        }
+    }
+
+    /// Checks the sample `step` at `(base, q)`, and the motion from the previous checked
+    /// sample to it (`moved`: whether the robot was commanded to move in between).
+    pub fn check(&mut self, step: usize, moved: bool, base: &Vector3<f64>, q: &[f64]) {
+        self.geometry.link_poses(base, q, &mut self.poses);
+        let prev = self.prev.take().filter(|_| moved);
+        let mut now = vec![0.0; self.items.len()];
+        let mut worst_element = (f64::INFINITY, 0usize, 0usize);
+        for k in 0..self.items.len() {
+            let item = self.items[k];
+            // the carried bound: the last exact value less the travel since
+            let carried = match &prev {
+                Some((pb, pq)) => self.carried[k] - self.travel(item, pb, base, pq, q),
+                None => f64::NEG_INFINITY,
+            };
+            let (c, o) = if carried > REFRESH {
+                (carried, 0)
+            } else {
+                self.clearance(item)
+            };
+            self.carried[k] = c;
+            now[k] = c;
+            if let Item::Element(e) = item
+                && c < worst_element.0
+            {
+                worst_element = (c, e, o);
+            }
+        }
+        if !self.started {
+            self.started = true;
+            if self.geometry.exempt_at_start {
+                // without an SRDF, pairs touching at the start are taken as always in contact
+                let keep: Vec<bool> = self
+                    .items
+                    .iter()
+                    .zip(&now)
+                    .map(|(i, c)| matches!(i, Item::Element(_)) || *c > 0.0)
+                    .collect();
+                let mut it = keep.iter();
+                self.items.retain(|_| *it.next().expect("one per item"));
+                for v in [&mut now, &mut self.last, &mut self.carried] {
+                    let mut it = keep.iter();
+                    v.retain(|_| *it.next().expect("one per item"));
+                }
+                self.verdict.self_pairs = self
+                    .items
+                    .iter()
+                    .filter(|i| matches!(i, Item::Pair(..)))
+                    .count();
+            }
+        }
+        let (mut min_obs, mut min_self) = (f64::INFINITY, f64::INFINITY);
+        for (item, c) in self.items.iter().zip(&now) {
+            match item {
+                Item::Element(_) => min_obs = min_obs.min(*c),
+                Item::Pair(..) => min_self = min_self.min(*c),
+            }
+        }
+        if min_obs < 0.0 {
             self.verdict.colliding_steps += 1;
         }
-        if min < self.verdict.min_clearance {
-            self.verdict.min_clearance = min;
-            self.verdict.worst =
-                worst.map(|(e, o)| (step, self.geometry.elements[e].name.clone(), o));
+        if min_self < 0.0 {
+            self.verdict.self_collision_steps += 1;
         }
-        if let Some((pb, pq)) = prev
-            && self.last.iter().all(|v| !v.is_nan())
-        {
-            let a = self.last.clone();
-            let b = self.next.clone();
-            let bound = self.interval(pb, pq, &a, base, q, &b, 0);
-            self.verdict.min_clearance_continuous =
-                self.verdict.min_clearance_continuous.min(bound);
+        if min_obs < self.verdict.min_clearance {
+            self.verdict.min_clearance = min_obs;
+            self.verdict.worst = Some((
+                step,
+                self.geometry.elements[worst_element.1].name.clone(),
+                worst_element.2,
+            ));
         }
-        self.last.copy_from_slice(&self.next);
+        self.verdict.min_self_clearance = self.verdict.min_self_clearance.min(min_self);
+        if let Some((pb, pq)) = &prev {
+            for k in 0..self.items.len() {
+                let item = self.items[k];
+                let bound = self.interval(item, pb, pq, self.last[k], base, q, now[k], 0);
+                match item {
+                    Item::Element(_) => {
+                        self.verdict.min_clearance_continuous =
+                            self.verdict.min_clearance_continuous.min(bound)
+                    }
+                    Item::Pair(..) => {
+                        self.verdict.min_self_clearance_continuous =
+                            self.verdict.min_self_clearance_continuous.min(bound)
+                    }
+                }
+            }
+            // the poses of this sample again (bisection moved them)
+            self.geometry.link_poses(base, q, &mut self.poses);
+        }
+        self.last = now;
+        self.prev = Some((*base, q.to_vec()));
     }
 
-    /// The certified clearance over the straight motion from `(ba, qa)` (element clearances
+    /// The certified clearance of `item` over the straight motion from `(ba, qa)` (clearance
     /// `ca`) to `(bb, qb)` (`cb`), bisecting where the bound is negative.
     #[allow(clippy::too_many_arguments)]
     fn interval(
         &mut self,
+        item: Item,
         ba: &Vector3<f64>,
         qa: &[f64],
-        ca: &[f64],
+        ca: f64,
         bb: &Vector3<f64>,
         qb: &[f64],
-        cb: &[f64],
+        cb: f64,
         depth: usize,
     ) -> f64 {
-        let g = self.geometry;
-        let bound = (0..g.elements.len())
-            .map(|e| 0.5 * (ca[e] + cb[e] - g.travel(e, ba, bb, qa, qb)))
-            .fold(f64::INFINITY, f64::min);
+        let bound = 0.5 * (ca + cb - self.travel(item, ba, bb, qa, qb));
         let bound = if bound.is_nan() {
             f64::NEG_INFINITY
         } else {
             bound
         };
-        if bound >= 0.0 || depth >= MAX_BISECTIONS {
-            return bound;
+        if bound >= 0.0 || depth >= MAX_BISECTIONS || ca < 0.0 || cb < 0.0 {
+            return bound.min(ca).min(cb);
         }
         let bm = (ba + bb) * 0.5;
         let qm: Vec<f64> = qa.iter().zip(qb).map(|(a, b)| 0.5 * (a + b)).collect();
-        self.clearances(&bm, &qm, Which::Mid);
-        let cm = self.mid.clone();
-        let left = self.interval(ba, qa, ca, &bm, &qm, &cm, depth + 1);
-        let right = self.interval(&bm, &qm, &cm, bb, qb, cb, depth + 1);
-        left.min(right)
+        self.geometry.link_poses(&bm, &qm, &mut self.poses);
+        let (cm, _) = self.clearance(item);
+        let l = self.interval(item, ba, qa, ca, &bm, &qm, cm, depth + 1);
+        let r = self.interval(item, &bm, &qm, cm, bb, qb, cb, depth + 1);
+        l.min(r)
     }
 
     /// The verdict so far.
     pub fn verdict(&self) -> GeometryVerdict {
         let mut v = self.verdict.clone();
         v.min_clearance_continuous = v.min_clearance_continuous.min(v.min_clearance);
+        v.min_self_clearance_continuous = v.min_self_clearance_continuous.min(v.min_self_clearance);
         v
     }
 }
 
-#[derive(Clone, Copy)]
-enum Which {
-    Next,
-    Mid,
+/// A carried lower bound above this (m) stands for the clearance; at or below it the exact
+/// clearance is computed again.
+const REFRESH: f64 = 0.05;
+
+/// `d - radius` for a certified distance `d`; a distance of 0 (contact or overlap, depth not
+/// measured) is a collision, `-max(radius, CONTACT)`; NaN is a collision too.
+fn contact_closed(d: f64, radius: f64) -> f64 {
+    if d > 0.0 {
+        d - radius
+    } else {
+        -(radius.max(CONTACT))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A base box, a swinging arm (revolute about y at the box's top) and a forearm box at its
+    /// end: swung down by pi the forearm passes through the base.
+    const ARM: &str = r#"<robot name="t">
+  <link name="base"><collision><origin xyz="0 0 0.25"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision></link>
+  <link name="arm"><collision><origin xyz="0 0 0.3"/><geometry><cylinder radius="0.05" length="0.6"/></geometry></collision></link>
+  <link name="hand"><collision><geometry><sphere radius="0.08"/></geometry></collision></link>
+  <joint name="swing" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0.4 0 0.6"/><axis xyz="0 1 0"/><limit lower="-4" upper="4" velocity="1" effort="1"/></joint>
+  <joint name="wrist" type="fixed"><parent link="arm"/><child link="hand"/><origin xyz="0 0 0.6"/></joint>
+</robot>"#;
+
+    fn geometry(disabled: Option<&[(String, String)]>) -> TrueGeometry {
+        TrueGeometry::from_urdf(
+            ARM,
+            Path::new("t.urdf"),
+            "base",
+            &[],
+            &["swing".to_string()],
+            disabled,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn a_hand_swung_into_the_base_is_a_self_collision_unless_the_srdf_disables_it() {
+        let far = [GeometryObstacle::new(vec![
+            Vector3::new(9.0, 9.0, 9.0),
+            Vector3::new(9.5, 9.0, 9.0),
+            Vector3::new(9.0, 9.5, 9.0),
+            Vector3::new(9.0, 9.0, 9.5),
+        ])];
+        let g = geometry(None);
+        // base-arm is joined by a joint (exempt); arm-hand too; base-hand is checked
+        assert_eq!(g.self_pairs.len(), 1);
+        let mut c = GeometryChecker::new(&g, &far, 0.25);
+        let zero = Vector3::zeros();
+        c.check(0, false, &zero, &[0.0]);
+        assert_eq!(c.verdict().self_collision_steps, 0);
+        // swinging down by ~pi: the hand (0.08 sphere at 0.6 from the pivot) enters the box
+        let mut hit = 0;
+        for k in 1..=60 {
+            c.check(k, true, &zero, &[k as f64 * 0.06]);
+            if c.verdict().self_collision_steps > hit {
+                hit = c.verdict().self_collision_steps;
+            }
+        }
+        let v = c.verdict();
+        assert!(
+            v.self_collision_steps > 0 && v.min_self_clearance < 0.0,
+            "{v:?}"
+        );
+        assert!(v.min_self_clearance_continuous < 0.0);
+        // the verdict at q = pi/2 (arm horizontal, hand 1.0 from the base's side): clear
+        let mut c = GeometryChecker::new(&g, &far, 0.25);
+        c.check(0, false, &zero, &[std::f64::consts::FRAC_PI_2]);
+        assert_eq!(c.verdict().self_collision_steps, 0);
+        assert!(c.verdict().min_self_clearance > 0.0);
+        // an SRDF that disables base-hand: nothing checked
+        let pairs = [("hand".to_string(), "base".to_string())];
+        let g = geometry(Some(&pairs));
+        // with an SRDF, adjacency is the SRDF's business: base-arm and arm-hand are checked now
+        assert_eq!(g.self_pairs.len(), 2);
+        assert!(!g.self_pairs.iter().any(|&(a, b)| {
+            let l = |e: usize| g.links[g.elements[e].link].as_str();
+            (l(a), l(b)) == ("base", "hand") || (l(a), l(b)) == ("hand", "base")
+        }));
+    }
+
+    #[test]
+    fn the_geometry_check_sees_the_true_shapes_with_its_own_fk() {
+        let g = geometry(None);
+        let mut poses = Vec::new();
+        g.link_poses(
+            &Vector3::new(1.0, 2.0, 0.0),
+            &[std::f64::consts::FRAC_PI_2],
+            &mut poses,
+        );
+        // the hand: pivot (1.4, 2, 0.6), arm turned +90 degrees about y: 0.6 along +x
+        let hand = g.link_index("hand").unwrap();
+        assert!((poses[hand].translation.vector - Vector3::new(2.0, 2.0, 0.6)).norm() < 1e-12);
+        // an obstacle just beyond the hand's sphere: 0.01 clear, then 0.01 into it
+        for (gap, colliding) in [(0.01, false), (-0.01, true)] {
+            let x = 2.0 + 0.08 + gap;
+            let ob = [GeometryObstacle::new(vec![
+                Vector3::new(x, 1.0, 0.0),
+                Vector3::new(x + 1.0, 1.0, 0.0),
+                Vector3::new(x, 3.0, 0.0),
+                Vector3::new(x, 1.0, 1.2),
+            ])];
+            let mut c = GeometryChecker::new(&g, &ob, 0.25);
+            c.check(
+                0,
+                false,
+                &Vector3::new(1.0, 2.0, 0.0),
+                &[std::f64::consts::FRAC_PI_2],
+            );
+            let v = c.verdict();
+            assert_eq!(v.colliding_steps > 0, colliding, "{gap}: {v:?}");
+            if !colliding {
+                assert!((v.min_clearance - gap).abs() < 1e-9, "{v:?}");
+            }
+        }
+    }
 }

@@ -59,6 +59,9 @@ impl Verdict {
                 g.colliding_steps == 0
                     && g.min_clearance >= 0.0
                     && g.min_clearance_continuous >= 0.0
+                    && g.self_collision_steps == 0
+                    && g.min_self_clearance >= 0.0
+                    && g.min_self_clearance_continuous >= 0.0
             })
     }
 }
