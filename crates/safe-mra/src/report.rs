@@ -136,6 +136,10 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// What happened.
     pub message: String,
+    /// Warnings about the input that did not stop the run (a URDF link without collision
+    /// geometry, a joint off the chain held outside its limits).
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 impl Summary {
@@ -259,6 +263,7 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         sim_wall_time_s: o.sim_time_s,
         wall_time_s,
         message: o.report.message(),
+        warnings: p.warnings.clone(),
     }
 }
 

@@ -108,6 +108,9 @@ fn go<const D: usize>(
     let o = outcome(p, true)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(dir_name(&p.name)));
     let summary = summary_of(p, &o, t0.elapsed().as_secs_f64());
+    for w in &summary.warnings {
+        eprintln!("warning: {w}");
+    }
     write_outputs(p, &o, &dir, !no_figures, !no_viewer, &summary)?;
     let num = |v: Option<f64>| v.map_or("n/a".to_string(), |v| format!("{v:.4}"));
     println!(

@@ -77,6 +77,46 @@ pub struct UrdfRobot {
     pub base: BaseModel,
     /// The edge point at the origin of `tip_link`'s frame.
     pub tip: usize,
+    /// What the file says that a user should know but that does not stop loading: links of
+    /// the chain drawn (`<visual>`) without collision geometry (nothing checks them), joints
+    /// off the chain held at 0 outside their limits.
+    pub warnings: Vec<String>,
+}
+
+/// The warnings of [`UrdfRobot::warnings`] for `robot` with the chain `path`.
+fn warnings_of(robot: &urdf_rs::Robot, path: &[&urdf_rs::Joint], base_link: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let on_chain: std::collections::HashSet<&str> = std::iter::once(base_link)
+        .chain(path.iter().map(|j| j.child.link.as_str()))
+        .collect();
+    for l in &robot.links {
+        // a frame link (neither visual nor collision) is normal; a body drawn but not
+        // collision-modelled is a body nothing checks
+        if on_chain.contains(l.name.as_str()) && l.collision.is_empty() && !l.visual.is_empty() {
+            out.push(format!(
+                "link {:?} on the chain has <visual> but no <collision> geometry: no body covers it and nothing checks it",
+                l.name
+            ));
+        }
+    }
+    let chain_joints: std::collections::HashSet<&str> =
+        path.iter().map(|j| j.name.as_str()).collect();
+    for j in &robot.joints {
+        let limited = matches!(
+            j.joint_type,
+            urdf_rs::JointType::Revolute | urdf_rs::JointType::Prismatic
+        );
+        if limited
+            && !chain_joints.contains(j.name.as_str())
+            && !(j.limit.lower <= 0.0 && 0.0 <= j.limit.upper)
+        {
+            out.push(format!(
+                "joint {:?} is off the chain and held at 0, outside its limits [{}, {}]",
+                j.name, j.limit.lower, j.limit.upper
+            ));
+        }
+    }
+    out
 }
 
 fn err(file: &Path, what: impl std::fmt::Display) -> Error {
@@ -811,6 +851,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
         bodies,
         base: opt.base,
         tip,
+        warnings: warnings_of(robot, &path, &opt.base_link),
     })
 }
 
@@ -1037,6 +1078,25 @@ mod tests {
         o.tip_link = "torso".into();
         let e = load(&o).unwrap_err().to_string();
         assert!(e.contains("not below"), "{e}");
+    }
+
+    #[test]
+    fn links_without_geometry_and_off_chain_joints_outside_their_limits_are_warned() {
+        let u = load(&opts(write("warn0.urdf", ARM))).unwrap();
+        assert!(u.warnings.is_empty(), "{:?}", u.warnings);
+        let text = ARM
+            .replace(
+                "<link name=\"fore\"><collision><origin xyz=\"0.2 0 0\"/><geometry><box size=\"0.4 0.08 0.08\"/></geometry></collision></link>",
+                "<link name=\"fore\"><visual><geometry><box size=\"0.4 0.08 0.08\"/></geometry></visual></link>",
+            )
+            .replace(
+                "</robot>",
+                r#"<link name="head"/><joint name="tilt" type="revolute"><parent link="torso"/><child link="head"/><axis xyz="0 1 0"/><limit lower="0.2" upper="1" velocity="1" effort="1"/></joint></robot>"#,
+            );
+        let u = load(&opts(write("warn1.urdf", &text))).unwrap();
+        assert_eq!(u.warnings.len(), 2, "{:?}", u.warnings);
+        assert!(u.warnings[0].contains("\"fore\"") && u.warnings[0].contains("no <collision>"));
+        assert!(u.warnings[1].contains("\"tilt\"") && u.warnings[1].contains("outside its limits"));
     }
 
     #[test]

@@ -270,6 +270,9 @@ pub struct Problem<const D: usize> {
         crate::verify::geometry::TrueGeometry,
         Vec<crate::verify::geometry::GeometryObstacle>,
     )>,
+    /// Warnings about the input that do not stop the run (a URDF link without collision
+    /// geometry, a joint held outside its limits); `summary.json` lists them.
+    pub warnings: Vec<String>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -709,6 +712,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     } else {
         (0..D).map(|k| format!("base_{k}")).collect()
     };
+    let warnings = built.warnings;
     let geometry = match (D, built.geometry) {
         (3, Some(g)) => {
             let obstacles = verify_obstacles
@@ -728,6 +732,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     };
     Ok(Problem {
         geometry,
+        warnings,
         joint_names,
         base_names,
         bodies,

@@ -100,6 +100,8 @@ pub struct BuiltRobot<const D: usize> {
     pub base: Option<BaseModel>,
     /// For a URDF robot: its true collision geometry, for the independent verifier.
     pub geometry: Option<crate::verify::geometry::TrueGeometry>,
+    /// What the robot file says that a user should know ([`crate::import::UrdfRobot::warnings`]).
+    pub warnings: Vec<String>,
 }
 
 /// One joint of a `chain`.
@@ -159,6 +161,7 @@ impl RobotSpec {
                 joint_names,
                 urdf_names: vec![],
                 geometry: None,
+                warnings: vec![],
                 radius: r,
                 base: None,
             });
@@ -233,11 +236,12 @@ impl RobotSpec {
                     }
                 })
                 .collect(),
-            urdf_names: u.joint_names,
+            urdf_names: u.joint_names.clone(),
             bodies: u.bodies,
             radius,
             base: Some(u.base),
             geometry: Some(geometry),
+            warnings: u.warnings,
         })
     }
 
