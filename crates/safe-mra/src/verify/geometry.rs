@@ -113,6 +113,8 @@ pub struct TrueGeometry {
     exempt_at_start: bool,
 }
 
+/// A URDF `<origin>` as an isometry. (The importer has the same three lines; the verifier
+/// keeps its own on purpose: it shares no code with what it checks.)
 fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, ya] = p.rpy.0;
