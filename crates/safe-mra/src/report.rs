@@ -375,3 +375,28 @@ pub fn trajectory_csv<const D: usize>(p: &Problem<D>, traj: &Trajectory<D>) -> S
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::{Scenario, builtin};
+
+    /// The exit code ignored the verifier's clearance bound between samples: a run with no
+    /// colliding sample but a negative bound over the motion passed. It must fail, and say why.
+    #[test]
+    fn a_negative_bound_between_samples_fails_the_run() {
+        let Some(Ok(Scenario::D2(p))) = builtin("maze2d") else {
+            panic!("maze2d is built in")
+        };
+        let mut o = crate::pipeline::execute(&p, &mut |_, _| {}).unwrap();
+        let s = super::summary_of(&p, &o, 0.0);
+        assert!(s.ok() && s.failure().is_none(), "{s:?}");
+        o.verdict.min_clearance_continuous = -1e-3;
+        let s = super::summary_of(&p, &o, 0.0);
+        assert_eq!(s.collisions, 0);
+        assert!(!s.verified_safe && !s.ok());
+        let why = s.failure().unwrap();
+        assert!(why.contains("between samples"), "{why}");
+        o.verdict.min_clearance_continuous = f64::NAN;
+        assert!(!super::summary_of(&p, &o, 0.0).ok());
+    }
+}
