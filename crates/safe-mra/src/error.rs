@@ -317,6 +317,8 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            // a problem of the whole input (no field) reads as the problem alone
+            Error::Invalid { field, problem } if field.is_empty() => write!(f, "{problem}"),
             Error::Invalid { field, problem } => write!(f, "{field}: {problem}"),
             Error::Filter(e) => write!(f, "{e}"),
             Error::Plan(e) => write!(f, "{}: {e}", e.stage()),
