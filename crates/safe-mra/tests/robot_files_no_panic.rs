@@ -79,13 +79,19 @@ fn regions_json() -> Vec<u8> {
         .into_bytes()
 }
 
+/// The folder of the map image, written once per process (tests run in parallel threads: a
+/// rewrite while another thread reads it would be a race, not a reader bug).
 fn dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("safe-mra-robotfiles-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    let mut pgm = b"P5\n4 3\n255\n".to_vec();
-    pgm.extend([0u8, 0, 0, 0, 254, 254, 205, 254, 254, 254, 254, 0]);
-    std::fs::write(d.join("m.pgm"), pgm).unwrap();
-    d
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("safe-mra-robotfiles-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let mut pgm = b"P5\n4 3\n255\n".to_vec();
+        pgm.extend([0u8, 0, 0, 0, 254, 254, 205, 254, 254, 254, 254, 0]);
+        std::fs::write(d.join("m.pgm"), pgm).unwrap();
+        d
+    })
+    .clone()
 }
 
 fn samples() -> Vec<(&'static str, Vec<u8>)> {
