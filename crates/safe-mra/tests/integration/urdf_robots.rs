@@ -64,7 +64,7 @@ fn options(root: &std::path::Path, file: &str, base: &str, tip: &str, b: BaseMod
 #[test]
 fn forward_kinematics_matches_pinocchio_on_1000_configurations_per_robot() {
     let Some(root) = robots_root() else { return };
-    let text = include_str!("data/fk_reference.json");
+    let text = include_str!("../data/fk_reference.json");
     let reference: Reference = serde_json::from_str(text).unwrap();
     assert_eq!(reference.robots.len(), 3);
     for r in &reference.robots {

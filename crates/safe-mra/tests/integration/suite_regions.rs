@@ -4,7 +4,6 @@
 //! of every plan (route or not) checked by Clarabel against every obstacle, its ellipsoid
 //! against its polytope and its seed's centre against the ellipsoid.
 
-mod common;
 
 use safe_mra::pipeline::plan_problem;
 use safe_mra::route::SafeSetKind;
@@ -27,7 +26,7 @@ fn every_region_of_the_ellipsoid_suite_is_exact() {
                 if let Ok(plan) = plan_problem(&p) {
                     planned += 1;
                     for (k, r) in plan.regions.iter().enumerate() {
-                        common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
+                        crate::common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
                     }
                     regions += plan.regions.len();
                 }
@@ -36,7 +35,7 @@ fn every_region_of_the_ellipsoid_suite_is_exact() {
                 if let Ok(plan) = plan_problem(&p) {
                     planned += 1;
                     for (k, r) in plan.regions.iter().enumerate() {
-                        common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
+                        crate::common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
                     }
                     regions += plan.regions.len();
                 }

@@ -1,7 +1,6 @@
 //! Region inflation on random scenes: exact obstacle-freedom (checked by Clarabel as an
 //! independent LP), ellipsoid inside its polytope, seed containment.
 
-mod common;
 
 use nalgebra::SVector;
 use safe_mra::regions::{Inflator, IrisSettings, Region};
@@ -42,7 +41,7 @@ pub fn free_point<const D: usize>(rng: &mut SplitMix, s: &Scene<D>) -> SVector<f
 }
 
 fn check_region<const D: usize>(s: &Scene<D>, r: &Region<D>) {
-    common::check_region(s, r, "region");
+    crate::common::check_region(s, r, "region");
 }
 
 #[test]
@@ -106,18 +105,18 @@ fn segment_seeds_stay_in_their_polytope() {
 #[test]
 #[should_panic(expected = "undecided")]
 fn the_clarabel_oracle_fails_the_test_when_it_gives_up() {
-    common::oracle_verdict(None, false, "MaxIterations", |_| true);
+    crate::common::oracle_verdict(None, false, "MaxIterations", |_| true);
 }
 
 #[test]
 fn the_clarabel_oracle_reads_witnesses_and_certified_infeasibility() {
-    assert!(common::oracle_verdict(
+    assert!(crate::common::oracle_verdict(
         Some(&[0.0]),
         false,
         "Solved",
         |_| true
     ));
-    assert!(!common::oracle_verdict(
+    assert!(!crate::common::oracle_verdict(
         None,
         true,
         "PrimalInfeasible",

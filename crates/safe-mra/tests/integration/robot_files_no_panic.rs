@@ -3,9 +3,8 @@
 //! by byte (flips, truncation, insertion, header numbers replaced) end in a value or an error.
 //! Counts how many mutations still parse, so the test reaches past the first syntax check.
 
-mod common;
 
-use common::mutate::{apply, mutation};
+use crate::common::mutate::{apply, mutation};
 use proptest::prelude::*;
 use safe_mra::geometry::Vector;
 use safe_mra::import::{UrdfOptions, mesh, urdf};

@@ -62,7 +62,7 @@ fn check<const D: usize>(case: &Value) -> f64 {
 
 #[test]
 fn mvie_matches_the_conic_reference() {
-    let data: Value = serde_json::from_str(include_str!("data/mvie_reference.json")).unwrap();
+    let data: Value = serde_json::from_str(include_str!("../data/mvie_reference.json")).unwrap();
     let mut worst: f64 = 1.0;
     for case in data["cases"].as_array().unwrap() {
         let ratio = match case["dim"].as_u64().unwrap() {

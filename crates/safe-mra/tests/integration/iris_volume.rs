@@ -26,7 +26,7 @@ struct Field {
 
 #[test]
 fn ellipsoids_are_as_large_as_drakes_iris() {
-    let text = include_str!("data/iris_reference.json");
+    let text = include_str!("../data/iris_reference.json");
     let r: Reference = serde_json::from_str(text).unwrap();
     let mut inflator = Inflator::<3>::new();
     let settings = IrisSettings::default();

@@ -2,7 +2,6 @@
 //! collisions by the verifier, and regions built from a sampled box field hold no cloud point
 //! (checked point by point, independently of the voxel merge) and no merged box (Clarabel LP).
 
-mod common;
 
 use safe_mra::geometry::Vector;
 use safe_mra::pipeline;
@@ -185,7 +184,7 @@ fn check_regions(scene: &Scene<3>, points: &[[f64; 3]], seeds: &[Vector<3>], wha
         assert_no_point_inside(&r, points, &format!("{what} seed {i}"));
         for (k, o) in scene.obstacles.iter().enumerate() {
             assert!(
-                !common::intersects(&r.polytope, &o.polytope, 1e-7),
+                !crate::common::intersects(&r.polytope, &o.polytope, 1e-7),
                 "{what} seed {i}: obstacle {k}"
             );
         }
