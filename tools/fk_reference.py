@@ -1,4 +1,4 @@
-"""Reference forward kinematics of real URDF robots for crates/safe-mra/tests/urdf_robots.rs.
+"""Reference forward kinematics of real URDF robots for crates/safe-mra/tests/integration/urdf_robots.rs.
 
 For each robot: 1,000 random configurations of the actuated chain base_link -> tip_link (inside
 the joint limits; +-pi for continuous joints, every joint off the chain at its neutral value),

@@ -1,5 +1,5 @@
 """Reference regions from Drake's IRIS (pydrake.geometry.optimization.Iris) on random 3D box
-fields, for the region-volume test (crates/safe-mra/tests/iris_volume.rs) and BENCHMARKS.md.
+fields, for the region-volume test (crates/safe-mra/tests/integration/iris_volume.rs) and BENCHMARKS.md.
 
     python3 -m venv /tmp/dv && /tmp/dv/bin/pip install drake numpy
     /tmp/dv/bin/python tools/iris_reference.py crates/safe-mra/tests/data/iris_reference.json

@@ -1,4 +1,4 @@
-"""Reference maximum-volume inscribed ellipsoids for crates/safe-mra/tests/mvie.rs.
+"""Reference maximum-volume inscribed ellipsoids for crates/safe-mra/tests/integration/mvie.rs.
 
 Generates random bounded polytopes {x : a_i x <= b_i} in 2D and 3D and solves
     maximize log det C   s.t.  |C a_i| + a_i^T d <= b_i,   C symmetric positive semidefinite
