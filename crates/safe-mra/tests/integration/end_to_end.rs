@@ -52,7 +52,8 @@ fn mra3d_reaches_the_goal_safely_for_2_to_8_edge_points() {
 
 #[test]
 fn chain_robots_with_capsule_links_reach_the_goal_safely() {
-    let Ok(Scenario::D3(p)) = safe_mra::scenario::parse(include_str!("../../scenarios/chain3d.toml"))
+    let Ok(Scenario::D3(p)) =
+        safe_mra::scenario::parse(include_str!("../../scenarios/chain3d.toml"))
     else {
         panic!("chain3d is 3D")
     };

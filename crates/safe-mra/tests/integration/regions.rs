@@ -1,7 +1,6 @@
 //! Region inflation on random scenes: exact obstacle-freedom (checked by Clarabel as an
 //! independent LP), ellipsoid inside its polytope, seed containment.
 
-
 use nalgebra::SVector;
 use safe_mra::regions::{Inflator, IrisSettings, Region};
 use safe_mra::scene::Scene;

@@ -3,7 +3,6 @@
 //! by byte (flips, truncation, insertion, header numbers replaced) end in a value or an error.
 //! Counts how many mutations still parse, so the test reaches past the first syntax check.
 
-
 use crate::common::mutate::{apply, mutation};
 use proptest::prelude::*;
 use safe_mra::geometry::Vector;

@@ -3,7 +3,6 @@
 //! truncation, insertion, header numbers replaced) end in points or an error. Counts how many
 //! mutations still parse, so the test is known to reach the data paths, not only the headers.
 
-
 use crate::common::mutate::{apply, mutation};
 use proptest::prelude::*;
 use safe_mra::scene::{cloud, map};

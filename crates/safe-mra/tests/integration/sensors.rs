@@ -2,7 +2,6 @@
 //! collisions by the verifier, and regions built from a sampled box field hold no cloud point
 //! (checked point by point, independently of the voxel merge) and no merged box (Clarabel LP).
 
-
 use safe_mra::geometry::Vector;
 use safe_mra::pipeline;
 use safe_mra::regions::{Inflator, IrisSettings, Region};

@@ -4,7 +4,6 @@
 //! of every plan (route or not) checked by Clarabel against every obstacle, its ellipsoid
 //! against its polytope and its seed's centre against the ellipsoid.
 
-
 use safe_mra::pipeline::plan_problem;
 use safe_mra::route::SafeSetKind;
 use safe_mra::scenario::{Scenario, from_file};
@@ -26,7 +25,11 @@ fn every_region_of_the_ellipsoid_suite_is_exact() {
                 if let Ok(plan) = plan_problem(&p) {
                     planned += 1;
                     for (k, r) in plan.regions.iter().enumerate() {
-                        crate::common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
+                        crate::common::check_safe_region(
+                            &p.scene,
+                            r,
+                            &format!("{what} region {k}"),
+                        );
                     }
                     regions += plan.regions.len();
                 }
@@ -35,7 +38,11 @@ fn every_region_of_the_ellipsoid_suite_is_exact() {
                 if let Ok(plan) = plan_problem(&p) {
                     planned += 1;
                     for (k, r) in plan.regions.iter().enumerate() {
-                        crate::common::check_safe_region(&p.scene, r, &format!("{what} region {k}"));
+                        crate::common::check_safe_region(
+                            &p.scene,
+                            r,
+                            &format!("{what} region {k}"),
+                        );
                     }
                     regions += plan.regions.len();
                 }
