@@ -165,6 +165,11 @@ enum Command {
     },
     /// List the built-in scenarios.
     Scenarios,
+    /// The robot's collision bodies, the regions' margin and the self-collision pairs.
+    Bodies {
+        /// Scenario file or built-in name.
+        scenario: String,
+    },
 }
 
 fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
@@ -239,6 +244,7 @@ fn main() -> ExitCode {
             out,
         }) => commands::batch::suite(scenes, seed, boxes, kind, safe_set, jobs, out),
         Some(Command::Scenarios) => commands::scenarios::run(),
+        Some(Command::Bodies { scenario }) => commands::bodies::run(&scenario),
     };
     match result {
         Ok(code) => code,

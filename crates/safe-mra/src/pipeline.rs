@@ -14,9 +14,9 @@
 use crate::error::Result;
 use crate::geometry::Vector;
 use crate::kinematics::Kinematics;
-use crate::route::{Plan, plan, plan_through};
+use crate::route::Plan;
 use crate::scenario::Problem;
-use crate::sim::{Observer, SimReport, StepView, Trajectory, simulate_plan};
+use crate::sim::{Observer, SimReport, StepView, Trajectory};
 use crate::verify::geometry::GeometryChecker;
 use crate::verify::paper_fk::PaperFk;
 use crate::verify::{Body, Verdict, Verifier};
@@ -45,16 +45,15 @@ pub struct Outcome<const D: usize> {
 
 /// Regions, route and transition states for `p` (the planning half of [`execute`]).
 pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
-    if let Some(regions) = &p.regions {
-        return plan_through(&p.scene, &p.robot, &p.start, &p.goal, regions, &p.route);
-    }
-    plan(
+    crate::route::plan_avoiding_self(
         &p.scene,
         &p.robot,
         &p.start,
         &p.goal,
         p.seeds.as_deref(),
+        p.regions.as_deref(),
         &p.route,
+        p.self_collision.as_ref(),
     )
 }
 
@@ -134,7 +133,14 @@ pub fn simulate_and_verify<const D: usize>(
             .collect(),
         progress,
     };
-    let (trajectory, report) = simulate_plan(&p.robot, plan, &p.start, &p.sim, &mut obs)?;
+    // the controller's self-collision rows (URDF robots), a copy of the problem's per run
+    let mut own_pairs = p.self_collision.clone();
+    let mut providers: Vec<&mut dyn crate::control::ConstraintProvider<D>> = Vec::new();
+    if let Some(sc) = own_pairs.as_mut() {
+        providers.push(sc);
+    }
+    let (trajectory, report) =
+        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &p.sim, &mut obs)?;
     let mut verdict = obs.verifier.verdict();
     verdict.geometry = obs.geometry.map(|g| g.verdict());
     Ok((trajectory, report, verdict))

@@ -1,5 +1,6 @@
 pub mod batch;
 pub mod bench;
+pub mod bodies;
 pub mod filter;
 pub mod regions;
 pub mod run;

@@ -98,10 +98,11 @@ impl<const D: usize> DenseFilter<D> {
         let k = set.barriers();
         for i in 0..n {
             let x = self.kin.points[i];
+            let depth = set.barrier_margin(robot.point_radius(i));
             let mut hmin = f64::INFINITY;
             for j in 0..k {
                 let g = set.gradient_at(j, &x);
-                let h = set.barrier_at(j, &x);
+                let h = set.barrier_at(j, &x) - depth;
                 hmin = hmin.min(h);
                 for c in 0..m {
                     let mut v = 0.0;

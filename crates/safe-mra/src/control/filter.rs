@@ -9,7 +9,9 @@
 //!
 //! `J_i = dx_i/du` comes from the kinematic model, `H_k(x) = 1 - (x-c)^T B (x-c)` is the current
 //! ellipsoid (or one linear barrier per face of a polytope safe set), `alpha(h) = a h` (the paper
-//! uses `a = 1`). One linear constraint per edge point and barrier; the single edge-point CBF-QP
+//! uses `a = 1`). Each edge point keeps its own body inside: `H_k` is taken less
+//! [`SafeSet::barrier_margin`] of [`Kinematics::point_radius`] (0 when every body has the
+//! regions' margin as its radius, the paper's case). One linear constraint per edge point and barrier; the single edge-point CBF-QP
 //! (EP CBF-QP) is the `N_ep = 1` special case of the same code. Joint limits `h = q_j - lo_j`,
 //! `h = hi_j - q_j` come from the model ([`Kinematics::joint_limits`]) and share `alpha`.
 //!
@@ -36,6 +38,7 @@
 //! (`s = max |K_j|` when it exceeds 1e8): `1e308` never overflows into a false "infeasible".
 
 use super::active_set::{ActiveSet, Oracle, Outcome};
+use super::provider::{ConstraintProvider, Term};
 use crate::error::{FilterError, Result};
 use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, KinState, Kinematics};
@@ -90,6 +93,13 @@ pub enum FilterConstraint {
     JointLower(usize),
     /// The CBF of joint `j`'s upper position limit.
     JointUpper(usize),
+    /// Row `key` of constraint provider `provider` (a self-collision pair, ...).
+    Provided {
+        /// Index of the provider in the call.
+        provider: usize,
+        /// The row's stable key in that provider.
+        key: usize,
+    },
 }
 
 impl fmt::Display for FilterConstraint {
@@ -102,6 +112,9 @@ impl fmt::Display for FilterConstraint {
             FilterConstraint::InputUpper(j) => write!(f, "upper input bound on u[{j}]"),
             FilterConstraint::JointLower(j) => write!(f, "lower position limit of joint {j}"),
             FilterConstraint::JointUpper(j) => write!(f, "upper position limit of joint {j}"),
+            FilterConstraint::Provided { provider, key } => {
+                write!(f, "row {key} of constraint provider {provider}")
+            }
         }
     }
 }
@@ -141,7 +154,9 @@ pub struct FilterOutput<'a> {
     /// The safe input `u*` (length m); the fallback `u = 0` (stop) unless the status is
     /// [`FilterStatus::Optimal`].
     pub u: &'a [f64],
-    /// `H_k(x_i)` at every edge point (the smallest over the set's barriers).
+    /// `H_k(x_i)` at every edge point (the smallest over the set's barriers), less the level
+    /// that keeps the point's own body inside ([`SafeSet::slack`] with
+    /// [`Kinematics::point_radius`]): `>= 0` exactly when the body is in the set.
     pub barrier: &'a [f64],
     /// Indices of the edge points whose CBF constraint is active at `u*`.
     pub active: &'a [usize],
@@ -228,7 +243,7 @@ pub(crate) fn check_call<const D: usize>(
 }
 
 /// The constraints of one call, evaluated through the fast kinematic view.
-struct Cbf<'a, const D: usize, R: Kinematics<D>> {
+struct Cbf<'a, 'p, const D: usize, R: Kinematics<D>> {
     robot: &'a R,
     kin: &'a KinState<D>,
     q: &'a Config<D>,
@@ -244,12 +259,16 @@ struct Cbf<'a, const D: usize, R: Kinematics<D>> {
     n1: usize,
     /// joints with a finite limit: (joint, lower, upper)
     limits: &'a [(usize, f64, f64)],
+    /// rows beyond the safe set's, updated at this step's points
+    providers: &'a [&'p mut dyn ConstraintProvider<D>],
+    /// one row of length m, for summing a provided row's terms
+    scratch: &'a mut [f64],
 }
 
 /// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`.
 const TOL: f64 = 1e-11;
 
-impl<const D: usize, R: Kinematics<D>> Cbf<'_, D, R> {
+impl<const D: usize, R: Kinematics<D>> Cbf<'_, '_, D, R> {
     /// `b` of joint `j`'s limit row (`-alpha h / s`), if that limit is finite.
     fn joint_rhs(&self, j: usize, upper: bool) -> Option<f64> {
         let &(_, lo, hi) = self.limits.iter().find(|l| l.0 == j)?;
@@ -259,7 +278,7 @@ impl<const D: usize, R: Kinematics<D>> Cbf<'_, D, R> {
     }
 }
 
-impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
+impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
     type Id = FilterConstraint;
 
     fn most_violated(
@@ -339,6 +358,14 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
                 consider(FilterConstraint::JointUpper(j), -rate, b);
             }
         }
+        for (pi, p) in self.providers.iter().enumerate() {
+            for k in 0..p.rows() {
+                let (key, h, terms) = p.row(k);
+                let au: f64 = terms.iter().map(|t| t.g.dot(&self.vel[t.point])).sum();
+                let b = -self.alpha * h * self.inv_scale;
+                consider(FilterConstraint::Provided { provider: pi, key }, au, b);
+            }
+        }
         worst
     }
 
@@ -375,6 +402,21 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, D, R> {
                 unit(row, self.n1 + j, if upper { -1.0 } else { 1.0 });
                 Some(b)
             }
+            FilterConstraint::Provided { provider, key } => {
+                let (h, terms) = self.providers.get(provider)?.row_by_key(key)?;
+                row.fill(0.0);
+                for Term { point, g } in terms {
+                    if *point >= self.vel.len() {
+                        return None;
+                    }
+                    self.robot
+                        .gradient_row(self.kin, *point, g, &mut self.scratch[..]);
+                    for (r, v) in row.iter_mut().zip(self.scratch.iter()) {
+                        *r += v;
+                    }
+                }
+                Some(-self.alpha * h * self.inv_scale)
+            }
         }
     }
 }
@@ -406,6 +448,7 @@ pub struct SafetyFilter<const D: usize> {
     target: Vec<f64>,
     limits: Vec<(usize, f64, f64)>,
     u: Vec<f64>,
+    scratch: Vec<f64>,
     active: Vec<usize>,
     qp: ActiveSet<FilterConstraint>,
 }
@@ -424,6 +467,7 @@ impl<const D: usize> SafetyFilter<D> {
             target: vec![0.0; m],
             limits: Vec::with_capacity(m),
             u: vec![0.0; m],
+            scratch: vec![0.0; m],
             active: Vec::with_capacity(n),
             qp: ActiveSet::new(m),
         }
@@ -462,10 +506,29 @@ impl<const D: usize> SafetyFilter<D> {
         nominal: &[f64],
         params: &FilterParams<'_>,
     ) -> Result<FilterOutput<'_>> {
+        self.filter_with(robot, q, set, &mut [], nominal, params)
+    }
+
+    /// [`filter`](Self::filter) with the rows of constraint `providers` too (self-collision
+    /// pairs, ...): each is updated at this step's edge points, and a provider that reports a
+    /// non-finite or undefined barrier stops the arm ([`FilterStatus::NumericalFailure`]).
+    pub fn filter_with(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        set: &impl SafeSet<D>,
+        providers: &mut [&mut dyn ConstraintProvider<D>],
+        nominal: &[f64],
+        params: &FilterParams<'_>,
+    ) -> Result<FilterOutput<'_>> {
         let scale = check_call(robot, &self.kin, q, nominal, params)?;
         let n = robot.edge_points();
         let m = robot.inputs();
         robot.prepare(q, &mut self.kin);
+        let mut provided = true;
+        for p in providers.iter_mut() {
+            provided &= p.update(&self.kin.points);
+        }
         let k = set.barriers();
         if self.h.len() < n * k {
             self.h.resize(n * k, 0.0);
@@ -474,9 +537,13 @@ impl<const D: usize> SafetyFilter<D> {
         let mut finite = true;
         for i in 0..n {
             let x = self.kin.points[i];
+            // each body its own radius: point i stays `point_radius(i)` inside the set
+            let r = robot.point_radius(i);
+            let depth = if r == 0.0 { 0.0 } else { set.barrier_margin(r) };
             let mut hmin = f64::INFINITY;
             for j in 0..k {
                 let (h, g) = set.barrier_and_gradient(j, &x);
+                let h = h - depth;
                 self.h[i * k + j] = h;
                 self.grad[i * k + j] = g;
                 finite &= h.is_finite() && g.iter().all(|v| v.is_finite());
@@ -484,7 +551,7 @@ impl<const D: usize> SafetyFilter<D> {
             }
             self.hmin[i] = hmin;
         }
-        if !finite {
+        if !finite || !provided {
             // an overflowing barrier (a base or centre at 1e155, a link of 1e300) is no
             // constraint at all: fail closed
             return Ok(self.stopped(FilterStatus::NumericalFailure));
@@ -523,6 +590,8 @@ impl<const D: usize> SafetyFilter<D> {
             upper: params.upper,
             n1: m - robot.joint_count(),
             limits: &self.limits,
+            providers,
+            scratch: &mut self.scratch,
         };
         let outcome = self
             .qp

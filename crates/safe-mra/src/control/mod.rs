@@ -5,9 +5,11 @@ pub(crate) mod active_set;
 mod dense;
 mod filter;
 mod nominal;
+pub mod provider;
 mod sampled;
 
 pub use dense::DenseFilter;
 pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
 pub use nominal::proportional;
+pub use provider::{Capsule, ConstraintProvider, SelfCollision};
 pub use sampled::{StepGuard, StepOutcome};

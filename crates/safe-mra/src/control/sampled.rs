@@ -20,10 +20,16 @@
 //! H(x_i(dt)) >= 0   and   min(c(x_i(0)), c(x_i(dt))) >= eps_i .
 //! ```
 //!
+//! A point whose body is wider than the regions' margin (`r_i =`
+//! [`Kinematics::point_radius`]` > 0`) must keep that much more: `H(x_i(dt))` at least
+//! [`SafeSet::barrier_margin`]`(r_i)` and `min(c(x_i(0)), c(x_i(dt))) >= eps_i + r_i`, so the
+//! ball of radius `r_i` around every point of the path is in the set.
+//!
 //! Halving `u` keeps it CBF-feasible (the constraint set is convex and contains `u = 0` when every
 //! `H >= 0`) and within any input box that contains 0; it shrinks the chord and divides `eps_i` by
 //! four. After `max_halvings` the guard stops the arm (`u = 0`), which is always safe.
 
+use super::provider::ConstraintProvider;
 use crate::geometry::{SafeSet, Vector};
 use crate::kinematics::{Config, Kinematics};
 
@@ -72,11 +78,19 @@ impl<const D: usize> StepGuard<D> {
 
     /// Whether the step to `next_points` is certified (the bound in the module docs), with the
     /// acceleration bounds already in `self.accel`.
-    fn tube_ok(&self, points: &[Vector<D>], ell: &impl SafeSet<D>, dt: f64) -> bool {
+    fn tube_ok(
+        &self,
+        robot: &impl Kinematics<D>,
+        points: &[Vector<D>],
+        ell: &impl SafeSet<D>,
+        dt: f64,
+    ) -> bool {
         // written so that NaN (an overflowed pose or bound) fails every test: fail closed
         for i in 0..points.len() {
             let x1 = &self.next_points[i];
-            if !(ell.min_barrier(x1) >= 0.0) {
+            // each point keeps its own body inside (`point_radius`, 0 in the paper's case)
+            let r = robot.point_radius(i);
+            if !(ell.slack(x1, r) >= 0.0) {
                 return false;
             }
             let eps = self.accel[i] * dt * dt / 8.0;
@@ -86,7 +100,7 @@ impl<const D: usize> StepGuard<D> {
             if eps > 0.0 {
                 let c0 = ell.clearance_bound(&points[i]);
                 let c1 = ell.clearance_bound(x1);
-                if !(c0.min(c1) >= eps) || c0.is_nan() || c1.is_nan() {
+                if !(c0.min(c1) >= eps + r) || c0.is_nan() || c1.is_nan() {
                     return false;
                 }
             }
@@ -106,12 +120,33 @@ impl<const D: usize> StepGuard<D> {
         ell: &impl SafeSet<D>,
         dt: f64,
     ) -> StepOutcome {
+        self.certify_with(robot, q, points, u, ell, &[], dt)
+    }
+
+    /// [`certify`](Self::certify) with the barriers of constraint `providers` too: a step is
+    /// certified only when each provider certifies it as well
+    /// ([`ConstraintProvider::certify`], e.g. every self-collision pair over the whole step).
+    #[allow(clippy::too_many_arguments)]
+    pub fn certify_with(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        points: &[Vector<D>],
+        u: &mut [f64],
+        ell: &impl SafeSet<D>,
+        providers: &[&mut dyn ConstraintProvider<D>],
+        dt: f64,
+    ) -> StepOutcome {
         for halvings in 0..=self.max_halvings {
             self.next.copy_from(q);
             robot.integrate(&mut self.next, u, dt);
             robot.positions(&self.next, &mut self.next_points);
             robot.acceleration_bounds(q, u, dt, &mut self.accel);
-            if self.tube_ok(points, ell, dt) {
+            if self.tube_ok(robot, points, ell, dt)
+                && providers
+                    .iter()
+                    .all(|p| p.certify(points, &self.next_points, &self.accel, dt))
+            {
                 return if halvings == 0 {
                     StepOutcome::Full
                 } else {

@@ -73,6 +73,10 @@ pub struct UrdfRobot {
     pub velocity_limits: Vec<f64>,
     /// The collision bodies.
     pub bodies: Vec<CollisionBody>,
+    /// Per body: the chain frame it moves with (bodies of one frame never move relative to
+    /// each other) and the names of the links whose geometry it covers (for the SRDF's
+    /// disabled self-collision pairs).
+    pub body_links: Vec<(usize, Vec<String>)>,
     /// The base model.
     pub base: BaseModel,
     /// The edge point at the origin of `tip_link`'s frame.
@@ -182,7 +186,7 @@ pub(crate) fn resolve_mesh(
 }
 
 /// A shape as points and spheres in some frame: `(centre, radius)`.
-type Items = Vec<(Vector3<f64>, f64)>;
+use super::fit::{Items, seg_dist};
 
 /// Every vertex of the mesh at `path`, scaled and placed by `t`. Mesh files hold f32
 /// coordinates: a micrometre of slack per vertex covers their rounding.
@@ -210,15 +214,16 @@ fn box_corners(half: [f64; 3], t: &Isometry3<f64>, out: &mut Items) {
     }
 }
 
-/// The collision geometry of `link` as items in the frame `t` maps the link into.
-fn link_items(
+/// The collision element `k` of `link` as items in the frame `t` maps the link into.
+fn element_items(
     link: &urdf_rs::Link,
+    k: usize,
     t: &Isometry3<f64>,
     file: &Path,
     package_dirs: &[PathBuf],
     out: &mut Items,
 ) -> Result<()> {
-    for (k, c) in link.collision.iter().enumerate() {
+    if let Some(c) = link.collision.get(k) {
         let tc = t * pose(&c.origin);
         let what = format!("link {:?} collision {k}", link.name);
         match &c.geometry {
@@ -278,18 +283,6 @@ fn link_items(
     Ok(())
 }
 
-/// Distance from `p` to the segment `[a, b]`.
-fn seg_dist(p: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
-    let d = b - a;
-    let l2 = d.norm_squared();
-    let t = if l2 > 0.0 {
-        ((p - a).dot(&d) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + d * t)).norm()
-}
-
 /// Samples of a prismatic segment end's travel: the distance to a segment is 1-Lipschitz in
 /// its end point, so the largest distance at samples `delta` apart, plus `delta / 2`, bounds it
 /// over the whole travel.
@@ -317,78 +310,6 @@ fn chain_radius(items: &Items, a: &Vector3<f64>, ends: &[Vector3<f64>]) -> f64 {
         }
         _ => f64::INFINITY,
     }
-}
-
-/// A sphere around every item: centred in their bounding box.
-fn bounding_sphere(items: &Items) -> (Vector3<f64>, f64) {
-    let (lo, hi) = items.iter().fold(
-        (
-            Vector3::repeat(f64::INFINITY),
-            Vector3::repeat(f64::NEG_INFINITY),
-        ),
-        |(lo, hi), (c, r)| {
-            (
-                lo.inf(&(c - Vector3::repeat(*r))),
-                hi.sup(&(c + Vector3::repeat(*r))),
-            )
-        },
-    );
-    let centre = (lo + hi) * 0.5;
-    let r = items
-        .iter()
-        .map(|(c, r)| (c - centre).norm() + r)
-        .fold(0.0, f64::max);
-    (centre, r)
-}
-
-/// A capsule around every item along their principal axis (largest eigenvector of the
-/// centres' covariance), with its ends pulled in from the extreme projections by the
-/// fraction of the cross-section radius that gives the smallest covering radius (the ends'
-/// half-spheres then still cover the extremes). For long links off the chain's axis
-/// (a torso with its head, a mast) this is far tighter than a sphere.
-fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
-    let n = items.len() as f64;
-    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
-    let cov = items
-        .iter()
-        .map(|(c, _)| (c - mean) * (c - mean).transpose())
-        .sum::<Matrix3<f64>>()
-        / n;
-    let eig = cov.symmetric_eigen();
-    let k = eig.eigenvalues.imax();
-    let axis = eig.eigenvectors.column(k).into_owned();
-    let axis = if axis.norm() > 0.0 {
-        axis.normalize()
-    } else {
-        Vector3::z()
-    };
-    let (mut tmin, mut tmax, mut rp) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
-    for (c, r) in items {
-        let d = c - mean;
-        let t = d.dot(&axis);
-        tmin = tmin.min(t);
-        tmax = tmax.max(t);
-        rp = rp.max((d - axis * t).norm() + r);
-    }
-    let mut best = (mean, mean, f64::INFINITY);
-    for step in 0..=8 {
-        let s = rp * step as f64 / 8.0;
-        let (t0, t1) = if tmin + s <= tmax - s {
-            (tmin + s, tmax - s)
-        } else {
-            let m = (tmin + tmax) / 2.0;
-            (m, m)
-        };
-        let (p, q) = (mean + axis * t0, mean + axis * t1);
-        let r = items
-            .iter()
-            .map(|(c, r)| seg_dist(c, &p, &q) + r)
-            .fold(0.0, f64::max);
-        if r < best.2 {
-            best = (p, q, r);
-        }
-    }
-    best
 }
 
 /// `text` without its XML comments (generated URDFs keep xacro in comments).
@@ -704,6 +625,8 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     let mut bodies: Vec<CollisionBody> = Vec::new();
     let mut extra: Vec<SerialPoint> = Vec::new();
     let mut extra_body: Vec<(usize, usize, f64)> = Vec::new(); // (ends in extra, radius)
+    let mut chain_links: Vec<(usize, Vec<String>)> = Vec::new();
+    let mut extra_links: Vec<(usize, Vec<String>)> = Vec::new();
     if let Some(r) = opt.radius {
         if !(r.is_finite() && r >= 0.0) {
             return Err(Error::invalid(
@@ -717,70 +640,82 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
                 b: i + 1,
                 radius: r,
             });
+            chain_links.push((points[i].frame, Vec::new()));
         }
     } else {
         for f in 0..=n {
-            let mut items: Items = Vec::new();
             for (g, t, link) in &attach {
-                if *g == f {
-                    link_items(link, t, file, &opt.package_dirs, &mut items)?;
+                if *g != f {
+                    continue;
                 }
-            }
-            if items.is_empty() {
-                continue;
-            }
-            // the chain segment of this frame, in its own coordinates
-            let a = points[point_of[f]].offset;
-            let (ends, b_idx): (Vec<Vector3<f64>>, Option<usize>) = if f < n {
-                let next = &joints[f];
-                match next.kind {
-                    JointKind::Revolute if point_of[f + 1] != point_of[f] => {
-                        (vec![next.origin], Some(point_of[f + 1]))
+                // every collision element its own body (or bodies)
+                for k in 0..link.collision.len() {
+                    let mut items: Items = Vec::new();
+                    element_items(link, k, t, file, &opt.package_dirs, &mut items)?;
+                    if items.is_empty() {
+                        continue;
                     }
-                    JointKind::Prismatic => {
-                        let w = next.rotation * next.axis;
-                        let [lo, hi] = next.limits.expect("prismatic joints have limits");
-                        (
-                            vec![next.origin + w * lo, next.origin + w * hi],
-                            Some(point_of[f + 1]),
-                        )
+                    let covered = vec![link.name.clone()];
+                    // the chain segment of this frame, in its own coordinates
+                    let a = points[point_of[f]].offset;
+                    let (ends, b_idx): (Vec<Vector3<f64>>, Option<usize>) = if f < n {
+                        let next = &joints[f];
+                        match next.kind {
+                            JointKind::Revolute if point_of[f + 1] != point_of[f] => {
+                                (vec![next.origin], Some(point_of[f + 1]))
+                            }
+                            JointKind::Prismatic => {
+                                let w = next.rotation * next.axis;
+                                let [lo, hi] = next.limits.expect("prismatic joints have limits");
+                                (
+                                    vec![next.origin + w * lo, next.origin + w * hi],
+                                    Some(point_of[f + 1]),
+                                )
+                            }
+                            _ => (vec![], None),
+                        }
+                    } else if tip != point_of[n] {
+                        (vec![tip_offset], Some(tip))
+                    } else {
+                        (vec![], None)
+                    };
+                    let free = super::fit::pieces(&items);
+                    let free_volume: f64 = free.iter().map(super::fit::Piece::volume).sum();
+                    // the chain's own segment, when about as tight: no new edge points
+                    let on_chain = b_idx.and_then(|b| {
+                        let rs = chain_radius(&items, &a, &ends);
+                        let seg = super::fit::Piece {
+                            p: a,
+                            q: ends[0],
+                            radius: rs,
+                        };
+                        (seg.volume() <= 1.15 * free_volume).then_some((b, rs))
+                    });
+                    if let Some((b, rs)) = on_chain {
+                        bodies.push(CollisionBody {
+                            a: point_of[f],
+                            b,
+                            radius: rs,
+                        });
+                        chain_links.push((f, covered));
+                        continue;
                     }
-                    _ => (vec![], None),
-                }
-            } else if tip != point_of[n] {
-                (vec![tip_offset], Some(tip))
-            } else {
-                (vec![], None)
-            };
-            let r_seg = b_idx.map(|_| chain_radius(&items, &a, &ends));
-            let (centre, r_sph) = bounding_sphere(&items);
-            let (cap_p, cap_q, r_cap) = principal_capsule(&items);
-            let best_free = r_sph.min(r_cap);
-            match (b_idx, r_seg) {
-                (Some(b), Some(rs)) if rs <= 1.15 * best_free => {
-                    bodies.push(CollisionBody {
-                        a: point_of[f],
-                        b,
-                        radius: rs,
-                    });
-                }
-                _ if r_cap < 0.9 * r_sph => {
-                    extra.push(SerialPoint {
-                        frame: f,
-                        offset: cap_p,
-                    });
-                    extra.push(SerialPoint {
-                        frame: f,
-                        offset: cap_q,
-                    });
-                    extra_body.push((extra.len() - 2, extra.len() - 1, r_cap));
-                }
-                _ => {
-                    extra.push(SerialPoint {
-                        frame: f,
-                        offset: centre,
-                    });
-                    extra_body.push((extra.len() - 1, extra.len() - 1, r_sph));
+                    for piece in free {
+                        extra.push(SerialPoint {
+                            frame: f,
+                            offset: piece.p,
+                        });
+                        if (piece.q - piece.p).norm() > 1e-12 {
+                            extra.push(SerialPoint {
+                                frame: f,
+                                offset: piece.q,
+                            });
+                            extra_body.push((extra.len() - 2, extra.len() - 1, piece.radius));
+                        } else {
+                            extra_body.push((extra.len() - 1, extra.len() - 1, piece.radius));
+                        }
+                        extra_links.push((f, covered.clone()));
+                    }
                 }
             }
         }
@@ -844,11 +779,13 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     let serial = Serial::new("urdf", axes, joints, points)
         .and_then(|s| s.with_rate_limits(velocity.clone()))
         .map_err(|e| err(file, e))?;
+    chain_links.extend(extra_links);
     Ok(UrdfRobot {
         serial,
         joint_names: names,
         velocity_limits: velocity,
         bodies,
+        body_links: chain_links,
         base: opt.base,
         tip,
         warnings: warnings_of(robot, &path, &opt.base_link),

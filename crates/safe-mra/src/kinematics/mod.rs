@@ -193,6 +193,16 @@ pub trait Kinematics<const D: usize> {
             lo.is_finite() || hi.is_finite()
         })
     }
+    /// How far edge point `i` must stay inside the safe set, in metres: the radius of the
+    /// largest body ending at it *beyond* the margin the regions already keep from obstacles
+    /// (0 for a robot whose bodies all share one radius, as in the paper). The filter's rows,
+    /// the step guard, the switching rule and the transition states all keep point `i` this
+    /// deep inside; see [`SafeSet::barrier_margin`](crate::geometry::SafeSet::barrier_margin)
+    /// for why that keeps every body clear.
+    fn point_radius(&self, i: usize) -> f64 {
+        let _ = i;
+        0.0
+    }
     /// Positions of every edge point into `points` (length N_ep).
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]);
     /// Dense view: positions and every Jacobian `dx_i/du` into `state`. Does not allocate.
@@ -244,6 +254,8 @@ pub enum Model {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Robot<const D: usize> {
     model: Model,
+    /// [`Kinematics::point_radius`] per edge point (empty: all 0).
+    point_radius: Vec<f64>,
 }
 
 impl Robot<2> {
@@ -251,6 +263,7 @@ impl Robot<2> {
     pub fn rod(rod: Rod) -> Self {
         Robot {
             model: Model::Rod(rod),
+            point_radius: Vec::new(),
         }
     }
 }
@@ -260,6 +273,7 @@ impl Robot<3> {
     pub fn mra(mra: Mra) -> Self {
         Robot {
             model: Model::Mra(mra),
+            point_radius: Vec::new(),
         }
     }
 }
@@ -278,7 +292,10 @@ impl<const D: usize> Robot<D> {
                 "the mra model needs a 3D workspace",
             )),
             Model::Serial(s) => Self::serial(s),
-            model => Ok(Robot { model }),
+            model => Ok(Robot {
+                model,
+                point_radius: Vec::new(),
+            }),
         }
     }
 
@@ -302,7 +319,32 @@ impl<const D: usize> Robot<D> {
         }
         Ok(Robot {
             model: Model::Serial(chain),
+            point_radius: Vec::new(),
         })
+    }
+
+    /// Gives every edge point its own depth inside the safe set ([`Kinematics::point_radius`]):
+    /// one finite value `>= 0` per edge point, in metres.
+    pub fn with_point_radii(mut self, radii: Vec<f64>) -> Result<Self> {
+        let n = Kinematics::<D>::edge_points(&self);
+        if radii.len() != n {
+            return Err(Error::invalid(
+                "robot",
+                format!("{} point radii for {n} edge points", radii.len()),
+            ));
+        }
+        if let Some(i) = radii.iter().position(|r| !(r.is_finite() && *r >= 0.0)) {
+            return Err(Error::invalid(
+                format!("robot.point_radius[{i}]"),
+                "must be a finite number >= 0",
+            ));
+        }
+        self.point_radius = if radii.iter().all(|r| *r == 0.0) {
+            Vec::new()
+        } else {
+            radii
+        };
+        Ok(self)
     }
 
     /// The model.
@@ -423,6 +465,10 @@ impl<const D: usize> Kinematics<D> for Robot<D> {
     }
     fn joint_rate_limit(&self, j: usize) -> f64 {
         dispatch!(self, r => AnyDim::<D>::joint_rate_limit(r, j))
+    }
+    #[inline]
+    fn point_radius(&self, i: usize) -> f64 {
+        self.point_radius.get(i).copied().unwrap_or(0.0)
     }
     fn positions(&self, q: &Config<D>, points: &mut [Vector<D>]) {
         dispatch!(self, r => AnyDim::<D>::positions(r, q, points))

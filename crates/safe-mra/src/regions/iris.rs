@@ -177,19 +177,43 @@ impl<const D: usize> Inflator<D> {
         seed: &[Vector<D>],
         settings: &IrisSettings,
     ) -> Result<Region<D>> {
+        self.inflate_bodies(scene, seed, &[], settings)
+    }
+
+    /// [`inflate`](Self::inflate) for a seed of bodies: seed point `i` is the centre of a ball
+    /// of radius `radii[i]` (metres beyond `settings.margin`; an empty slice: all 0) that must
+    /// stay in the polytope with the hull of the seed. Every plane `a.x <= b` (unit `a`) is
+    /// kept only when `a.s_i + radii[i] <= b` for every seed point, the exact condition for the
+    /// ball; a seed point closer than `margin + radii[i]` to an obstacle is refused.
+    pub fn inflate_bodies(
+        &mut self,
+        scene: &Scene<D>,
+        seed: &[Vector<D>],
+        radii: &[f64],
+        settings: &IrisSettings,
+    ) -> Result<Region<D>> {
         let t0 = Instant::now();
         if seed.is_empty() {
             return Err(Error::invalid("seed", "needs at least one point"));
         }
+        if !radii.is_empty() && radii.len() != seed.len() {
+            return Err(Error::invalid(
+                "seed",
+                format!("{} radii for {} seed points", radii.len(), seed.len()),
+            ));
+        }
+        let radius = |i: usize| radii.get(i).copied().unwrap_or(0.0);
         let center = seed.iter().fold(Vector::<D>::zeros(), |s, p| s + p) / seed.len() as f64;
-        for p in seed {
-            scene.point_clearance(p, settings.margin).map_err(|e| {
-                Error::Plan(PlanError::SeedNotFree {
-                    index: None,
-                    point: p.as_slice().to_vec(),
-                    why: e,
-                })
-            })?;
+        for (i, p) in seed.iter().enumerate() {
+            scene
+                .point_clearance(p, settings.margin + radius(i))
+                .map_err(|e| {
+                    Error::Plan(PlanError::SeedNotFree {
+                        index: None,
+                        point: p.as_slice().to_vec(),
+                        why: e,
+                    })
+                })?;
         }
         // a small ball at the seed center to start from
         let r0 = 1e-3 * scene.extent();
@@ -210,7 +234,7 @@ impl<const D: usize> Inflator<D> {
         let mut iterations = 0;
         for it in 0..settings.max_iterations.max(1) {
             iterations = it + 1;
-            let poly = self.separate(scene, seed, &l, &d, settings)?;
+            let poly = self.separate(scene, seed, radii, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
             let sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
             let logdet = sol.log_det;
@@ -239,6 +263,7 @@ impl<const D: usize> Inflator<D> {
             None => self.seed_guard(
                 first_poly.as_ref().expect("at least one iteration"),
                 seed,
+                radii,
                 &center,
                 settings,
             )?,
@@ -247,7 +272,7 @@ impl<const D: usize> Inflator<D> {
             sol = refine(&poly, &sol, &settings.mvie)?;
         }
         if !sol.ellipsoid()?.contains(&center) {
-            (poly, sol) = self.seed_guard(&poly, seed, &center, settings)?;
+            (poly, sol) = self.seed_guard(&poly, seed, radii, &center, settings)?;
         }
         Ok(Region {
             seed: seed.to_vec(),
@@ -265,11 +290,18 @@ impl<const D: usize> Inflator<D> {
         &mut self,
         scene: &Scene<D>,
         seed: &[Vector<D>],
+        radii: &[f64],
         l: &Matrix<D>,
         d: &Vector<D>,
         settings: &IrisSettings,
     ) -> Result<Polytope<D>> {
         let margin = settings.margin;
+        // the seed's balls are on the inner side of the unit-normal plane `a.x <= b`
+        let seed_inside = |a: &Vector<D>, b: f64, tol: f64| {
+            seed.iter()
+                .enumerate()
+                .all(|(i, s)| a.dot(s) + radii.get(i).copied().unwrap_or(0.0) <= b - tol)
+        };
         let mut poly = Polytope::new();
         for k in 0..D {
             let mut e = Vector::<D>::zeros();
@@ -334,7 +366,7 @@ impl<const D: usize> Inflator<D> {
             if ok {
                 a /= a.norm();
                 let b = support_offset(&a, &ob.vertices, margin);
-                ok = seed.iter().all(|s| a.dot(s) <= b - 1e-12 * scale);
+                ok = seed_inside(&a, b, 1e-12 * scale);
                 if ok {
                     poly.push(a, b);
                 }
@@ -348,7 +380,7 @@ impl<const D: usize> Inflator<D> {
                     })
                 })?;
                 let b = support_offset(&a, &ob.vertices, margin);
-                if seed.iter().any(|s| a.dot(s) > b) {
+                if !seed_inside(&a, b, 0.0) {
                     return Err(PlanError::SeedNotFree {
                         index: None,
                         point: seed[0].as_slice().to_vec(),
@@ -439,12 +471,18 @@ impl<const D: usize> Inflator<D> {
         &mut self,
         poly: &Polytope<D>,
         seed: &[Vector<D>],
+        radii: &[f64],
         center: &Vector<D>,
         settings: &IrisSettings,
     ) -> Result<(Polytope<D>, Mvie<D>)> {
         let reach = seed
             .iter()
-            .map(|s| (s - center).abs())
+            .enumerate()
+            .map(|(i, s)| {
+                (s - center)
+                    .abs()
+                    .add_scalar(radii.get(i).copied().unwrap_or(0.0))
+            })
             .fold(Vector::<D>::zeros(), |m, v| m.sup(&v));
         let mut half = poly
             .normals

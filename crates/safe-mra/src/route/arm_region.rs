@@ -12,7 +12,7 @@
 //! polytope-and-MVIE region.
 
 use crate::error::{PlanError, Result};
-use crate::geometry::{Ellipsoid, Matrix, Polytope, Vector, linalg::lower_inverse};
+use crate::geometry::{Ellipsoid, Matrix, Polytope, SafeSet, Vector, linalg::lower_inverse};
 use crate::kinematics::{Config, Kinematics};
 use crate::regions::{Inflator, IrisSettings, Region};
 use crate::scene::Scene;
@@ -31,13 +31,25 @@ pub fn arm_region<const D: usize>(
 ) -> Result<Region<D>> {
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut pts);
-    let region = inflator.inflate(scene, &pts, iris)?;
+    // each edge point holds its own body (its radius beyond the regions' margin)
+    let radii: Vec<f64> = (0..pts.len()).map(|i| robot.point_radius(i)).collect();
+    let radii = if radii.iter().all(|r| *r == 0.0) {
+        &[][..]
+    } else {
+        &radii[..]
+    };
+    let radius = |i: usize| radii.get(i).copied().unwrap_or(0.0);
+    let region = inflator.inflate_bodies(scene, &pts, radii, iris)?;
     let Some(margin) = margin else {
         // polytope safe sets (no margin asked of the ellipsoid): the separating planes hold the
         // seed's hull by construction, but a height cap on the region (`iris.bounds`) can cut
         // an arm that reaches above it; then the region is inflated without the cap
         let slack = 1e-9 * scene.extent();
-        let inside = |r: &Region<D>| pts.iter().all(|p| r.polytope.contains(p, -slack));
+        let inside = |r: &Region<D>| {
+            pts.iter()
+                .enumerate()
+                .all(|(i, p)| r.polytope.slack(p, radius(i)) >= -slack)
+        };
         if inside(&region) || iris.bounds.is_none() {
             return Ok(region);
         }
@@ -45,7 +57,7 @@ pub fn arm_region<const D: usize>(
             bounds: None,
             ..*iris
         };
-        let region = inflator.inflate(scene, &pts, &uncapped)?;
+        let region = inflator.inflate_bodies(scene, &pts, radii, &uncapped)?;
         if !inside(&region) {
             return Err(PlanError::ArmDoesNotFit {
                 what,
@@ -56,7 +68,12 @@ pub fn arm_region<const D: usize>(
         }
         return Ok(region);
     };
-    if pts.iter().all(|p| region.ellipsoid.barrier(p) >= margin) {
+    let holds = |e: &Ellipsoid<D>, i: usize, p: &Vector<D>| e.slack(p, radius(i)) >= margin;
+    if pts
+        .iter()
+        .enumerate()
+        .all(|(i, p)| holds(&region.ellipsoid, i, p))
+    {
         return Ok(region);
     }
     let (l, _) = region.shape;
@@ -78,7 +95,7 @@ pub fn arm_region<const D: usize>(
         radius: iris.margin,
     })?;
     let ellipsoid = Ellipsoid::from_shape(&ls, ds)?;
-    if let Some(i) = pts.iter().position(|p| ellipsoid.barrier(p) < margin) {
+    if let Some(i) = (0..pts.len()).find(|&i| !holds(&ellipsoid, i, &pts[i])) {
         return Err(PlanError::ArmDoesNotFit {
             what,
             point: Some((i + 1, pts[i].as_slice().to_vec())),

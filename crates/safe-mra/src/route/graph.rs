@@ -29,7 +29,7 @@ pub(crate) struct Graph<'a, const D: usize, R: Kinematics<D>> {
     pub goal: &'a Config<D>,
     pub settings: RouteSettings,
     pub inflator: Inflator<D>,
-    solver: TransitionSolver<D>,
+    pub(crate) solver: TransitionSolver<D>,
     pub regions: Vec<Region<D>>,
     adj: Vec<Vec<(usize, f64)>>,
     witness: HashMap<(usize, usize), Config<D>>,

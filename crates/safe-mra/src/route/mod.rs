@@ -23,8 +23,9 @@ pub mod seeding;
 pub use arm_region::arm_region;
 pub use grid::Grid;
 pub use intersect::{deepest_point, deepest_polytope_point};
-pub use seeding::body_offsets;
+pub use seeding::{body_offsets, body_seed};
 
+use crate::control::SelfCollision;
 use crate::error::{Error, PlanError, Result};
 use crate::geometry::Vector;
 use crate::kinematics::{Config, Kinematics};
@@ -157,7 +158,29 @@ pub fn plan<const D: usize, R: Kinematics<D>>(
         Some(s) => Between::Seeds(s),
         None => Between::Automatic,
     };
-    plan_between(scene, robot, start, goal, between, settings)
+    plan_between(scene, robot, start, goal, between, settings, None)
+}
+
+/// [`plan`] (through `regions` when given, as [`plan_through`]) whose transition states also
+/// keep the controller's self-collision `pairs` apart (by the transition margin), so that the
+/// filter, which keeps them apart at every step, can reach each one.
+#[allow(clippy::too_many_arguments)]
+pub fn plan_avoiding_self<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    seeds: Option<&[Vec<Vector<D>>]>,
+    regions: Option<&[Region<D>]>,
+    settings: &RouteSettings,
+    pairs: Option<&SelfCollision<D>>,
+) -> Result<Plan<D>> {
+    let between = match (regions, seeds) {
+        (Some(r), _) => Between::Regions(r),
+        (None, Some(s)) => Between::Seeds(s),
+        (None, None) => Between::Automatic,
+    };
+    plan_between(scene, robot, start, goal, between, settings, pairs)
 }
 
 /// As [`plan`], through given regions (saved ones, checked against the scene by
@@ -178,6 +201,7 @@ pub fn plan_through<const D: usize, R: Kinematics<D>>(
         goal,
         Between::Regions(regions),
         settings,
+        None,
     )
 }
 
@@ -196,8 +220,9 @@ fn plan_between<const D: usize, R: Kinematics<D>>(
     goal: &Config<D>,
     between: Between<'_, D>,
     settings: &RouteSettings,
+    pairs: Option<&SelfCollision<D>>,
 ) -> Result<Plan<D>> {
-    let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind);
+    let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind, pairs);
     match settings.safe_set {
         SafeSetKind::Auto => match with(SafeSetKind::Ellipsoid) {
             Err(Error::Plan(ell)) => match with(SafeSetKind::Polytope) {
@@ -240,6 +265,7 @@ fn reach_bounds<const D: usize>(
     Some((lo, hi))
 }
 
+#[allow(clippy::too_many_arguments)]
 fn plan_with<const D: usize, R: Kinematics<D>>(
     scene: &Scene<D>,
     robot: &R,
@@ -248,8 +274,10 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     between: Between<'_, D>,
     settings: &RouteSettings,
     kind: SafeSetKind,
+    pairs: Option<&SelfCollision<D>>,
 ) -> Result<Plan<D>> {
     let mut g = Graph::new(kind, scene, robot, start, goal, settings);
+    g.solver.self_pairs = pairs.cloned();
     let margin = settings.transition.margin;
     let mut iris: IrisSettings = settings.iris;
     if iris.bounds.is_none() {
@@ -293,7 +321,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     }
     // automatic seeding: body seeds along a path of the base
     let driven = robot.base_axes().to_vec();
-    let body = body_offsets(robot, start);
+    let (body, body_radii) = body_seed(robot, start);
     let mut inter = iris;
     let mut lift = Vector::<D>::zeros();
     if driven.len() < D {
@@ -309,7 +337,9 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
                 .fold((0.0f64, 0.0f64), |(a, b), o| (a.min(o[k]), b.max(o[k])));
             let span = bmax - bmin;
             if span > 0.0 {
-                let m = settings.body_cap * span + settings.iris.margin;
+                // the cap clears the body seed's own radii too (each body its own radius)
+                let widest = body_radii.iter().fold(0.0f64, |a, r| a.max(*r));
+                let m = settings.body_cap * span + settings.iris.margin + widest;
                 lo[k] = lo[k].max(start.base[k] + bmin - m);
                 hi[k] = hi[k].min(start.base[k] + bmax + m);
                 lift[k] = settings.body_lift * span;
@@ -330,6 +360,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
         uncapped,
         lift,
         body,
+        body_radii,
         driven,
         max_regions: settings.max_regions,
     }

@@ -47,6 +47,15 @@ use crate::rng::SplitMix;
 /// never change (to 1e-9 of the reach) are the body seed. Always contains the base's own zero
 /// offset first.
 pub fn body_offsets<const D: usize>(robot: &impl Kinematics<D>, q: &Config<D>) -> Vec<Vector<D>> {
+    body_seed(robot, q).0
+}
+
+/// [`body_offsets`] with each offset's own body radius beyond the regions' margin
+/// ([`Kinematics::point_radius`] of its edge point; the base's first).
+pub fn body_seed<const D: usize>(
+    robot: &impl Kinematics<D>,
+    q: &Config<D>,
+) -> (Vec<Vector<D>>, Vec<f64>) {
     let n = robot.edge_points();
     let mut rng = SplitMix::new(0xb0d1);
     let mut reference = vec![Vector::<D>::zeros(); n];
@@ -69,13 +78,15 @@ pub fn body_offsets<const D: usize>(robot: &impl Kinematics<D>, q: &Config<D>) -
         }
     }
     let mut out = vec![Vector::<D>::zeros()];
+    let mut radii = vec![robot.point_radius(0)];
     for i in 0..n {
         let off = reference[i] - q.base;
         if fixed[i] && off.norm() > tol {
             out.push(off);
+            radii.push(robot.point_radius(i));
         }
     }
-    out
+    (out, radii)
 }
 
 /// The automatic seeding of one plan.
@@ -88,6 +99,8 @@ pub(crate) struct Seeder<'g, 'a, const D: usize, R: Kinematics<D>> {
     /// How far automatic body seeds are raised above the base (along undriven axes).
     pub lift: Vector<D>,
     pub body: Vec<Vector<D>>,
+    /// Each body offset's own radius beyond the regions' margin.
+    pub body_radii: Vec<f64>,
     pub driven: Vec<usize>,
     pub max_regions: usize,
 }
@@ -97,12 +110,15 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
     /// that is not free: then `None`).
     fn seed_at(&self, b: &Vector<D>) -> Option<Vec<Vector<D>>> {
         let scene = self.graph.scene;
-        let r = self.graph.settings.iris.margin;
+        let m = self.graph.settings.iris.margin;
         // raised along the axes the base cannot drive (see the module docs)
         let b = &(b + self.lift);
-        scene.point_clearance(b, r).ok()?;
+        // each body its own radius: the base's, then the wider of the segment's two ends
+        let r0 = m + self.body_radii[0];
+        scene.point_clearance(b, r0).ok()?;
         let mut seed = vec![*b];
-        for off in &self.body[1..] {
+        for (off, ri) in self.body[1..].iter().zip(&self.body_radii[1..]) {
+            let r = r0.max(m + ri);
             // the longest free prefix of the segment, in eighths
             let mut best = None;
             for k in (1..=8).rev() {

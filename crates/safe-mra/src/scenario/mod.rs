@@ -32,6 +32,7 @@ pub use robot::{JointSpec, MAX_EDGE_POINTS, ModelKind, RobotSpec};
 
 use crate::error::{Error, Result, check_finite};
 use crate::geometry::Vector;
+use crate::import::CollisionBody;
 use crate::kinematics::{Config, Kinematics, Robot};
 use crate::regions::IrisSettings;
 use crate::route::RouteSettings;
@@ -245,7 +246,8 @@ pub struct Problem<const D: usize> {
     pub verify_obstacles: Vec<VerifyObstacle<D>>,
     /// The robot.
     pub robot: Robot<D>,
-    /// Link radius.
+    /// The regions' margin from obstacles: the smallest body radius (each edge point keeps its
+    /// own body's excess over it, [`Kinematics::point_radius`]).
     pub radius: f64,
     /// Start configuration.
     pub start: Config<D>,
@@ -273,6 +275,12 @@ pub struct Problem<const D: usize> {
     /// Warnings about the input that do not stop the run (a URDF link without collision
     /// geometry, a joint held outside its limits); `summary.json` lists them.
     pub warnings: Vec<String>,
+    /// Self-collision rows of the controller (URDF robots; `None` for the paper's models):
+    /// the body pairs [`self_pairs`] keeps.
+    pub self_collision: Option<crate::control::SelfCollision<D>>,
+    /// Per body of `bodies`: its chain frame and the links it covers (URDF robots; empty for
+    /// the paper's models).
+    pub body_links: Vec<(usize, Vec<String>)>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -534,8 +542,14 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     }
     let (scene, verify_obstacles) = scene_of::<D>(&file.workspace, &file.obstacles, dir)?;
     let built = file.robot.build_robot::<D>(dir)?;
-    let robot = built.robot.clone();
+    // each body its own radius: the regions keep the smallest from obstacles, and every edge
+    // point stays as much deeper inside its safe set as its widest body exceeds that
     let radius = built.radius;
+    let robot = built.robot.clone().with_point_radii(point_radii(
+        &built.bodies,
+        built.robot.edge_points(),
+        radius,
+    ))?;
     let config = |c: &ConfigSpec, what: &str| -> Result<Config<D>> {
         let nj = robot.joint_count();
         let Some(base_kind) = built.base else {
@@ -712,7 +726,19 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     } else {
         (0..D).map(|k| format!("base_{k}")).collect()
     };
-    let warnings = built.warnings;
+    let mut warnings = built.warnings;
+    let body_links = built.body_links.clone();
+    let self_collision = (!built.body_links.is_empty()).then(|| {
+        let (sc, notes) = self_pairs(
+            &built.bodies,
+            &built.body_links,
+            built.disabled_pairs.as_deref(),
+            &robot,
+            &[&start, &goal],
+        );
+        warnings.extend(notes);
+        sc
+    });
     let geometry = match (D, built.geometry) {
         (3, Some(g)) => {
             let obstacles = verify_obstacles
@@ -733,6 +759,8 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     Ok(Problem {
         geometry,
         warnings,
+        self_collision,
+        body_links,
         joint_names,
         base_names,
         bodies,
@@ -753,6 +781,8 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
 
 /// The configuration must lie strictly inside the workspace and every body clear of every
 /// obstacle.
+///
+/// (See [`point_radii`] for how each body keeps its own radius afterwards.)
 fn check_free<const D: usize>(
     scene: &Scene<D>,
     obstacles: &[VerifyObstacle<D>],
@@ -810,4 +840,91 @@ fn check_free<const D: usize>(
         }
     }
     Ok(())
+}
+
+/// Each edge point's depth inside its safe set ([`Kinematics::point_radius`]): the largest
+/// radius of a body ending at it, less the regions' `margin` (the smallest radius). A body
+/// whose two ends keep their depth is clear (the argument at
+/// [`SafeSet::barrier_margin`](crate::geometry::SafeSet::barrier_margin)).
+pub fn point_radii(bodies: &[CollisionBody], n_ep: usize, margin: f64) -> Vec<f64> {
+    let mut r = vec![0.0f64; n_ep];
+    for b in bodies {
+        for i in [b.a, b.b] {
+            if let Some(v) = r.get_mut(i) {
+                *v = v.max(b.radius - margin);
+            }
+        }
+    }
+    r
+}
+
+/// The controller's self-collision pairs of a URDF robot's `bodies` (with their frames and
+/// covered links, `links`), and the warnings to show. A pair is left out when
+/// - both bodies move with one chain frame (they never move relative to each other);
+/// - with an SRDF (`disabled`): every pair of links the two bodies cover is disabled there
+///   (MoveIt's allowed-collision matrix) or is one link;
+/// - without one: their frames are joined by one joint (adjacent links);
+/// - the fitted bodies already overlap in one of `keep_clear` (the start and the goal): the
+///   fitted capsules are wider than the links, and a row that holds at neither could not be
+///   kept; the verifier still checks those links' true geometry. Each such pair is a warning.
+pub fn self_pairs<const D: usize>(
+    bodies: &[CollisionBody],
+    links: &[(usize, Vec<String>)],
+    disabled: Option<&[(String, String)]>,
+    robot: &Robot<D>,
+    keep_clear: &[&Config<D>],
+) -> (crate::control::SelfCollision<D>, Vec<String>) {
+    use crate::control::{Capsule, SelfCollision};
+    let capsules: Vec<Capsule> = bodies
+        .iter()
+        .map(|b| Capsule {
+            a: b.a,
+            b: b.b,
+            radius: b.radius,
+        })
+        .collect();
+    let is_disabled = |x: &str, y: &str| {
+        x == y
+            || disabled.is_some_and(|d| {
+                d.iter()
+                    .any(|(a, b)| (a == x && b == y) || (a == y && b == x))
+            })
+    };
+    let mut pairs = Vec::new();
+    for i in 0..bodies.len() {
+        for j in i + 1..bodies.len() {
+            let ((fi, li), (fj, lj)) = (&links[i], &links[j]);
+            if fi == fj {
+                continue;
+            }
+            let exempt = match disabled {
+                Some(_) => li.iter().all(|x| lj.iter().all(|y| is_disabled(x, y))),
+                None => fi.abs_diff(*fj) == 1,
+            };
+            if !exempt {
+                pairs.push((i, j));
+            }
+        }
+    }
+    let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
+    let mut kept = Vec::new();
+    let mut notes = Vec::new();
+    let name = |k: usize| links[k].1.join("+");
+    'pair: for (k, &(i, j)) in pairs.iter().enumerate() {
+        for q in keep_clear {
+            robot.positions(q, &mut pts);
+            let one = SelfCollision::<D>::new(capsules.clone(), vec![pairs[k]]);
+            if !(one.min_barrier(&pts) > 0.0) {
+                notes.push(format!(
+                    "the fitted bodies of {} and {} overlap at the start or the goal: the controller \
+                     does not keep that pair apart (the verifier checks their true geometry)",
+                    name(i),
+                    name(j)
+                ));
+                continue 'pair;
+            }
+        }
+        kept.push((i, j));
+    }
+    (SelfCollision::new(capsules, kept), notes)
 }

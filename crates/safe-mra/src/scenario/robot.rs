@@ -94,7 +94,8 @@ pub struct BuiltRobot<const D: usize> {
     pub urdf_names: Vec<String>,
     /// The collision bodies.
     pub bodies: Vec<CollisionBody>,
-    /// The largest body radius: every region keeps this far from obstacles.
+    /// The smallest body radius: every region keeps this far from obstacles (each edge point
+    /// keeps its own body's excess over it: [`point_radii`](super::point_radii)).
     pub radius: f64,
     /// The URDF base model, if any.
     pub base: Option<BaseModel>,
@@ -102,6 +103,12 @@ pub struct BuiltRobot<const D: usize> {
     pub geometry: Option<crate::verify::geometry::TrueGeometry>,
     /// What the robot file says that a user should know ([`crate::import::UrdfRobot::warnings`]).
     pub warnings: Vec<String>,
+    /// For a URDF robot: each body's chain frame and covered links
+    /// ([`crate::import::UrdfRobot::body_links`]); empty for the paper's models, which have no
+    /// self-collision model.
+    pub body_links: Vec<(usize, Vec<String>)>,
+    /// The SRDF's disabled self-collision pairs, if `[robot] srdf` names one.
+    pub disabled_pairs: Option<Vec<(String, String)>>,
 }
 
 /// One joint of a `chain`.
@@ -164,6 +171,8 @@ impl RobotSpec {
                 warnings: vec![],
                 radius: r,
                 base: None,
+                body_links: vec![],
+                disabled_pairs: None,
             });
         }
         if D != 3 {
@@ -221,7 +230,12 @@ impl RobotSpec {
             disabled.as_deref(),
         )
         .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?;
-        let radius = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
+        let radius = u
+            .bodies
+            .iter()
+            .map(|b| b.radius)
+            .fold(f64::INFINITY, f64::min);
+        let radius = if radius.is_finite() { radius } else { 0.0 };
         let robot = Robot::new(Model::Serial(u.serial))?;
         Ok(BuiltRobot {
             robot,
@@ -242,6 +256,8 @@ impl RobotSpec {
             base: Some(u.base),
             geometry: Some(geometry),
             warnings: u.warnings,
+            body_links: u.body_links,
+            disabled_pairs: disabled,
         })
     }
 

@@ -18,7 +18,8 @@ mod recovery;
 pub use record::{RECORD_BUDGET_BYTES, Trajectory};
 
 use crate::control::{
-    FilterParams, FilterStatus, SafetyFilter, StepGuard, StepOutcome, proportional,
+    ConstraintProvider, FilterParams, FilterStatus, SafetyFilter, StepGuard, StepOutcome,
+    proportional,
 };
 use crate::error::{Error, Result};
 use crate::geometry::{SafeSet, Vector};
@@ -345,6 +346,20 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     settings: &SimSettings,
     observer: &mut dyn Observer<D>,
 ) -> Result<(Trajectory<D>, SimReport)> {
+    simulate_with(robot, sets, &mut [], waypoints, start, settings, observer)
+}
+
+/// [`simulate`] with the rows of constraint `providers` (self-collision pairs, ...) in every
+/// control step's filter and step guard.
+pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
+    robot: &R,
+    sets: &[S],
+    providers: &mut [&mut dyn ConstraintProvider<D>],
+    waypoints: &[Config<D>],
+    start: &Config<D>,
+    settings: &SimSettings,
+    observer: &mut dyn Observer<D>,
+) -> Result<(Trajectory<D>, SimReport)> {
     check_inputs(robot, sets, waypoints, start, settings)?;
     let n = robot.edge_points();
     let m = robot.inputs();
@@ -444,7 +459,7 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         if fresh {
             // the state reached (step 0: the start), against the region in force
             for (i, p) in pts.iter().enumerate() {
-                barrier[i] = set.min_barrier(p);
+                barrier[i] = set.slack(p, robot.point_radius(i));
                 distance[i] = set.boundary_distance(p);
                 rep.min_barrier = rep.min_barrier.min(barrier[i]);
             }
@@ -485,7 +500,10 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         // Algorithm 1's switching test
         if !last
             && d_target <= settings.waypoint_tolerance
-            && pts.iter().all(|p| sets[region + 1].min_barrier(p) >= 0.0)
+            && pts
+                .iter()
+                .enumerate()
+                .all(|(i, p)| sets[region + 1].slack(p, robot.point_radius(i)) >= 0.0)
         {
             region += 1;
             rep.regions_visited = region + 1;
@@ -529,9 +547,9 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         let goal_of_step = aims.last().unwrap_or(&waypoints[region]);
         proportional(robot, &q, goal_of_step, settings.gain, &mut nominal);
         let t0 = Instant::now();
-        let mut out = filter.filter(robot, &q, set, &nominal, &params);
+        let mut out = filter.filter_with(robot, &q, set, providers, &nominal, &params);
         if matches!(&out, Ok(o) if o.status != FilterStatus::Optimal) && params.margin > 0.0 {
-            out = filter.filter(robot, &q, set, &nominal, &plain);
+            out = filter.filter_with(robot, &q, set, providers, &nominal, &plain);
         }
         let out = match out {
             Ok(out) => out,
@@ -548,12 +566,13 @@ pub fn simulate<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         u.copy_from_slice(out.u);
         active.clear();
         active.extend_from_slice(out.active);
-        match guard.certify(
+        match guard.certify_with(
             robot,
             &q,
             &filter.kinematics().points,
             &mut u,
             set,
+            providers,
             settings.dt,
         ) {
             StepOutcome::Full => {}
@@ -584,6 +603,18 @@ pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
     settings: &SimSettings,
     observer: &mut dyn Observer<D>,
 ) -> Result<(Trajectory<D>, SimReport)> {
+    simulate_plan_with(robot, plan, &mut [], start, settings, observer)
+}
+
+/// [`simulate_plan`] with the rows of constraint `providers` ([`simulate_with`]).
+pub fn simulate_plan_with<const D: usize, R: Kinematics<D>>(
+    robot: &R,
+    plan: &crate::route::Plan<D>,
+    providers: &mut [&mut dyn ConstraintProvider<D>],
+    start: &Config<D>,
+    settings: &SimSettings,
+    observer: &mut dyn Observer<D>,
+) -> Result<(Trajectory<D>, SimReport)> {
     use crate::route::SafeSetKind;
     if let Some(&bad) = plan.route.iter().find(|&&i| i >= plan.regions.len()) {
         return Err(Error::invalid(
@@ -598,7 +629,15 @@ pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
                 .iter()
                 .map(|&i| plan.regions[i].polytope.clone())
                 .collect();
-            simulate(robot, &sets, &plan.waypoints, start, settings, observer)
+            simulate_with(
+                robot,
+                &sets,
+                providers,
+                &plan.waypoints,
+                start,
+                settings,
+                observer,
+            )
         }
         SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
             let sets: Vec<_> = plan
@@ -606,7 +645,15 @@ pub fn simulate_plan<const D: usize, R: Kinematics<D>>(
                 .iter()
                 .map(|&i| plan.regions[i].ellipsoid.clone())
                 .collect();
-            simulate(robot, &sets, &plan.waypoints, start, settings, observer)
+            simulate_with(
+                robot,
+                &sets,
+                providers,
+                &plan.waypoints,
+                start,
+                settings,
+                observer,
+            )
         }
     }
 }

@@ -16,6 +16,7 @@
 //! feasible, so the result is always a certified transition state. Failure is reported with the
 //! best barrier value reached, never hidden.
 
+use crate::control::{ConstraintProvider, SelfCollision};
 use crate::geometry::SafeSet;
 use crate::kinematics::{Config, KinState, Kinematics, wrap_angle};
 use mra_qp::{Problem, QpWorkspace, Status};
@@ -61,7 +62,18 @@ pub struct TransitionSolver<const D: usize> {
     hi: Vec<f64>,
     step: Vec<f64>,
     pts: Vec<crate::geometry::Vector<D>>,
+    /// Self-collision pairs every transition state keeps apart by the margin too (URDF robots:
+    /// the pairs the controller keeps apart, so that it can reach the state).
+    pub self_pairs: Option<SelfCollision<D>>,
+    /// Added to the pairs' barriers so that `margin` asks [`SELF_MARGIN`] of them.
+    self_offset: f64,
 }
+
+/// Self-collision pairs closer than this (m) are linearized in each SQP step.
+const SELF_ACTIVATION: f64 = 0.25;
+/// What transition states keep between self-collision pairs (m), instead of the safe sets'
+/// margin: pairs start close (an arm folded at its side), and the filter only needs room.
+const SELF_MARGIN: f64 = 0.005;
 
 impl<const D: usize> TransitionSolver<D> {
     /// Buffers for `robot`.
@@ -79,10 +91,13 @@ impl<const D: usize> TransitionSolver<D> {
             hi: vec![0.0; m + 1],
             step: vec![0.0; m + 1],
             pts: vec![crate::geometry::Vector::<D>::zeros(); n],
+            self_pairs: None,
+            self_offset: 0.0,
         }
     }
 
-    /// The smallest barrier value over every edge point and ellipsoid at `q`.
+    /// The smallest barrier value over every edge point and ellipsoid at `q`, each point less
+    /// the level that holds its own body ([`SafeSet::slack`] of [`Kinematics::point_radius`]).
     pub fn min_barrier<S: SafeSet<D>>(
         &mut self,
         robot: &impl Kinematics<D>,
@@ -92,9 +107,12 @@ impl<const D: usize> TransitionSolver<D> {
         robot.positions(q, &mut self.pts);
         let mut h = f64::INFINITY;
         for e in ells {
-            for p in &self.pts {
-                h = h.min(e.min_barrier(p));
+            for (i, p) in self.pts.iter().enumerate() {
+                h = h.min(e.slack(p, robot.point_radius(i)));
             }
+        }
+        if let Some(sc) = &self.self_pairs {
+            h = h.min(sc.min_barrier(&self.pts) + self.self_offset);
         }
         h
     }
@@ -117,6 +135,7 @@ impl<const D: usize> TransitionSolver<D> {
         for e in ells {
             for i in 0..self.kin.points.len() {
                 let x = self.kin.points[i];
+                let depth = e.barrier_margin(robot.point_radius(i));
                 for k in 0..e.barriers() {
                     let g = e.gradient_at(k, &x);
                     for j in 0..m {
@@ -129,7 +148,29 @@ impl<const D: usize> TransitionSolver<D> {
                     if with_tau {
                         self.a.push(-1.0);
                     }
-                    self.b.push(shift - e.barrier_at(k, &x));
+                    self.b.push(shift + depth - e.barrier_at(k, &x));
+                }
+            }
+        }
+        if let Some(sc) = self.self_pairs.as_mut() {
+            // self-collision pairs near enough to matter within a step, linearized the same way
+            sc.activation = SELF_ACTIVATION;
+            if sc.update(&self.kin.points) {
+                for k in 0..sc.rows() {
+                    let (_, h, terms) = sc.row(k);
+                    for j in 0..m {
+                        let mut v = 0.0;
+                        for t in terms {
+                            for r in 0..D {
+                                v += t.g[r] * self.kin.jac(t.point, r, j);
+                            }
+                        }
+                        self.a.push(v);
+                    }
+                    if with_tau {
+                        self.a.push(-1.0);
+                    }
+                    self.b.push(shift - (h + self.self_offset));
                 }
             }
         }
@@ -186,6 +227,7 @@ impl<const D: usize> TransitionSolver<D> {
         }
         let mut trial = init.clone();
         let margin = settings.margin;
+        self.self_offset = margin - SELF_MARGIN;
         // Phase 1: maximize tau = min barrier.
         let mut h = self.min_barrier(robot, &q, ells);
         let mut trust = settings.trust;

@@ -1,0 +1,444 @@
+//! Constraint providers: rows of the CBF-QP beyond the safe set's (paper eq. 12 keeps edge
+//! points in one convex set; a robot also must not hit itself, later the floor or a moving
+//! obstacle). A provider owns barriers `h_k(x_1 .. x_N) >= 0` of the edge points whose time
+//! derivative is linear in the edge-point velocities,
+//!
+//! ```text
+//! dh_k/dt = sum_t g_t . v_{i_t}        (a few terms per row)
+//! ```
+//!
+//! so every row is `sum_t g_t^T J_{i_t} u >= -alpha h_k`, linear in the input, and is built from
+//! the kinematics' fast view (one [`gradient_row`](crate::kinematics::Kinematics::gradient_row)
+//! per term) only when the active set needs it. The filter asks a provider for its rows after
+//! [`update`](ConstraintProvider::update) at the step's edge points; the step guard asks it to
+//! [`certify`](ConstraintProvider::certify) the held step between the samples. A new kind of row
+//! is one new type implementing this trait; neither the filter nor the guard changes.
+
+use crate::geometry::Vector;
+
+/// One term `g . v_point` of a row's derivative.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Term<const D: usize> {
+    /// The edge point whose velocity the term takes.
+    pub point: usize,
+    /// Its workspace coefficient.
+    pub g: Vector<D>,
+}
+
+/// Most terms a row has (a pair of segments: two ends each).
+pub const MAX_TERMS: usize = 4;
+
+/// A source of CBF rows over the edge points (see the module docs).
+pub trait ConstraintProvider<const D: usize> {
+    /// What the rows are, for reports ("self-collision").
+    fn name(&self) -> &'static str;
+    /// Evaluates the barriers at the edge points `points` and keeps the rows the QP needs
+    /// (those within an activation distance). Returns `false` when a barrier or gradient is
+    /// not finite or undefined: the filter then stops (fails closed). Does not allocate.
+    fn update(&mut self, points: &[Vector<D>]) -> bool;
+    /// Rows kept by the last [`update`](Self::update).
+    fn rows(&self) -> usize;
+    /// Row `k` (`k < rows()`): its stable key (the same barrier has the same key at every
+    /// step, so the filter's warm start can carry it), its barrier value `h` (`>= 0` is safe)
+    /// and its derivative's terms.
+    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]);
+    /// The row with stable key `key`, if the last update kept it.
+    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])>;
+    /// Whether the held step from `before` to `after` (edge points at both samples, with the
+    /// model's acceleration bounds `accel` over `dt`) keeps every barrier of the provider
+    /// `>= 0` for the whole step, not only at the samples. Fails closed on non-finite input.
+    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool;
+}
+
+/// A capsule body between two edge points (a sphere when both are the same).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capsule {
+    /// First edge point.
+    pub a: usize,
+    /// Second edge point.
+    pub b: usize,
+    /// Radius (m).
+    pub radius: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Row<const D: usize> {
+    key: usize,
+    h: f64,
+    terms: [Term<D>; MAX_TERMS],
+    len: usize,
+}
+
+/// Self-collision: one barrier per pair of capsule bodies that may meet,
+/// `h = dist(segment_P, segment_Q) - r_P - r_Q - margin`.
+///
+/// # The row
+/// With `p = (1-s) x_a + s x_b` and `q = (1-t) x_c + t x_d` the closest points of the two
+/// segments and `n = (p - q) / |p - q|`, the distance's derivative is `n . (v_p - v_q)` with `s`
+/// and `t` held (the envelope theorem: the distance is a minimum over `(s, t)`), and
+/// `v_p = (1-s) v_a + s v_b`: four terms, linear in the edge-point velocities and so in `u`.
+/// Pairs farther than `activation` get no row this step (their bounding spheres are checked
+/// first, so a far pair costs one distance). Axes that cross (`|p - q| = 0`, the bodies deep in
+/// each other) have no direction to push: the update fails and the filter stops.
+///
+/// # Between samples
+/// Every point of a segment moves no faster than its faster end, and an edge point moving with
+/// `|d^2 x / dt^2| <= A` over a step of length `dt` has speed at most
+/// `|x(dt) - x(0)| / dt + A dt` (its velocity is within `A dt` of the mean). The distance of two
+/// segments is then Lipschitz in time with `L` the sum of the two bodies' end-speed bounds, so
+/// over the step it is at least `min(h(0), h(dt), (h(0) + h(dt) - L dt) / 2)`; the guard
+/// certifies a step when that is `>= 0` for every pair.
+#[derive(Clone, Debug)]
+pub struct SelfCollision<const D: usize> {
+    bodies: Vec<Capsule>,
+    pairs: Vec<(usize, usize)>,
+    /// Pairs closer than this get a row (m, default 0.1).
+    pub activation: f64,
+    /// Kept between the bodies beyond their radii (m, default 0).
+    pub margin: f64,
+    rows: Vec<Row<D>>,
+    /// per pair: its row this step (`usize::MAX`: none)
+    slot: Vec<usize>,
+}
+
+/// Closest points of the segments `[p0, p1]` and `[q0, q1]`: parameters `(s, t)` in `[0, 1]`.
+/// Minimizes the convex `|p0 + s d1 - q0 - t d2|^2` over the unit square: the unconstrained
+/// optimum clamped, each parameter then re-optimized for the other (exact for two segments).
+pub fn closest_parameters<const D: usize>(
+    p0: &Vector<D>,
+    p1: &Vector<D>,
+    q0: &Vector<D>,
+    q1: &Vector<D>,
+) -> (f64, f64) {
+    let d1 = p1 - p0;
+    let d2 = q1 - q0;
+    let r = p0 - q0;
+    let a = d1.dot(&d1);
+    let e = d2.dot(&d2);
+    let f = d2.dot(&r);
+    let tiny = 1e-300;
+    if a <= tiny && e <= tiny {
+        return (0.0, 0.0);
+    }
+    if a <= tiny {
+        return (0.0, (f / e).clamp(0.0, 1.0));
+    }
+    let c = d1.dot(&r);
+    if e <= tiny {
+        return ((-c / a).clamp(0.0, 1.0), 0.0);
+    }
+    let b = d1.dot(&d2);
+    let denom = a * e - b * b;
+    let mut s = if denom > 1e-12 * a * e {
+        ((b * f - c * e) / denom).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut t = (b * s + f) / e;
+    if t < 0.0 {
+        t = 0.0;
+        s = (-c / a).clamp(0.0, 1.0);
+    } else if t > 1.0 {
+        t = 1.0;
+        s = ((b - c) / a).clamp(0.0, 1.0);
+    }
+    (s, t)
+}
+
+impl<const D: usize> SelfCollision<D> {
+    /// Rows for `pairs` of `bodies` (indices into `bodies`; every index must exist).
+    pub fn new(bodies: Vec<Capsule>, pairs: Vec<(usize, usize)>) -> Self {
+        let n = pairs.len();
+        SelfCollision {
+            bodies,
+            pairs,
+            activation: 0.1,
+            margin: 0.0,
+            rows: Vec::with_capacity(n),
+            slot: vec![usize::MAX; n],
+        }
+    }
+
+    /// The checked pairs.
+    pub fn pairs(&self) -> &[(usize, usize)] {
+        &self.pairs
+    }
+
+    /// The bodies.
+    pub fn bodies(&self) -> &[Capsule] {
+        &self.bodies
+    }
+
+    /// The barrier of pair `k` at `points` and the closest points' parameters and direction.
+    fn pair_barrier(&self, k: usize, points: &[Vector<D>]) -> (f64, f64, f64, Vector<D>, f64) {
+        let (i, j) = self.pairs[k];
+        let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
+        let (p0, p1, q0, q1) = (&points[bp.a], &points[bp.b], &points[bq.a], &points[bq.b]);
+        let (s, t) = closest_parameters(p0, p1, q0, q1);
+        let p = p0.lerp(p1, s);
+        let q = q0.lerp(q1, t);
+        let w = p - q;
+        let d = w.norm();
+        (d - bp.radius - bq.radius - self.margin, s, t, w, d)
+    }
+
+    /// A lower bound on pair `k`'s barrier from bounding spheres (one distance).
+    fn sphere_bound(&self, k: usize, points: &[Vector<D>]) -> f64 {
+        let (i, j) = self.pairs[k];
+        let ball = |b: &Capsule| {
+            let (x, y) = (&points[b.a], &points[b.b]);
+            ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
+        };
+        let ((cp, rp), (cq, rq)) = (ball(&self.bodies[i]), ball(&self.bodies[j]));
+        (cp - cq).norm() - rp - rq - self.margin
+    }
+
+    /// The barrier of every pair at `points` (the smallest), for checks and tests.
+    pub fn min_barrier(&self, points: &[Vector<D>]) -> f64 {
+        (0..self.pairs.len())
+            .map(|k| self.pair_barrier(k, points).0)
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
+    fn name(&self) -> &'static str {
+        "self-collision"
+    }
+
+    fn update(&mut self, points: &[Vector<D>]) -> bool {
+        self.rows.clear();
+        self.slot.fill(usize::MAX);
+        for k in 0..self.pairs.len() {
+            let bound = self.sphere_bound(k, points);
+            if bound > self.activation {
+                continue;
+            }
+            if !bound.is_finite() {
+                return false;
+            }
+            let (h, s, t, w, d) = self.pair_barrier(k, points);
+            if !(h.is_finite() && d.is_finite()) {
+                return false;
+            }
+            if h > self.activation {
+                continue;
+            }
+            if !(d > 0.0) {
+                return false;
+            }
+            let n = w / d;
+            let (i, j) = self.pairs[k];
+            let (bp, bq) = (self.bodies[i], self.bodies[j]);
+            let zero = Term {
+                point: 0,
+                g: Vector::<D>::zeros(),
+            };
+            let mut row = Row {
+                key: k,
+                h,
+                terms: [zero; MAX_TERMS],
+                len: 0,
+            };
+            let mut add = |point: usize, g: Vector<D>| {
+                if let Some(t) = row.terms[..row.len].iter_mut().find(|t| t.point == point) {
+                    t.g += g;
+                } else {
+                    row.terms[row.len] = Term { point, g };
+                    row.len += 1;
+                }
+            };
+            add(bp.a, n * (1.0 - s));
+            add(bp.b, n * s);
+            add(bq.a, -n * (1.0 - t));
+            add(bq.b, -n * t);
+            self.slot[k] = self.rows.len();
+            self.rows.push(row);
+        }
+        true
+    }
+
+    fn rows(&self) -> usize {
+        self.rows.len()
+    }
+
+    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
+        let r = &self.rows[k];
+        (r.key, r.h, &r.terms[..r.len])
+    }
+
+    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
+        let r = self.rows.get(*self.slot.get(key)?)?;
+        Some((r.h, &r.terms[..r.len]))
+    }
+
+    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+        if !(dt > 0.0 && dt.is_finite()) {
+            return false;
+        }
+        // written so that NaN fails every comparison: fail closed
+        let speed = |i: usize| (after[i] - before[i]).norm() / dt + accel[i] * dt;
+        for k in 0..self.pairs.len() {
+            let (i, j) = self.pairs[k];
+            let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
+            let l = speed(bp.a).max(speed(bp.b)) + speed(bq.a).max(speed(bq.b));
+            if !(l.is_finite() && l >= 0.0) {
+                return false;
+            }
+            let low = |h0: f64, h1: f64| h0.min(h1).min(0.5 * (h0 + h1 - l * dt));
+            // bounding spheres first: a far pair needs no segment distance
+            if low(self.sphere_bound(k, before), self.sphere_bound(k, after)) >= 0.0 {
+                continue;
+            }
+            let h0 = self.pair_barrier(k, before).0;
+            let h1 = self.pair_barrier(k, after).0;
+            if !(low(h0, h1) >= 0.0) {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SplitMix;
+    use nalgebra::Vector3;
+
+    /// The closest parameters against a dense grid search over both segments.
+    #[test]
+    fn closest_parameters_match_a_grid_search() {
+        let mut rng = SplitMix::new(7);
+        let mut v = || {
+            Vector3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            )
+        };
+        for case in 0..300 {
+            let (p0, p1, q0, mut q1) = (v(), v(), v(), v());
+            if case % 10 == 0 {
+                q1 = q0 + (p1 - p0) * 0.7; // parallel
+            }
+            let (s, t) = closest_parameters(&p0, &p1, &q0, &q1);
+            let d = (p0.lerp(&p1, s) - q0.lerp(&q1, t)).norm();
+            let mut best = f64::INFINITY;
+            let n = 200;
+            for a in 0..=n {
+                for b in 0..=n {
+                    let (x, y) = (a as f64 / n as f64, b as f64 / n as f64);
+                    best = best.min((p0.lerp(&p1, x) - q0.lerp(&q1, y)).norm());
+                }
+            }
+            assert!(d <= best + 1e-12, "case {case}: {d} > grid {best}");
+            assert!(d >= best - 2e-2, "case {case}: {d} far below grid {best}");
+        }
+    }
+
+    /// The row's terms are the barrier's derivative: against finite differences of random
+    /// point motions.
+    #[test]
+    fn row_terms_are_the_barrier_derivative() {
+        let mut rng = SplitMix::new(11);
+        let bodies = vec![
+            Capsule {
+                a: 0,
+                b: 1,
+                radius: 0.05,
+            },
+            Capsule {
+                a: 2,
+                b: 3,
+                radius: 0.02,
+            },
+            Capsule {
+                a: 4,
+                b: 4,
+                radius: 0.03,
+            },
+        ];
+        let mut sc = SelfCollision::<3>::new(bodies, vec![(0, 1), (0, 2), (1, 2)]);
+        sc.activation = 10.0;
+        for _ in 0..200 {
+            let pts: Vec<Vector3<f64>> = (0..5)
+                .map(|_| {
+                    Vector3::new(
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                    )
+                })
+                .collect();
+            let vel: Vec<Vector3<f64>> = (0..5)
+                .map(|_| {
+                    Vector3::new(
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                        rng.range(-1.0, 1.0),
+                    )
+                })
+                .collect();
+            assert!(sc.update(&pts));
+            assert_eq!(sc.rows(), 3);
+            let eps = 1e-6;
+            let moved: Vec<Vector3<f64>> = pts.iter().zip(&vel).map(|(p, v)| p + v * eps).collect();
+            let back: Vec<Vector3<f64>> = pts.iter().zip(&vel).map(|(p, v)| p - v * eps).collect();
+            for k in 0..3 {
+                let (key, h, terms) = sc.row(k);
+                assert_eq!(key, k);
+                assert!((h - sc.pair_barrier(k, &pts).0).abs() < 1e-12);
+                let analytic: f64 = terms.iter().map(|t| t.g.dot(&vel[t.point])).sum();
+                let fd = (sc.pair_barrier(k, &moved).0 - sc.pair_barrier(k, &back).0) / (2.0 * eps);
+                assert!((analytic - fd).abs() < 1e-5, "pair {k}: {analytic} vs {fd}");
+            }
+        }
+    }
+
+    /// The step certificate against the true distance along a curved motion of the points.
+    #[test]
+    fn certify_never_passes_a_step_that_touches() {
+        let bodies = vec![
+            Capsule {
+                a: 0,
+                b: 1,
+                radius: 0.05,
+            },
+            Capsule {
+                a: 2,
+                b: 2,
+                radius: 0.05,
+            },
+        ];
+        let sc = SelfCollision::<3>::new(bodies, vec![(0, 1)]);
+        let mut rng = SplitMix::new(3);
+        let mut passed = 0;
+        for _ in 0..2000 {
+            // the sphere moves on a circle arc past the segment; acceleration = w^2 R
+            let (w, rad, dt) = (rng.range(0.1, 8.0), rng.range(0.1, 0.5), 0.1);
+            let phase = rng.range(0.0, 6.28);
+            let at = |t: f64| {
+                vec![
+                    Vector3::new(-1.0, 0.0, 0.0),
+                    Vector3::new(1.0, 0.0, 0.0),
+                    Vector3::new(
+                        rad * (phase + w * t).cos(),
+                        rad * (phase + w * t).sin() + 0.05,
+                        0.0,
+                    ),
+                ]
+            };
+            let accel = [0.0, 0.0, w * w * rad];
+            let ok = sc.certify(&at(0.0), &at(dt), &accel, dt);
+            let truth = (0..=1000)
+                .map(|k| sc.min_barrier(&at(dt * k as f64 / 1000.0)))
+                .fold(f64::INFINITY, f64::min);
+            if ok {
+                passed += 1;
+                assert!(truth >= -1e-9, "certified a step reaching {truth}");
+            }
+        }
+        assert!(passed > 100, "the certificate passes some steps ({passed})");
+    }
+}
