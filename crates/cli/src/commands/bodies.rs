@@ -6,6 +6,7 @@ use super::run::load;
 use crate::io::CliResult;
 use safe_mra::kinematics::Kinematics;
 use safe_mra::scenario::{Problem, Scenario};
+use std::io::Write;
 use std::process::ExitCode;
 
 pub fn run(scenario: &str) -> CliResult<ExitCode> {
@@ -17,15 +18,21 @@ pub fn run(scenario: &str) -> CliResult<ExitCode> {
 }
 
 fn print<const D: usize>(p: &Problem<D>) {
+    // a closed pipe (`| head`) ends the listing quietly
+    let _ = write_listing(p, &mut std::io::stdout().lock());
+}
+
+fn write_listing<const D: usize>(p: &Problem<D>, out: &mut impl Write) -> std::io::Result<()> {
     let pi = std::f64::consts::PI;
     let mut volume = 0.0;
-    println!(
+    writeln!(
+        out,
         "{}: {} bodies on {} edge points",
         p.name,
         p.bodies.len(),
         p.robot.edge_points()
-    );
-    println!("body  frame  points    radius (m)  links");
+    )?;
+    writeln!(out, "body  frame  points    radius (m)  links")?;
     let mut pts = vec![safe_mra::geometry::Vector::<D>::zeros(); p.robot.edge_points()];
     p.robot.positions(&p.start, &mut pts);
     for (k, b) in p.bodies.iter().enumerate() {
@@ -36,7 +43,8 @@ fn print<const D: usize>(p: &Problem<D>) {
             .unwrap_or_else(|| ("-".into(), format!("link {}", k + 1)));
         let len = (pts[b.a] - pts[b.b]).norm();
         volume += pi * b.radius * b.radius * len + 4.0 / 3.0 * pi * b.radius.powi(3);
-        println!(
+        writeln!(
+            out,
             "{:4}  {:>5}  {:>3}-{:<3}  {:10.4}  {}",
             k + 1,
             frame,
@@ -44,21 +52,30 @@ fn print<const D: usize>(p: &Problem<D>) {
             b.b + 1,
             b.radius,
             links
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        out,
         "regions keep {:.4} m from obstacles; deepest edge point {:.4} m more; bodies' volume {:.5} m^3 (sum)",
         p.radius,
         (0..p.robot.edge_points())
             .map(|i| p.robot.point_radius(i))
             .fold(0.0, f64::max),
         volume
-    );
+    )?;
     match &p.self_collision {
-        Some(sc) => println!("self-collision: {} body pairs kept apart", sc.pairs().len()),
-        None => println!("self-collision: none (the paper's models have no self-collision model)"),
+        Some(sc) => writeln!(
+            out,
+            "self-collision: {} body pairs kept apart",
+            sc.pairs().len()
+        )?,
+        None => writeln!(
+            out,
+            "self-collision: none (the paper's models have no self-collision model)"
+        )?,
     }
     for w in &p.warnings {
-        println!("warning: {w}");
+        writeln!(out, "warning: {w}")?;
     }
+    Ok(())
 }

@@ -416,7 +416,7 @@ mod tests {
         let mut passed = 0;
         for _ in 0..2000 {
             // the sphere moves on a circle arc past the segment; acceleration = w^2 R
-            let (w, rad, dt) = (rng.range(0.1, 8.0), rng.range(0.1, 0.5), 0.1);
+            let (w, rad, dt) = (rng.range(0.1, 60.0), rng.range(0.1, 0.5), 0.1);
             let phase = rng.range(0.0, 6.28);
             let at = |t: f64| {
                 vec![

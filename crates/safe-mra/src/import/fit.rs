@@ -8,11 +8,15 @@
 //! # More pieces where one would be wasteful
 //! A long or bent link in one capsule carries a lot of empty space. [`pieces`] also cuts the
 //! shape into 2, 3 or 4 slabs across its principal axis and covers each slab with its own
-//! capsule, keeping the cut with the smallest total volume (an extra piece must save at least
-//! [`PIECE_GAIN`] of it). A slab must cover the part of the hull between its two planes, not
+//! capsule (parallel to that axis, through the slab's centroid), keeping the cut with the
+//! smallest total volume (an extra piece must save at least [`PIECE_GAIN`] of it). The pieces
+//! cover the shape's convex hull, so cutting pays off where the hull itself narrows; a
+//! non-convex mesh (a gripper on a bar) would need its faces clipped instead, not done here. A slab must cover the part of the hull between its two planes, not
 //! only the vertices there: the hull's intersection with a slab is the hull of the vertices
 //! inside and of the points where segments between vertices on either side cross the planes,
-//! so those crossing points (with their radii interpolated) are items of both slabs.
+//! so a slab's radius also covers the largest distance from the axis over that section: at
+//! most the upper concave envelope of (position along the axis, distance plus radius) over
+//! the items, because that distance is convex along any segment between items.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -139,14 +143,6 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     }
     let (mean, axis) = principal_axis(items);
     let ts: Vec<f64> = items.iter().map(|(c, _)| (c - mean).dot(&axis)).collect();
-    // the distance from the principal line plus the item's radius: convex along any segment
-    // between items (the radius interpolated), so at a crossing point it is at most the
-    // interpolation of the two ends' values
-    let ds: Vec<f64> = items
-        .iter()
-        .zip(&ts)
-        .map(|((c, r), t)| (c - mean - axis * *t).norm() + r)
-        .collect();
     let (tmin, tmax) = ts
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
@@ -155,31 +151,50 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     if !(tmax > tmin) {
         return best;
     }
-    let at = |t: f64| mean + axis * t;
+    let perp: Vec<Vector3<f64>> = items
+        .iter()
+        .zip(&ts)
+        .map(|((c, _), t)| c - mean - axis * *t)
+        .collect();
     for k in 2..=MAX_PIECES {
         let bounds: Vec<f64> = (0..=k)
             .map(|i| tmin + (tmax - tmin) * i as f64 / k as f64)
-            .collect();
-        // the largest line distance over the hull's section at each inner cut
-        let section: Vec<f64> = bounds[1..k]
-            .iter()
-            .map(|&c| crossing_bound(&ts, &ds, c))
             .collect();
         let mut fitted = Vec::with_capacity(k);
         for s in 0..k {
             let (lo, hi) = (bounds[s], bounds[s + 1]);
             let inside = |t: f64| (s == 0 || t > lo) && (s + 1 == k || t <= hi);
-            let mut r = ds
+            // the slab's axis: parallel to the principal one, through its items' centroid
+            let (sum, count) = perp
+                .iter()
+                .zip(&ts)
+                .filter(|(_, t)| inside(**t))
+                .fold((Vector3::zeros(), 0usize), |(a, n), (p, _)| (a + p, n + 1));
+            // a slab with no item still holds the hull between its two sections
+            let offset = if count == 0 {
+                Vector3::zeros()
+            } else {
+                sum / count as f64
+            };
+            let at = |t: f64| mean + offset + axis * t;
+            let d_s: Vec<f64> = perp
+                .iter()
+                .zip(items)
+                .map(|(p, (_, r))| (p - offset).norm() + r)
+                .collect();
+            let envelope = upper_envelope(&ts, &d_s);
+            let mut r = d_s
                 .iter()
                 .zip(&ts)
                 .filter(|(_, t)| inside(**t))
                 .map(|(d, _)| *d)
                 .fold(0.0f64, f64::max);
+            // the hull's sections at the slab's inner cuts
             if s > 0 {
-                r = r.max(section[s - 1]);
+                r = r.max(envelope_at(&envelope, lo));
             }
             if s + 1 < k {
-                r = r.max(section[s]);
+                r = r.max(envelope_at(&envelope, hi));
             }
             // pull the outer end in (the inner ends stay on the cuts, where the sections are)
             let mut ends = (lo, hi);
@@ -187,12 +202,11 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
                 let pull = r * step as f64 / 8.0;
                 let trial = (
                     if s == 0 { (lo + pull).min(hi) } else { lo },
-                    if s + 1 == k {
-                        (hi - pull).max(ends.0.max(lo))
-                    } else {
-                        hi
-                    },
+                    if s + 1 == k { (hi - pull).max(lo) } else { hi },
                 );
+                if trial.0 > trial.1 {
+                    continue;
+                }
                 let (p, q) = (at(trial.0), at(trial.1));
                 let covered = items
                     .iter()
@@ -219,24 +233,48 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     best
 }
 
-/// `max (1 - w) d_a + w d_b` over every pair of items on either side of the plane `t = c`
-/// (`w` where the segment between them crosses it): a bound on `d` over the hull's section
-/// there.
-fn crossing_bound(ts: &[f64], ds: &[f64], c: f64) -> f64 {
-    let mut best = 0.0f64;
-    for (ta, da) in ts.iter().zip(ds) {
-        if *ta > c {
-            continue;
+/// The upper concave envelope of the points `(t_i, d_i)`, as its vertices by increasing `t`
+/// (Andrew's monotone chain). At any `t` its value is the largest `(1 - w) d_a + w d_b` over
+/// every pair of points on either side (indeed over every convex combination), so it bounds `d`
+/// over the hull's section at `t` (`d` is convex along segments between items).
+fn upper_envelope(ts: &[f64], ds: &[f64]) -> Vec<(f64, f64)> {
+    let mut pts: Vec<(f64, f64)> = ts.iter().copied().zip(ds.iter().copied()).collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut hull: Vec<(f64, f64)> = Vec::with_capacity(pts.len());
+    for p in pts {
+        // equal t: keep the larger d only
+        if let Some(last) = hull.last()
+            && last.0 == p.0
+        {
+            hull.pop();
         }
-        for (tb, db) in ts.iter().zip(ds) {
-            if *tb <= c {
-                continue;
+        while hull.len() >= 2 {
+            let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+            // drop b when it lies on or below the chord from a to p
+            let cross = (b.0 - a.0) * (p.1 - a.1) - (b.1 - a.1) * (p.0 - a.0);
+            if cross >= 0.0 {
+                hull.pop();
+            } else {
+                break;
             }
-            let w = (c - ta) / (tb - ta);
-            best = best.max(da + (db - da) * w);
+        }
+        hull.push(p);
+    }
+    hull
+}
+
+/// The envelope's value at `c` (`c` within its `t` range).
+fn envelope_at(env: &[(f64, f64)], c: f64) -> f64 {
+    let k = env.partition_point(|p| p.0 < c);
+    match k {
+        0 => env.first().map_or(0.0, |p| p.1),
+        k if k >= env.len() => env.last().map_or(0.0, |p| p.1),
+        k => {
+            let (a, b) = (env[k - 1], env[k]);
+            let w = (c - a.0) / (b.0 - a.0);
+            a.1 + (b.1 - a.1) * w
         }
     }
-    best
 }
 
 /// One capsule or sphere around `items`, whichever is smaller.
@@ -273,4 +311,105 @@ fn principal_axis(items: &Items) -> (Vector3<f64>, Vector3<f64>) {
         Vector3::z()
     };
     (mean, axis)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SplitMix;
+
+    fn covered(pieces: &[Piece], x: &Vector3<f64>, r: f64) -> bool {
+        pieces
+            .iter()
+            .any(|p| seg_dist(x, &p.p, &p.q) + r <= p.radius + 1e-12)
+    }
+
+    /// Random point clouds (long, bent, with a wide end): every item and every random convex combination
+    /// of items (points of the hull, which a cut between slabs must not lose) is covered.
+    #[test]
+    fn pieces_cover_the_hull_not_only_the_vertices() {
+        let mut rng = SplitMix::new(5);
+        let mut several = 0;
+        for case in 0..60 {
+            let n = 20 + case * 3;
+            let bend = rng.range(0.0, 1.5);
+            let items: Items = (0..n)
+                .map(|_| {
+                    let t = rng.range(-1.0, 1.0);
+                    // odd cases: a bar with a wide end (a gripper on a forearm)
+                    let wide = if case % 2 == 1 && t > 0.5 { 0.4 } else { 0.03 };
+                    let c = Vector3::new(
+                        t,
+                        bend * t * t + rng.range(-wide, wide),
+                        rng.range(-wide, wide) * (1.0 + case as f64 / 20.0),
+                    );
+                    (c, rng.range(0.0, 0.02))
+                })
+                .collect();
+            let fitted = pieces(&items);
+            several += usize::from(fitted.len() > 1);
+            let total: f64 = fitted.iter().map(Piece::volume).sum();
+            assert!(
+                total <= single(&items).volume() + 1e-15,
+                "case {case}: cutting grew the volume"
+            );
+            for (c, r) in &items {
+                assert!(covered(&fitted, c, *r), "case {case}: an item is outside");
+            }
+            for _ in 0..2000 {
+                // a random convex combination of three items (radii combined the same way)
+                let (i, j, k) = (
+                    (rng.range(0.0, n as f64) as usize).min(n - 1),
+                    (rng.range(0.0, n as f64) as usize).min(n - 1),
+                    (rng.range(0.0, n as f64) as usize).min(n - 1),
+                );
+                let (a, b) = (rng.range(0.0, 1.0), rng.range(0.0, 1.0));
+                let (a, b) = if a + b > 1.0 {
+                    (1.0 - a, 1.0 - b)
+                } else {
+                    (a, b)
+                };
+                let w = [1.0 - a - b, a, b];
+                let x = items[i].0 * w[0] + items[j].0 * w[1] + items[k].0 * w[2];
+                let r = items[i].1 * w[0] + items[j].1 * w[1] + items[k].1 * w[2];
+                assert!(
+                    covered(&fitted, &x, r),
+                    "case {case}: a hull point is outside"
+                );
+            }
+        }
+        // the cuts cover the items' convex hull, so they pay off where the hull itself narrows
+        assert!(
+            several >= 1,
+            "some clouds are cut into several pieces ({several})"
+        );
+    }
+
+    /// The envelope's value is the largest interpolation over straddling pairs (brute force).
+    #[test]
+    fn envelope_is_the_largest_interpolation() {
+        let mut rng = SplitMix::new(9);
+        for _ in 0..100 {
+            let n = 30;
+            let ts: Vec<f64> = (0..n).map(|_| rng.range(-1.0, 1.0)).collect();
+            let ds: Vec<f64> = (0..n).map(|_| rng.range(0.0, 1.0)).collect();
+            let env = upper_envelope(&ts, &ds);
+            for _ in 0..20 {
+                let c = rng.range(-0.9, 0.9);
+                let mut best = f64::NEG_INFINITY;
+                for a in 0..n {
+                    for b in 0..n {
+                        if ts[a] <= c && ts[b] > c {
+                            let w = (c - ts[a]) / (ts[b] - ts[a]);
+                            best = best.max(ds[a] + (ds[b] - ds[a]) * w);
+                        }
+                    }
+                }
+                if best.is_finite() {
+                    assert!(envelope_at(&env, c) >= best - 1e-12);
+                    assert!(envelope_at(&env, c) <= best + 1e-9);
+                }
+            }
+        }
+    }
 }

@@ -88,7 +88,9 @@ pub enum SafeSetKind {
     /// The regions' polytopes, one linear barrier per face (`H_f = b_f - a_f x`, metres): larger
     /// sets that overlap more, at the price of more constraints per step.
     Polytope,
-    /// Ellipsoids; if no route exists with them, polytopes.
+    /// Ellipsoids; if no route exists with them, polytopes. For a robot whose bodies have
+    /// different radii ([`Kinematics::point_radius`] > 0 somewhere) the other way round:
+    /// shrinking a polytope by a body's radius is exact, an ellipsoid's is conservative.
     Auto,
 }
 
@@ -223,18 +225,30 @@ fn plan_between<const D: usize, R: Kinematics<D>>(
     pairs: Option<&SelfCollision<D>>,
 ) -> Result<Plan<D>> {
     let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind, pairs);
+    // bodies of different radii: a polytope shrunk by a body's radius is exact, an ellipsoid
+    // shrunk about its centre is conservative (SafeSet::barrier_margin), so `auto` tries the
+    // polytopes first for such robots
+    let mixed_radii = (0..robot.edge_points()).any(|i| robot.point_radius(i) > 0.0);
+    let (first, second) = if mixed_radii {
+        (SafeSetKind::Polytope, SafeSetKind::Ellipsoid)
+    } else {
+        (SafeSetKind::Ellipsoid, SafeSetKind::Polytope)
+    };
     match settings.safe_set {
-        SafeSetKind::Auto => match with(SafeSetKind::Ellipsoid) {
-            Err(Error::Plan(ell)) => match with(SafeSetKind::Polytope) {
+        SafeSetKind::Auto => match with(first) {
+            Err(Error::Plan(e1)) => match with(second) {
                 Ok(mut p) => {
-                    p.fallback = Some(ell);
+                    p.fallback = Some(e1);
                     Ok(p)
                 }
-                Err(Error::Plan(poly)) => Err(PlanError::BothSafeSets {
-                    ellipsoid: Box::new(ell),
-                    polytope: Box::new(poly),
+                Err(Error::Plan(e2)) => {
+                    let (ell, poly) = if mixed_radii { (e2, e1) } else { (e1, e2) };
+                    Err(PlanError::BothSafeSets {
+                        ellipsoid: Box::new(ell),
+                        polytope: Box::new(poly),
+                    }
+                    .into())
                 }
-                .into()),
                 Err(other) => Err(other),
             },
             done => done,

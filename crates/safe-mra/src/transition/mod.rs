@@ -70,7 +70,7 @@ pub struct TransitionSolver<const D: usize> {
 }
 
 /// Self-collision pairs closer than this (m) are linearized in each SQP step.
-const SELF_ACTIVATION: f64 = 0.25;
+const SELF_ACTIVATION: f64 = 0.1;
 /// What transition states keep between self-collision pairs (m), instead of the safe sets'
 /// margin: pairs start close (an arm folded at its side), and the filter only needs room.
 const SELF_MARGIN: f64 = 0.005;
@@ -209,6 +209,41 @@ impl<const D: usize> TransitionSolver<D> {
     /// feasible path from the first feasible configuration towards `reference` (what deadlock
     /// recovery follows).
     pub fn solve_path<S: SafeSet<D>>(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        ells: &[&S],
+        reference: &Config<D>,
+        init: &Config<D>,
+        settings: &TransitionSettings,
+        mut path: Option<&mut Vec<Config<D>>>,
+    ) -> std::result::Result<Config<D>, NoTransition> {
+        // self-collision pairs cost many rows: solve without them first and keep that answer
+        // when it already keeps every pair apart; otherwise go on from it with the pairs
+        let Some(pairs) = self.self_pairs.take() else {
+            return self.solve_sets(robot, ells, reference, init, settings, path);
+        };
+        let first = self.solve_sets(robot, ells, reference, init, settings, path.as_deref_mut());
+        let from = match first {
+            Ok(q) => {
+                robot.positions(&q, &mut self.pts);
+                if pairs.min_barrier(&self.pts) >= SELF_MARGIN {
+                    self.self_pairs = Some(pairs);
+                    return Ok(q);
+                }
+                q
+            }
+            Err(_) => init.clone(),
+        };
+        self.self_pairs = Some(pairs);
+        if let Some(p) = path.as_deref_mut() {
+            p.clear();
+        }
+        self.solve_sets(robot, ells, reference, &from, settings, path)
+    }
+
+    /// [`solve_path`](Self::solve_path) against the sets and, when `self_pairs` is set, the
+    /// self-collision pairs in the same SQP.
+    fn solve_sets<S: SafeSet<D>>(
         &mut self,
         robot: &impl Kinematics<D>,
         ells: &[&S],
