@@ -165,6 +165,27 @@ enum Command {
     },
     /// List the built-in scenarios.
     Scenarios,
+    /// A MotionBenchMaker problem folder under a robot's body model (`--check`: how many starts
+    /// and goals its bodies accept, per class, and why each refused one is refused).
+    Mbm {
+        /// The folder of problem classes (`<class>/sceneNNNN.yaml` + `requestNNNN.yaml`).
+        dir: PathBuf,
+        /// A TOML file with the robot's `[robot]` table (as in scenario files).
+        #[arg(long)]
+        robot: PathBuf,
+        /// Only these classes (folder names, or their prefix before `_`), comma separated.
+        #[arg(long, value_delimiter = ',')]
+        classes: Option<Vec<String>>,
+        /// At most this many problems per class.
+        #[arg(long)]
+        count: Option<usize>,
+        /// Check the starts and goals against the body model (planning is not built yet).
+        #[arg(long)]
+        check: bool,
+        /// Write one JSON line per problem to OUT/mbm_check.jsonl.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// The robot's collision bodies, the regions' margin and the self-collision pairs.
     Bodies {
         /// Scenario file or built-in name.
@@ -245,6 +266,14 @@ fn main() -> ExitCode {
         }) => commands::batch::suite(scenes, seed, boxes, kind, safe_set, jobs, out),
         Some(Command::Scenarios) => commands::scenarios::run(),
         Some(Command::Bodies { scenario }) => commands::bodies::run(&scenario),
+        Some(Command::Mbm {
+            dir,
+            robot,
+            classes,
+            count,
+            check,
+            out,
+        }) => commands::mbm::run(&dir, &robot, classes, count, check, out),
     };
     match result {
         Ok(code) => code,

@@ -2,6 +2,7 @@ pub mod batch;
 pub mod bench;
 pub mod bodies;
 pub mod filter;
+pub mod mbm;
 pub mod regions;
 pub mod run;
 pub mod scan;

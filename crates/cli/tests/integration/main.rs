@@ -3,6 +3,7 @@
 mod bad_scenarios;
 mod fail_closed;
 mod filter;
+mod mbm;
 mod reliability;
 mod sensors;
 mod urdf;

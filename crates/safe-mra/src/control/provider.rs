@@ -195,9 +195,20 @@ impl<const D: usize> SelfCollision<D> {
 
     /// The barrier of every pair at `points` (the smallest), for checks and tests.
     pub fn min_barrier(&self, points: &[Vector<D>]) -> f64 {
-        (0..self.pairs.len())
-            .map(|k| self.pair_barrier(k, points).0)
-            .fold(f64::INFINITY, f64::min)
+        self.closest_pair(points).map_or(f64::INFINITY, |(_, h)| h)
+    }
+
+    /// The pair (index into [`pairs`](Self::pairs)) with the smallest barrier at `points`, and
+    /// that barrier (`None` without pairs).
+    pub fn closest_pair(&self, points: &[Vector<D>]) -> Option<(usize, f64)> {
+        let mut best: Option<(usize, f64)> = None;
+        for k in 0..self.pairs.len() {
+            let h = self.pair_barrier(k, points).0;
+            if best.is_none_or(|b| !(h >= b.1)) {
+                best = Some((k, h));
+            }
+        }
+        best
     }
 }
 
@@ -417,7 +428,7 @@ mod tests {
         for _ in 0..2000 {
             // the sphere moves on a circle arc past the segment; acceleration = w^2 R
             let (w, rad, dt) = (rng.range(0.1, 60.0), rng.range(0.1, 0.5), 0.1);
-            let phase = rng.range(0.0, 6.28);
+            let phase = rng.range(0.0, std::f64::consts::TAU);
             let at = |t: f64| {
                 vec![
                     Vector3::new(-1.0, 0.0, 0.0),

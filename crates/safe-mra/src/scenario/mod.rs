@@ -24,6 +24,7 @@
 //! ```
 
 mod builtin;
+pub mod moveit;
 mod robot;
 mod sensors;
 

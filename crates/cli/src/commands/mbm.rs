@@ -1,0 +1,229 @@
+//! `safe-mra mbm DIR --robot ROBOT.toml --check`: a MotionBenchMaker problem folder
+//! (`<class>/sceneNNNN.yaml` + `requestNNNN.yaml`) under the robot's body model: how many
+//! starts and goals the controller's bodies accept (clear of every obstacle and of
+//! themselves), per class, and why each refused one is refused. Planning these problems (a
+//! configuration-space route with per-body safe sets) is not built yet; without `--check` the
+//! command says so and exits 2.
+
+use crate::io::{CliError, CliResult};
+use safe_mra::scenario::RobotSpec;
+use safe_mra::scenario::moveit::{PoseCheck, check_pose, configuration, read_request, read_scene};
+use safe_mra::verify::VerifyObstacle;
+use serde::Deserialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RobotFile {
+    robot: RobotSpec,
+}
+
+/// One problem's verdict.
+struct Row {
+    class: String,
+    problem: String,
+    start: PoseCheck,
+    goal: PoseCheck,
+}
+
+pub fn run(
+    dir: &Path,
+    robot_file: &Path,
+    classes: Option<Vec<String>>,
+    count: Option<usize>,
+    check: bool,
+    out: Option<PathBuf>,
+) -> CliResult<ExitCode> {
+    if !check {
+        return Err(CliError(
+            "planning MotionBenchMaker problems is not built yet; `--check` counts the starts \
+             and goals the robot's body model accepts"
+                .into(),
+        ));
+    }
+    let text = safe_mra::input::read_text(robot_file, safe_mra::input::Kind::Scenario)
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    let spec: RobotFile = toml::from_str(&text)
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    let built = spec
+        .robot
+        .build_robot::<3>(robot_file.parent())
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    // every pair the SRDF (or adjacency) does not exempt: nothing is exempted for touching
+    let (pairs, _) = safe_mra::scenario::self_pairs(
+        &built.bodies,
+        &built.body_links,
+        built.disabled_pairs.as_deref(),
+        &built.robot,
+        &[],
+    );
+    let mut class_dirs: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| CliError(format!("{}: {e}", dir.display())))?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir())
+        .collect();
+    class_dirs.sort();
+    if let Some(c) = &classes {
+        class_dirs.retain(|d| {
+            d.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| c.iter().any(|w| n == w || n.starts_with(&format!("{w}_"))))
+        });
+    }
+    if class_dirs.is_empty() {
+        return Err(CliError(format!(
+            "{}: no problem classes (folders of sceneNNNN.yaml and requestNNNN.yaml)",
+            dir.display()
+        )));
+    }
+    let mut rows = Vec::new();
+    for cd in &class_dirs {
+        let class = cd
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string();
+        let mut scenes: Vec<PathBuf> = std::fs::read_dir(cd)
+            .map_err(|e| CliError(format!("{}: {e}", cd.display())))?
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| {
+                p.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.starts_with("scene") && n.ends_with(".yaml"))
+            })
+            .collect();
+        scenes.sort();
+        if let Some(n) = count {
+            scenes.truncate(n);
+        }
+        for scene in scenes {
+            let name = scene.file_name().unwrap_or_default().to_string_lossy();
+            let id = name
+                .trim_start_matches("scene")
+                .trim_end_matches(".yaml")
+                .to_string();
+            let request = cd.join(format!("request{id}.yaml"));
+            let obstacles: Vec<(String, VerifyObstacle<3>)> = read_scene(&scene)
+                .map_err(CliError)?
+                .into_iter()
+                .map(|o| (o.name, VerifyObstacle::new(o.vertices)))
+                .collect();
+            let req = read_request(&request).map_err(CliError)?;
+            let mut goal_values = req.start.clone();
+            for (n, v, _, _) in &req.goal {
+                goal_values.retain(|(g, _)| g != n);
+                goal_values.push((n.clone(), *v));
+            }
+            let pose = |given: &[(String, f64)]| match configuration(
+                &built.robot,
+                &built.urdf_names,
+                given,
+            ) {
+                Ok(q) => check_pose(&built.robot, &built.bodies, &pairs, &obstacles, &q),
+                Err(e) => PoseCheck {
+                    clearance: f64::NAN,
+                    closest: None,
+                    self_clearance: f64::NAN,
+                    self_closest: None,
+                    refused: Some(e),
+                },
+            };
+            rows.push(Row {
+                class: class.clone(),
+                problem: id,
+                start: pose(&req.start),
+                goal: pose(&goal_values),
+            });
+        }
+    }
+    report(&rows, &built.body_links, out.as_deref())
+}
+
+fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> CliResult<ExitCode> {
+    let mut classes: Vec<&str> = rows.iter().map(|r| r.class.as_str()).collect();
+    classes.dedup();
+    println!("class                      tried  starts  goals  both");
+    for c in &classes {
+        let of: Vec<&Row> = rows.iter().filter(|r| r.class == *c).collect();
+        let s = of.iter().filter(|r| r.start.accepted()).count();
+        let g = of.iter().filter(|r| r.goal.accepted()).count();
+        let b = of
+            .iter()
+            .filter(|r| r.start.accepted() && r.goal.accepted())
+            .count();
+        println!("{c:26} {:5}  {s:6}  {g:5}  {b:4}", of.len());
+    }
+    let name = |k: usize| {
+        links
+            .get(k)
+            .map_or_else(|| format!("body {}", k + 1), |(_, l)| l.join("+"))
+    };
+    let why = |p: &PoseCheck| -> String {
+        if let Some(r) = &p.refused {
+            return r.clone();
+        }
+        let mut w = Vec::new();
+        if !(p.clearance > 0.0) {
+            let (b, o) = p.closest.clone().unwrap_or((0, "?".into()));
+            w.push(format!(
+                "{} meets {o} (clearance {:.4} m)",
+                name(b),
+                p.clearance
+            ));
+        }
+        if !(p.self_clearance > 0.0) {
+            let (a, b) = p.self_closest.unwrap_or((0, 0));
+            w.push(format!(
+                "{} meets {} (self clearance {:.4} m)",
+                name(a),
+                name(b),
+                p.self_clearance
+            ));
+        }
+        w.join("; ")
+    };
+    if let Some(dir) = out {
+        std::fs::create_dir_all(dir).map_err(|e| CliError(format!("{}: {e}", dir.display())))?;
+        let path = dir.join("mbm_check.jsonl");
+        let mut f = std::io::BufWriter::new(
+            std::fs::File::create(&path)
+                .map_err(|e| CliError(format!("{}: {e}", path.display())))?,
+        );
+        for r in rows {
+            let line = serde_json::json!({
+                "class": r.class, "problem": r.problem,
+                "start_accepted": r.start.accepted(), "goal_accepted": r.goal.accepted(),
+                "start_clearance": finite(r.start.clearance), "goal_clearance": finite(r.goal.clearance),
+                "start_self_clearance": finite(r.start.self_clearance),
+                "goal_self_clearance": finite(r.goal.self_clearance),
+                "start_why": why(&r.start), "goal_why": why(&r.goal),
+            });
+            writeln!(f, "{line}").map_err(|e| CliError(format!("{}: {e}", path.display())))?;
+        }
+    }
+    for r in rows {
+        for (which, p) in [("start", &r.start), ("goal", &r.goal)] {
+            if !p.accepted() {
+                println!("refused: {} {} {which}: {}", r.class, r.problem, why(p));
+            }
+        }
+    }
+    let accepted = rows
+        .iter()
+        .filter(|r| r.start.accepted() && r.goal.accepted())
+        .count();
+    println!("{accepted} accepted, {} refused", rows.len() - accepted);
+    Ok(if accepted == rows.len() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
