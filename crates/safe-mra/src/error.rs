@@ -87,7 +87,7 @@ pub enum PlanError {
         what: &'static str,
         /// The edge point (1-based) with no room, and where it is.
         point: Option<(usize, Vec<f64>)>,
-        /// The clearance every region keeps from the obstacles (the largest body radius).
+        /// The clearance every region keeps from the obstacles (the regions' margin, the smallest body radius).
         radius: f64,
     },
     /// With explicit seeds, the start's region does not connect to the goal's.
@@ -171,7 +171,7 @@ impl fmt::Display for PlanError {
                 Some((i, p)) => write!(
                     f,
                     "the {what} configuration does not fit inside an obstacle-free ellipsoid \
-                     kept {radius} m (the largest body radius) from every obstacle (edge point \
+                     kept {radius} m (the regions' margin, the smallest body radius) from every obstacle (edge point \
                      {i} at {} has no room); move it away from the obstacles or set [regions] \
                      safe_set = \"polytope\"",
                     pt(p)
@@ -179,7 +179,7 @@ impl fmt::Display for PlanError {
                 None => write!(
                     f,
                     "the {what} configuration does not fit inside an obstacle-free ellipsoid \
-                     kept {radius} m (the largest body radius) from every obstacle; move it \
+                     kept {radius} m (the regions' margin, the smallest body radius) from every obstacle; move it \
                      away from the obstacles or set [regions] safe_set = \"polytope\""
                 ),
             },
@@ -371,7 +371,7 @@ mod message_tests {
     use super::*;
 
     /// The gap at the very start was named "between (1.0, 2.5, 0.85) and (1.0, 2.5, 0.85)";
-    /// the margin refusing a pose (the largest body radius) was never named.
+    /// the margin refusing a pose (the regions' margin, the smallest body radius) was never named.
     #[test]
     fn a_gap_at_the_start_and_the_refusing_radius_are_named() {
         let gap = |to: Vec<f64>| {
@@ -398,6 +398,9 @@ mod message_tests {
             radius: 0.35,
         }
         .to_string();
-        assert!(fit.contains("0.35 m (the largest body radius)"), "{fit}");
+        assert!(
+            fit.contains("0.35 m (the regions' margin, the smallest body radius)"),
+            "{fit}"
+        );
     }
 }

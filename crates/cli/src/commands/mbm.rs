@@ -55,7 +55,10 @@ pub fn run(
     let (pairs, _) = safe_mra::scenario::self_pairs(
         &built.bodies,
         &built.body_links,
-        built.disabled_pairs.as_deref(),
+        built
+            .disabled_pairs
+            .as_deref()
+            .unwrap_or(&built.joined_links),
         &built.robot,
         &[],
     );

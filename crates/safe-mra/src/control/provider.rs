@@ -99,6 +99,8 @@ pub struct SelfCollision<const D: usize> {
     rows: Vec<Row<D>>,
     /// per pair: its row this step (`usize::MAX`: none)
     slot: Vec<usize>,
+    /// per pair: how far its bodies may overlap (m, `>= 0`; see [`with_allowance`](Self::with_allowance))
+    allowance: Vec<f64>,
 }
 
 /// Closest points of the segments `[p0, p1]` and `[q0, q1]`: parameters `(s, t)` in `[0, 1]`.
@@ -156,7 +158,23 @@ impl<const D: usize> SelfCollision<D> {
             margin: 0.0,
             rows: Vec::with_capacity(n),
             slot: vec![usize::MAX; n],
+            allowance: vec![0.0; n],
         }
+    }
+
+    /// Lets pair `k`'s bodies overlap by up to `depth` metres: its barrier becomes
+    /// `distance - radii - margin + depth`. For fitted bodies that already overlap where the
+    /// robot starts although its links do not touch, so the pair is kept from going deeper
+    /// instead of not at all. Non-finite or negative depths are taken as 0 (fail closed).
+    pub fn with_allowance(mut self, k: usize, depth: f64) -> Self {
+        if let Some(a) = self.allowance.get_mut(k) {
+            *a = if depth.is_finite() && depth > 0.0 {
+                depth
+            } else {
+                0.0
+            };
+        }
+        self
     }
 
     /// The checked pairs.
@@ -179,7 +197,13 @@ impl<const D: usize> SelfCollision<D> {
         let q = q0.lerp(q1, t);
         let w = p - q;
         let d = w.norm();
-        (d - bp.radius - bq.radius - self.margin, s, t, w, d)
+        (
+            d - bp.radius - bq.radius - self.margin + self.allowance[k],
+            s,
+            t,
+            w,
+            d,
+        )
     }
 
     /// A lower bound on pair `k`'s barrier from bounding spheres (one distance).
@@ -190,7 +214,7 @@ impl<const D: usize> SelfCollision<D> {
             ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
         };
         let ((cp, rp), (cq, rq)) = (ball(&self.bodies[i]), ball(&self.bodies[j]));
-        (cp - cq).norm() - rp - rq - self.margin
+        (cp - cq).norm() - rp - rq - self.margin + self.allowance[k]
     }
 
     /// The barrier of every pair at `points` (the smallest), for checks and tests.

@@ -12,19 +12,20 @@
 //! joint about z, a revolute joint `base_yaw` in front of the chain).
 //!
 //! # Collision bodies
-//! Every link's collision shapes (box, cylinder, capsule, sphere, binary and ASCII STL meshes)
-//! are taken in the frame of the chain link they are rigidly attached to. Each frame's geometry
-//! becomes one body: the capsule around the chain segment from the frame's edge point to the
-//! next one, with the smallest radius that covers every shape (the largest distance of a shape's
-//! vertex, or sphere, to the segment: the distance to a segment is convex, so its maximum over a
-//! convex shape is at a vertex; cylinders and capsules are covered through their bounding
-//! boxes; when the next joint is prismatic the segment's far end moves linearly and the
-//! maximum over its two extreme positions is taken); when a sphere around the geometry is
-//! tighter (the segment is short or absent, e.g. at the tip, or the geometry sits far to one
-//! side), a sphere body on an extra edge point instead. The CBF keeps every edge point inside the
-//! safe set, the set is convex, so every segment is inside; the regions keep `margin` from every
-//! obstacle, with the largest body radius as `margin` every body is clear. `[robot] radius`
-//! overrides the fitted bodies (plain capsules of that radius along the chain).
+//! Every link's collision elements (box, cylinder, capsule, sphere, binary and ASCII STL, OBJ
+//! and COLLADA meshes) are taken in the frame of the chain link they are rigidly attached to,
+//! and **each element becomes its own bodies** (so a spherized URDF gives exactly its
+//! spheres): the capsule around the chain segment from the frame's edge point to the next one,
+//! with the smallest radius that covers the element (the largest distance of a vertex, or
+//! sphere, to the segment: the distance to a segment is convex, so its maximum over a convex
+//! shape is at a vertex; cylinders are covered through their bounding boxes; when the next
+//! joint is prismatic the segment's far end moves linearly and its travel is sampled), when that
+//! capsule is at most 1.15 times the volume of the free fit; otherwise the free fit of
+//! [`super::fit::pieces`] (one to four capsules or spheres on extra edge points of the frame).
+//! The CBF keeps every edge point inside the safe set by its own body's radius beyond the
+//! regions' margin (the smallest radius), the set is convex, so every body is inside and clear
+//! (see [`crate::geometry::SafeSet::barrier_margin`]). `[robot] radius` overrides the fitted
+//! bodies (plain capsules of that radius along the chain).
 
 use crate::error::{Error, Result};
 use crate::kinematics::{BaseModel, JointKind, Serial, SerialJoint, SerialPoint};

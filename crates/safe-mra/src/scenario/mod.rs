@@ -733,7 +733,10 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         let (sc, notes) = self_pairs(
             &built.bodies,
             &built.body_links,
-            built.disabled_pairs.as_deref(),
+            built
+                .disabled_pairs
+                .as_deref()
+                .unwrap_or(&built.joined_links),
             &robot,
             &[&start, &goal],
         );
@@ -862,16 +865,18 @@ pub fn point_radii(bodies: &[CollisionBody], n_ep: usize, margin: f64) -> Vec<f6
 /// The controller's self-collision pairs of a URDF robot's `bodies` (with their frames and
 /// covered links, `links`), and the warnings to show. A pair is left out when
 /// - both bodies move with one chain frame (they never move relative to each other);
-/// - with an SRDF (`disabled`): every pair of links the two bodies cover is disabled there
-///   (MoveIt's allowed-collision matrix) or is one link;
-/// - without one: their frames are joined by one joint (adjacent links);
-/// - the fitted bodies already overlap in one of `keep_clear` (the start and the goal): the
-///   fitted capsules are wider than the links, and a row that holds at neither could not be
-///   kept; the verifier still checks those links' true geometry. Each such pair is a warning.
+/// - every pair of links the two bodies cover is in `exempt` (the SRDF's disabled pairs,
+///   MoveIt's allowed-collision matrix; without an SRDF, the links joined by a joint, as the
+///   verifier has it) or is one link.
+///
+/// A pair whose fitted bodies already overlap in one of `keep_clear` (the start and the goal:
+/// the fitted capsules are wider than the links) is kept from overlapping deeper than there
+/// ([`SelfCollision::with_allowance`](crate::control::SelfCollision::with_allowance), [`SELF_START_SLACK`] of room); each is a warning, and the
+/// verifier still checks those links' true geometry.
 pub fn self_pairs<const D: usize>(
     bodies: &[CollisionBody],
     links: &[(usize, Vec<String>)],
-    disabled: Option<&[(String, String)]>,
+    exempt: &[(String, String)],
     robot: &Robot<D>,
     keep_clear: &[&Config<D>],
 ) -> (crate::control::SelfCollision<D>, Vec<String>) {
@@ -884,12 +889,11 @@ pub fn self_pairs<const D: usize>(
             radius: b.radius,
         })
         .collect();
-    let is_disabled = |x: &str, y: &str| {
+    let is_exempt = |x: &str, y: &str| {
         x == y
-            || disabled.is_some_and(|d| {
-                d.iter()
-                    .any(|(a, b)| (a == x && b == y) || (a == y && b == x))
-            })
+            || exempt
+                .iter()
+                .any(|(a, b)| (a == x && b == y) || (a == y && b == x))
     };
     let mut pairs = Vec::new();
     for i in 0..bodies.len() {
@@ -898,34 +902,41 @@ pub fn self_pairs<const D: usize>(
             if fi == fj {
                 continue;
             }
-            let exempt = match disabled {
-                Some(_) => li.iter().all(|x| lj.iter().all(|y| is_disabled(x, y))),
-                None => fi.abs_diff(*fj) == 1,
-            };
-            if !exempt {
+            if !li.iter().all(|x| lj.iter().all(|y| is_exempt(x, y))) {
                 pairs.push((i, j));
             }
         }
     }
     let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
-    let mut kept = Vec::new();
     let mut notes = Vec::new();
     let name = |k: usize| links[k].1.join("+");
-    'pair: for (k, &(i, j)) in pairs.iter().enumerate() {
+    let mut allowances = Vec::new();
+    for (k, &(i, j)) in pairs.iter().enumerate() {
+        let one = SelfCollision::<D>::new(capsules.clone(), vec![pairs[k]]);
+        let mut lowest = f64::INFINITY;
         for q in keep_clear {
             robot.positions(q, &mut pts);
-            let one = SelfCollision::<D>::new(capsules.clone(), vec![pairs[k]]);
-            if !(one.min_barrier(&pts) > 0.0) {
-                notes.push(format!(
-                    "the fitted bodies of {} and {} overlap at the start or the goal: the controller \
-                     does not keep that pair apart (the verifier checks their true geometry)",
-                    name(i),
-                    name(j)
-                ));
-                continue 'pair;
-            }
+            lowest = lowest.min(one.min_barrier(&pts));
         }
-        kept.push((i, j));
+        if !(lowest > 0.0) {
+            notes.push(format!(
+                "the fitted bodies of {} and {} overlap by {:.3} m at the start or the goal: the \
+                 controller keeps them from overlapping deeper (the verifier checks the links' \
+                 true geometry)",
+                name(i),
+                name(j),
+                -lowest
+            ));
+            allowances.push((k, -lowest + SELF_START_SLACK));
+        }
     }
-    (SelfCollision::new(capsules, kept), notes)
+    let mut sc = SelfCollision::new(capsules, pairs);
+    for (k, a) in allowances {
+        sc = sc.with_allowance(k, a);
+    }
+    (sc, notes)
 }
+
+/// How much room a pair whose fitted bodies overlap at the start or the goal gets beyond that
+/// overlap (m): the barrier is this much positive there.
+pub const SELF_START_SLACK: f64 = 0.02;

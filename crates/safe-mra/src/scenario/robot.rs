@@ -109,6 +109,9 @@ pub struct BuiltRobot<const D: usize> {
     pub body_links: Vec<(usize, Vec<String>)>,
     /// The SRDF's disabled self-collision pairs, if `[robot] srdf` names one.
     pub disabled_pairs: Option<Vec<(String, String)>>,
+    /// For a URDF robot: the link pairs joined by a joint (exempt from self-collision without
+    /// an SRDF).
+    pub joined_links: Vec<(String, String)>,
 }
 
 /// One joint of a `chain`.
@@ -173,6 +176,7 @@ impl RobotSpec {
                 base: None,
                 body_links: vec![],
                 disabled_pairs: None,
+                joined_links: vec![],
             });
         }
         if D != 3 {
@@ -230,6 +234,7 @@ impl RobotSpec {
             disabled.as_deref(),
         )
         .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?;
+        let joined_links = geometry.joined_links();
         let radius = u
             .bodies
             .iter()
@@ -257,6 +262,7 @@ impl RobotSpec {
             geometry: Some(geometry),
             warnings: u.warnings,
             body_links: u.body_links,
+            joined_links,
             disabled_pairs: disabled,
         })
     }

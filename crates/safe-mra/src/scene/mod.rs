@@ -234,7 +234,7 @@ impl<const D: usize> Scene<D> {
         for k in 0..D {
             if x[k] - radius < self.lower[k] || x[k] + radius > self.upper[k] {
                 return Err(format!(
-                    "{:?} is outside the workspace (or within the robot radius {radius} m, the largest body radius, of its boundary)",
+                    "{:?} is outside the workspace (or within {radius} m, the regions' margin (the smallest body radius), of its boundary)",
                     x.as_slice()
                 ));
             }
@@ -248,7 +248,7 @@ impl<const D: usize> Scene<D> {
             let d = self.distance_to_obstacle(i, x, &mut qp);
             if d <= radius {
                 return Err(format!(
-                    "{:?} is inside obstacle {i} (or within the robot radius {radius} m, the largest body radius, of it)",
+                    "{:?} is inside obstacle {i} (or within {radius} m, the regions' margin (the smallest body radius), of it)",
                     x.as_slice()
                 ));
             }

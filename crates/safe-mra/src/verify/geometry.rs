@@ -373,6 +373,15 @@ impl TrueGeometry {
         self.links.iter().position(|l| l == name)
     }
 
+    /// The pairs of link names joined by a joint of the file (any type): without an SRDF, the
+    /// pairs both the verifier and the controller leave out of self-collision.
+    pub fn joined_links(&self) -> Vec<(String, String)> {
+        self.joints
+            .iter()
+            .map(|j| (self.links[j.parent].clone(), self.links[j.child].clone()))
+            .collect()
+    }
+
     /// The number of collision elements.
     pub fn element_count(&self) -> usize {
         self.elements.len()

@@ -13,6 +13,7 @@ mod regions;
 mod reliability;
 mod robot_files_no_panic;
 mod sampled_safety;
+mod self_collision;
 mod sensor_files_no_panic;
 mod sensors;
 mod suite_regions;
