@@ -89,21 +89,7 @@ pub fn bounding_sphere(items: &Items) -> (Vector3<f64>, f64) {
 /// half-spheres then still cover the extremes). For long links off the chain's axis
 /// (a torso with its head, a mast) this is far tighter than a sphere.
 pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
-    let n = items.len() as f64;
-    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
-    let cov = items
-        .iter()
-        .map(|(c, _)| (c - mean) * (c - mean).transpose())
-        .sum::<Matrix3<f64>>()
-        / n;
-    let eig = cov.symmetric_eigen();
-    let k = eig.eigenvalues.imax();
-    let axis = eig.eigenvectors.column(k).into_owned();
-    let axis = if axis.norm() > 0.0 {
-        axis.normalize()
-    } else {
-        Vector3::z()
-    };
+    let (mean, axis) = principal_axis(items);
     let (mut tmin, mut tmax, mut rp) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
     for (c, r) in items {
         let d = c - mean;
