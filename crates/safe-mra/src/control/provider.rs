@@ -397,24 +397,12 @@ mod tests {
         let mut sc = SelfCollision::<3>::new(bodies, vec![(0, 1), (0, 2), (1, 2)]);
         sc.activation = 10.0;
         for _ in 0..200 {
-            let pts: Vec<Vector3<f64>> = (0..5)
-                .map(|_| {
-                    Vector3::new(
-                        rng.range(-1.0, 1.0),
-                        rng.range(-1.0, 1.0),
-                        rng.range(-1.0, 1.0),
-                    )
-                })
-                .collect();
-            let vel: Vec<Vector3<f64>> = (0..5)
-                .map(|_| {
-                    Vector3::new(
-                        rng.range(-1.0, 1.0),
-                        rng.range(-1.0, 1.0),
-                        rng.range(-1.0, 1.0),
-                    )
-                })
-                .collect();
+            let mut five = || -> Vec<Vector3<f64>> {
+                (0..5)
+                    .map(|_| Vector3::from_fn(|_, _| rng.range(-1.0, 1.0)))
+                    .collect()
+            };
+            let (pts, vel) = (five(), five());
             assert!(sc.update(&pts));
             assert_eq!(sc.rows(), 3);
             let eps = 1e-6;

@@ -622,13 +622,10 @@ pub fn simulate_plan_with<const D: usize, R: Kinematics<D>>(
             format!("names region {bad}, but there are {}", plan.regions.len()),
         ));
     }
+    let regions = plan.route.iter().map(|&i| &plan.regions[i]);
     match plan.safe_set {
         SafeSetKind::Polytope => {
-            let sets: Vec<_> = plan
-                .route
-                .iter()
-                .map(|&i| plan.regions[i].polytope.clone())
-                .collect();
+            let sets: Vec<_> = regions.map(|r| r.polytope.clone()).collect();
             simulate_with(
                 robot,
                 &sets,
@@ -640,11 +637,7 @@ pub fn simulate_plan_with<const D: usize, R: Kinematics<D>>(
             )
         }
         SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
-            let sets: Vec<_> = plan
-                .route
-                .iter()
-                .map(|&i| plan.regions[i].ellipsoid.clone())
-                .collect();
+            let sets: Vec<_> = regions.map(|r| r.ellipsoid.clone()).collect();
             simulate_with(
                 robot,
                 &sets,
