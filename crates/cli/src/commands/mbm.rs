@@ -1,7 +1,9 @@
 //! `safe-mra mbm DIR --robot ROBOT.toml --check`: a MotionBenchMaker problem folder
 //! (`<class>/sceneNNNN.yaml` + `requestNNNN.yaml`) under the robot's body model: how many
-//! starts and goals the controller's bodies accept (clear of every obstacle and of
-//! themselves), per class, and why each refused one is refused. Planning these problems (a
+//! starts and goals the controller's bodies accept (clear of every obstacle), per class, why
+//! each refused one is refused, and which ones start or end with two of the robot's fitted
+//! bodies overlapping (accepted as the scenario loader accepts them: that pair is kept from
+//! overlapping deeper). Planning these problems (a
 //! configuration-space route with per-body safe sets) is not built yet; without `--check` the
 //! command says so and exits 2.
 
@@ -149,7 +151,7 @@ pub fn run(
 fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> CliResult<ExitCode> {
     let mut classes: Vec<&str> = rows.iter().map(|r| r.class.as_str()).collect();
     classes.dedup();
-    println!("class                      tried  starts  goals  both");
+    println!("class                      tried  starts  goals  both  self-overlap");
     for c in &classes {
         let of: Vec<&Row> = rows.iter().filter(|r| r.class == *c).collect();
         let s = of.iter().filter(|r| r.start.accepted()).count();
@@ -158,7 +160,11 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
             .iter()
             .filter(|r| r.start.accepted() && r.goal.accepted())
             .count();
-        println!("{c:26} {:5}  {s:6}  {g:5}  {b:4}", of.len());
+        let o = of
+            .iter()
+            .filter(|r| r.start.self_overlap() || r.goal.self_overlap())
+            .count();
+        println!("{c:26} {:5}  {s:6}  {g:5}  {b:4}  {o:12}", of.len());
     }
     let name = |k: usize| {
         links
@@ -203,6 +209,7 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
                 "start_clearance": finite(r.start.clearance), "goal_clearance": finite(r.goal.clearance),
                 "start_self_clearance": finite(r.start.self_clearance),
                 "goal_self_clearance": finite(r.goal.self_clearance),
+                "start_self_overlap": r.start.self_overlap(), "goal_self_overlap": r.goal.self_overlap(),
                 "start_why": why(&r.start), "goal_why": why(&r.goal),
             });
             writeln!(f, "{line}").map_err(|e| CliError(format!("{}: {e}", path.display())))?;
@@ -212,6 +219,13 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
         for (which, p) in [("start", &r.start), ("goal", &r.goal)] {
             if !p.accepted() {
                 println!("refused: {} {} {which}: {}", r.class, r.problem, why(p));
+            } else if p.self_overlap() {
+                println!(
+                    "self-overlap (accepted, kept from deepening): {} {} {which}: {}",
+                    r.class,
+                    r.problem,
+                    why(p)
+                );
             }
         }
     }

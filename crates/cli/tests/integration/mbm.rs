@@ -1,6 +1,7 @@
 //! `safe-mra mbm --check` on the committed MotionBenchMaker slice (`data/mbm/fetch/slice`, 3
-//! problems per class): VAMP's sphere model accepts all 21, the fitted mesh model refuses the
-//! tucked start (its torso and forearm capsules overlap), and planning is refused as not built.
+//! problems per class): VAMP's sphere model accepts all 21, the fitted mesh model accepts the
+//! tucked start with its self overlap named (torso and forearm capsules), refuses goals whose
+//! fitted capsules meet the table, and planning is refused as not built.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -37,10 +38,17 @@ fn refusals_name_the_bodies_that_meet() {
     let (code, text) = mbm("fetch_meshes", &["--check", "--classes", "table_pick"]);
     assert_eq!(code, 1, "{text}");
     assert!(
-        text.contains("torso_lift_link meets forearm_roll_link"),
+        text.contains(
+            "self-overlap (accepted, kept from deepening): table_pick_fetch 0001 start: \
+             torso_lift_link meets forearm_roll_link"
+        ),
         "{text}"
     );
-    assert!(text.contains("3 refused"), "{text}");
+    assert!(
+        text.contains("0001 goal: forearm_roll_link meets table_top"),
+        "{text}"
+    );
+    assert!(text.contains("1 accepted, 2 refused"), "{text}");
 }
 
 #[test]

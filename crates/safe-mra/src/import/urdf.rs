@@ -215,6 +215,23 @@ fn box_corners(half: [f64; 3], t: &Isometry3<f64>, out: &mut Items) {
     }
 }
 
+/// Sides of the polygon a cylinder's circles are circumscribed by: its prism holds the
+/// cylinder and exceeds it by `1 / cos(pi / 16) - 1`, under 2 % of the radius (a box would add
+/// 41 % at its corners).
+const CYLINDER_SIDES: usize = 16;
+
+/// The corners of the prism on the polygon of [`CYLINDER_SIDES`] sides circumscribing a
+/// cylinder of `radius` and `length` along z, placed by `t`.
+fn cylinder_corners(radius: f64, length: f64, t: &Isometry3<f64>, out: &mut Items) {
+    let rc = radius / (std::f64::consts::PI / CYLINDER_SIDES as f64).cos();
+    for s in 0..CYLINDER_SIDES {
+        let a = std::f64::consts::TAU * s as f64 / CYLINDER_SIDES as f64;
+        for z in [-length / 2.0, length / 2.0] {
+            out.push(((t * Point3::new(rc * a.cos(), rc * a.sin(), z)).coords, 0.0));
+        }
+    }
+}
+
 /// The collision element `k` of `link` as items in the frame `t` maps the link into.
 fn element_items(
     link: &urdf_rs::Link,
@@ -245,7 +262,7 @@ fn element_items(
                         format!("{what}: cylinder radius and length must be finite and >= 0"),
                     ));
                 }
-                box_corners([*radius, *radius, length / 2.0], &tc, out);
+                cylinder_corners(*radius, *length, &tc, out);
             }
             urdf_rs::Geometry::Capsule { radius, length } => {
                 if !(radius.is_finite() && length.is_finite() && *radius >= 0.0 && *length >= 0.0) {

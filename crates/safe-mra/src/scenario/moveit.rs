@@ -384,9 +384,18 @@ pub struct PoseCheck {
 }
 
 impl PoseCheck {
-    /// Clear of every obstacle and of itself.
+    /// What the scenario loader accepts: built, and every body clear of every obstacle. A self
+    /// pair whose fitted bodies overlap here is not a refusal: the loader keeps such a pair from
+    /// overlapping deeper ([`crate::scenario::self_pairs`], the issue's "pairs in contact at the
+    /// start are exempt") and the verifier checks the links' true geometry; see
+    /// [`PoseCheck::self_overlap`].
     pub fn accepted(&self) -> bool {
-        self.refused.is_none() && self.clearance > 0.0 && self.self_clearance > 0.0
+        self.refused.is_none() && self.clearance > 0.0
+    }
+
+    /// Two bodies of a checked self pair overlap (or the check is not finite).
+    pub fn self_overlap(&self) -> bool {
+        self.refused.is_none() && !(self.self_clearance > 0.0)
     }
 }
 

@@ -392,6 +392,19 @@ impl TrueGeometry {
         &self.elements[e].name
     }
 
+    /// Element `e` as the verifier holds it: its link (an index into
+    /// [`link_poses`](Self::link_poses)' output), the vertices in that link's frame whose
+    /// convex hull it is, and the radius that hull is swept by.
+    pub fn element(&self, e: usize) -> (usize, &[Vector3<f64>], f64) {
+        let el = &self.elements[e];
+        (el.link, &el.vertices, el.radius)
+    }
+
+    /// The name of link `l` (an index into [`link_poses`](Self::link_poses)' output).
+    pub fn link_name(&self, l: usize) -> &str {
+        &self.links[l]
+    }
+
     fn joint_value(&self, k: usize, q: &[f64]) -> f64 {
         match self.joints[k].source {
             Source::Held => 0.0,

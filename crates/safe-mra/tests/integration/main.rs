@@ -5,6 +5,7 @@ mod common;
 mod deadlock;
 mod end_to_end;
 mod fast_vs_dense;
+mod fitted_bodies;
 mod input_limits;
 mod iris_volume;
 mod loader_no_panic;

@@ -15,7 +15,7 @@ use safe_mra::verify::geometry::TrueGeometry;
 use serde::Deserialize;
 use std::path::PathBuf;
 
-fn robots_root() -> Option<PathBuf> {
+pub(crate) fn robots_root() -> Option<PathBuf> {
     let root = std::env::var_os("SAFE_MRA_ROBOTS")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/robots"));
