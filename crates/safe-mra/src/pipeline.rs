@@ -43,11 +43,15 @@ pub struct Outcome<const D: usize> {
     pub sim_time_s: f64,
 }
 
-/// Regions, route and transition states for `p` (the planning half of [`execute`]).
+/// Regions, route and transition states for `p` (the planning half of [`execute`]). A
+/// unicycle is planned for as its omnidirectional twin
+/// ([`Robot::holonomic_twin`](crate::kinematics::Robot::holonomic_twin)): the
+/// waypoints are configurations, which the controller then drives to forward, backward and
+/// turning ([`proportional`](crate::control::proportional)), the filter checking every step.
 pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
     crate::route::plan_avoiding_self(
         &p.scene,
-        &p.robot,
+        &p.robot.holonomic_twin(),
         &p.start,
         &p.goal,
         p.seeds.as_deref(),

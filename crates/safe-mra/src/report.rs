@@ -2,7 +2,7 @@
 //! `regions.json`. The CLI writes them; the Python package returns them.
 
 use crate::geometry::Vector;
-use crate::kinematics::Config;
+use crate::kinematics::{Config, Kinematics};
 use crate::pipeline::Outcome;
 use crate::regions::Region;
 use crate::route::Plan;
@@ -108,6 +108,11 @@ pub struct Summary {
     pub min_self_clearance: Option<f64>,
     /// URDF robots: its certified lower bound between samples.
     pub min_self_clearance_continuous: Option<f64>,
+    /// A two-wheeled base (`diff_drive`): steps where the base moved more than 1e-9 m across
+    /// its mean heading (motion it cannot drive; any such step fails verification).
+    pub sideways_steps: usize,
+    /// A two-wheeled base: the largest such motion in one step (m), `null` for other bases.
+    pub max_sideways: Option<f64>,
     /// The independent verifier's verdict: no sample in collision, the clearance bound between
     /// samples not negative, every joint within its limits
     /// ([`Verdict::is_safe`](crate::verify::Verdict::is_safe)).
@@ -186,7 +191,15 @@ impl Summary {
                 num(self.min_self_clearance)
             ));
         }
+        if self.sideways_steps > 0 {
+            why.push(format!(
+                "the independent check found {} steps where the two-wheeled base moved sideways (by up to {} m)",
+                self.sideways_steps,
+                num(self.max_sideways)
+            ));
+        }
         if self.collisions == 0
+            && self.sideways_steps == 0
             && self.joint_limit_steps == 0
             && self.true_geometry_collisions == 0
             && self.self_collision_steps == 0
@@ -247,6 +260,10 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
             .geometry
             .as_ref()
             .and_then(|g| finite(g.min_self_clearance_continuous)),
+        sideways_steps: o.verdict.geometry.as_ref().map_or(0, |g| g.sideways_steps),
+        max_sideways: (p.robot.base_drive() == crate::kinematics::BaseDrive::Unicycle)
+            .then(|| o.verdict.geometry.as_ref().map(|g| g.max_sideways))
+            .flatten(),
         joint_limit_steps: o.verdict.joint_limit_steps,
         max_joint_limit_excess: o.verdict.max_joint_limit_excess,
         qp: Qp {
@@ -332,6 +349,11 @@ pub fn trajectory_csv<const D: usize>(p: &Problem<D>, traj: &Trajectory<D>) -> S
     for j in 0..m {
         let _ = write!(s, ",u_{j}");
     }
+    // a unicycle's inputs by name too: u_0 = v (m/s), u_1 = omega (rad/s)
+    let unicycle = p.robot.base_drive() == crate::kinematics::BaseDrive::Unicycle;
+    if unicycle {
+        s.push_str(",v,omega");
+    }
     for j in 0..m {
         let _ = write!(s, ",nominal_{j}");
     }
@@ -357,6 +379,9 @@ pub fn trajectory_csv<const D: usize>(p: &Problem<D>, traj: &Trajectory<D>) -> S
         }
         for v in &traj.u[st * m..(st + 1) * m] {
             let _ = write!(s, ",{v:.9}");
+        }
+        if unicycle {
+            let _ = write!(s, ",{:.9},{:.9}", traj.u[st * m], traj.u[st * m + 1]);
         }
         for v in &traj.nominal[st * m..(st + 1) * m] {
             let _ = write!(s, ",{v:.9}");

@@ -376,12 +376,6 @@ pub fn load_text(text: &str, opt: &UrdfOptions) -> Result<UrdfRobot> {
 /// Builds the robot from a parsed URDF (mesh files are still read, relative to `opt.file`).
 pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot> {
     let file = &opt.file;
-    if opt.base == BaseModel::DiffDrive {
-        return Err(Error::invalid(
-            "robot.base",
-            "\"diff_drive\" is not supported: the planner's transition states move the base sideways, which a unicycle cannot; use \"holonomic_yaw\" (an omnidirectional base) or \"fixed\"",
-        ));
-    }
     let links: HashMap<&str, &urdf_rs::Link> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     if links.len() != robot.links.len() {
@@ -470,7 +464,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
         }
     }
     // the chain
-    let yaw = opt.base == BaseModel::HolonomicYaw;
+    let yaw = matches!(opt.base, BaseModel::HolonomicYaw | BaseModel::DiffDrive);
     let mut joints: Vec<SerialJoint> = Vec::new();
     let mut names: Vec<String> = Vec::new();
     let mut velocity: Vec<f64> = Vec::new();
@@ -796,6 +790,13 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     };
     let serial = Serial::new("urdf", axes, joints, points)
         .and_then(|s| s.with_rate_limits(velocity.clone()))
+        .and_then(|s| {
+            if opt.base == BaseModel::DiffDrive {
+                s.with_unicycle()
+            } else {
+                Ok(s)
+            }
+        })
         .map_err(|e| err(file, e))?;
     chain_links.extend(extra_links);
     Ok(UrdfRobot {
@@ -1066,8 +1067,11 @@ mod tests {
         assert_eq!(r.joint_limits(2), [-2.0, 2.0]);
         assert_eq!(r.joint_rate_limit(0), 0.1);
         o.base = BaseModel::DiffDrive;
-        let e = load(&o).unwrap_err().to_string();
-        assert!(e.contains("robot.base") && e.contains("diff_drive"), "{e}");
+        let u = load(&o).unwrap();
+        assert_eq!(u.joint_names[0], "base_yaw");
+        let r = Robot::<3>::new(Model::Serial(u.serial)).unwrap();
+        assert_eq!(r.base_drive(), crate::kinematics::BaseDrive::Unicycle);
+        assert_eq!(r.inputs(), 1 + r.joint_count());
         o.base = BaseModel::HolonomicYaw;
         o.radius = None;
         let u = load(&o).unwrap();

@@ -53,11 +53,42 @@ pub enum BaseModel {
     Holonomic,
     /// The base translates in x and y and turns about z.
     HolonomicYaw,
-    /// The unicycle (`v [cos yaw, sin yaw]`, yaw rate `omega`): refused when loading. The
-    /// filter could take it (edge-point velocities stay linear in `(v, omega, q_dot)`), but
-    /// the planner's transition states (eq. 8) and detours move the base sideways, which a
-    /// unicycle cannot follow; a safe plan for it needs a nonholonomic planner, not yet here.
+    /// The unicycle of a two-wheeled base: inputs `(v, omega)`, the base moving at
+    /// `v [cos yaw, sin yaw]` and turning at `omega`, never sideways ([`BaseDrive::Unicycle`]).
     DiffDrive,
+}
+
+/// How the base inputs move the base: the seam between a model's chain and its wheels.
+///
+/// - `Axes`: one input per driven axis of [`Kinematics::base_axes`], the base translating
+///   along it (`base[axis_k] += v_k dt`): the paper's omnidirectional base.
+/// - `Unicycle`: one input `v` along the heading. The heading is joint 0 of the chain (a
+///   revolute joint about z at the base, `base_yaw`), whose rate is `omega`, so the inputs are
+///   `u = (v, omega, q_dot_1 ..)`. An edge point moves at `v h(yaw) + omega e_z x (x - base) +
+///   (arm)`, still linear in `u`, so the CBF rows (eq. 12) stay linear. Held for `dt` the base
+///   moves on the exact arc ([`unicycle_chord`]); its velocity turns at `omega`, so every
+///   point's acceleration bound gains `|v omega|`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseDrive {
+    /// The base translates along its driven axes.
+    Axes,
+    /// A unicycle: forward speed along the heading (joint 0), and the heading's rate.
+    Unicycle,
+}
+
+/// The displacement of a unicycle from heading `yaw` holding forward speed `v` and yaw rate
+/// `omega` for `dt`: the chord of the arc, `v dt sinc(omega dt / 2)` along the mean heading
+/// `yaw + omega dt / 2` (exact for every `omega`, a straight line when it is 0).
+pub fn unicycle_chord(yaw: f64, v: f64, omega: f64, dt: f64) -> [f64; 2] {
+    let half = 0.5 * omega * dt;
+    let sinc = if half.abs() < 1e-4 {
+        1.0 - half * half / 6.0
+    } else {
+        half.sin() / half
+    };
+    let len = v * dt * sinc;
+    let (s, c) = (yaw + half).sin_cos();
+    [len * c, len * s]
 }
 
 /// A configuration: base position (edge point 1) and joint coordinates.
@@ -165,9 +196,20 @@ pub trait Kinematics<const D: usize> {
     /// The workspace axes the base translates along (`n_1` of them); the first `n_1` inputs are
     /// their velocities.
     fn base_axes(&self) -> &[usize];
+    /// How the base inputs move the base ([`BaseDrive`]).
+    fn base_drive(&self) -> BaseDrive {
+        BaseDrive::Axes
+    }
+    /// The number of base inputs `n_1`: one per driven axis, or the unicycle's `v`.
+    fn base_inputs(&self) -> usize {
+        match self.base_drive() {
+            BaseDrive::Axes => self.base_axes().len(),
+            BaseDrive::Unicycle => 1,
+        }
+    }
     /// The number of inputs `m = n_1 + n`.
     fn inputs(&self) -> usize {
-        self.base_axes().len() + self.joint_count()
+        self.base_inputs() + self.joint_count()
     }
     /// An upper bound on the distance from the base to any edge point (the arm's reach).
     fn reach(&self) -> f64;
@@ -218,13 +260,25 @@ pub trait Kinematics<const D: usize> {
     /// Bounds `A_i >= max |d^2 x_i/dt^2|` over holding `u` for `dt` from `q` (the step guard's
     /// contract; see the module docs).
     fn acceleration_bounds(&self, q: &Config<D>, u: &[f64], dt: f64, out: &mut [f64]);
-    /// Moves `q` by `u` held for `dt` (exact: the configuration is linear in `u`).
+    /// Moves `q` by `u` held for `dt`, exactly: the configuration is linear in `u` for a base
+    /// on axes; a unicycle's base moves on the arc ([`unicycle_chord`]) before its heading
+    /// (joint 0) turns.
     fn integrate(&self, q: &mut Config<D>, u: &[f64], dt: f64) {
-        let axes = self.base_axes();
-        let n1 = axes.len();
-        for (k, &ax) in axes.iter().enumerate() {
-            q.base[ax] += u[k] * dt;
-        }
+        let n1 = match self.base_drive() {
+            BaseDrive::Axes => {
+                let axes = self.base_axes();
+                for (k, &ax) in axes.iter().enumerate() {
+                    q.base[ax] += u[k] * dt;
+                }
+                axes.len()
+            }
+            BaseDrive::Unicycle => {
+                let [dx, dy] = unicycle_chord(q.joints[0], u[0], u[1], dt);
+                q.base[0] += dx;
+                q.base[1] += dy;
+                1
+            }
+        };
         for (j, v) in q.joints.iter_mut().enumerate() {
             *v += u[n1 + j] * dt;
         }
@@ -279,6 +333,17 @@ impl Robot<3> {
 }
 
 impl<const D: usize> Robot<D> {
+    /// The robot with its base on axes: a unicycle's omnidirectional twin (the same
+    /// configurations and edge points, the base free to move sideways), the robot itself
+    /// otherwise. The planner plans with it; the controller drives the unicycle.
+    pub fn holonomic_twin(&self) -> Self {
+        let mut r = self.clone();
+        if let Model::Serial(s) = &self.model {
+            r.model = Model::Serial(s.holonomic_twin());
+        }
+        r
+    }
+
     /// Any model, checked against the dimension: the rod needs a 2D workspace, the mra a 3D one,
     /// a serial chain is checked by [`serial`](Self::serial).
     pub fn new(model: Model) -> Result<Self> {
@@ -368,6 +433,9 @@ pub(crate) trait AnyDim<const D: usize> {
     fn edge_points(&self) -> usize;
     fn joint_count(&self) -> usize;
     fn base_axes(&self) -> &[usize];
+    fn base_drive(&self) -> BaseDrive {
+        BaseDrive::Axes
+    }
     fn reach(&self) -> f64;
     fn joint_wraps(&self, j: usize) -> bool;
     fn joint_limits(&self, j: usize) -> [f64; 2];
@@ -392,6 +460,9 @@ macro_rules! kinematics_via_any_dim {
             }
             fn base_axes(&self) -> &[usize] {
                 AnyDim::<$d>::base_axes(self)
+            }
+            fn base_drive(&self) -> $crate::kinematics::BaseDrive {
+                AnyDim::<$d>::base_drive(self)
             }
             fn reach(&self) -> f64 {
                 AnyDim::<$d>::reach(self)
@@ -450,6 +521,9 @@ impl<const D: usize> Kinematics<D> for Robot<D> {
     }
     fn base_axes(&self) -> &[usize] {
         dispatch!(self, r => AnyDim::<D>::base_axes(r))
+    }
+    fn base_drive(&self) -> BaseDrive {
+        dispatch!(self, r => AnyDim::<D>::base_drive(r))
     }
     fn reach(&self) -> f64 {
         dispatch!(self, r => AnyDim::<D>::reach(r))

@@ -29,7 +29,7 @@
 //! `A = sum_k [W_{k-1}^2 |t_k| + (prismatic) W_{k-1}^2 max|q_k| + 2 W_{k-1} |q_dot_k|] +
 //! W_f^2 |r|`.
 
-use super::{AnyDim, Config, KinState, Kinematics, from3, kinematics_via_any_dim, to3};
+use super::{AnyDim, BaseDrive, Config, KinState, Kinematics, from3, kinematics_via_any_dim, to3};
 use crate::error::{Error, Result};
 use crate::geometry::Vector;
 use nalgebra::{Matrix3, Vector3};
@@ -108,6 +108,8 @@ pub struct Serial {
     reach: f64,
     /// `|q_dot_j|` at most (empty: none).
     rate_limits: Vec<f64>,
+    /// The base is a unicycle ([`Serial::with_unicycle`]).
+    unicycle: bool,
 }
 
 fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -236,7 +238,47 @@ impl Serial {
             skew: skews,
             reach,
             rate_limits: Vec::new(),
+            unicycle: false,
         })
+    }
+
+    /// The same chain on a two-wheeled base ([`BaseDrive::Unicycle`]): the base translates in
+    /// x and y only along its heading, joint 0. Needs a base on axes `[0, 1]` and joint 0 a
+    /// revolute joint about z at the base's origin with no fixed rotation (`base_yaw`, as the
+    /// URDF importer puts in front of the chain), so that its value is the heading.
+    pub fn with_unicycle(mut self) -> Result<Self> {
+        let yaw_ok = self.joints.first().is_some_and(|j| {
+            j.kind == JointKind::Revolute
+                && j.origin.norm() == 0.0
+                && (j.rotation - Matrix3::identity()).norm() == 0.0
+                && (j.axis - Vector3::z()).norm() < 1e-12
+        });
+        if self.base_axes != [0, 1] || !yaw_ok {
+            return Err(Error::invalid(
+                "robot.base",
+                "a unicycle base needs a base moving in x and y and a first joint turning about z at the base (base_yaw)",
+            ));
+        }
+        self.unicycle = true;
+        Ok(self)
+    }
+
+    /// The same chain with its base on axes (a unicycle's omnidirectional twin: the same
+    /// configurations, with the base free to move sideways). The planner plans with it; the
+    /// controller then drives the unicycle between its waypoints.
+    pub fn holonomic_twin(&self) -> Self {
+        let mut s = self.clone();
+        s.unicycle = false;
+        s
+    }
+
+    /// The number of base inputs (the unicycle's `v`, or one per driven axis).
+    fn n1(&self) -> usize {
+        if self.unicycle {
+            1
+        } else {
+            self.base_axes.len()
+        }
     }
 
     /// The same chain with joint rate limits `|q_dot_j| <= limits[j]` (infinite for none).
@@ -401,6 +443,13 @@ impl<const D: usize> AnyDim<D> for Serial {
     fn base_axes(&self) -> &[usize] {
         &self.base_axes
     }
+    fn base_drive(&self) -> BaseDrive {
+        if self.unicycle {
+            BaseDrive::Unicycle
+        } else {
+            BaseDrive::Axes
+        }
+    }
     fn reach(&self) -> f64 {
         self.reach
     }
@@ -424,13 +473,20 @@ impl<const D: usize> AnyDim<D> for Serial {
     fn forward(&self, q: &Config<D>, st: &mut KinState<D>) {
         AnyDim::<D>::prepare(self, q, st);
         let m = st.inputs();
-        let n1 = self.base_axes.len();
+        let n1 = self.n1();
         let blk = D * m;
+        let heading = st.col_b[self.joints.len()];
         let jac = &mut st.jac;
         jac.fill(0.0);
         for (i, pt) in self.points.iter().enumerate() {
-            for (k, &ax) in self.base_axes.iter().enumerate() {
-                jac[i * blk + ax * m + k] = 1.0;
+            if self.unicycle {
+                for r in 0..D.min(2) {
+                    jac[i * blk + r * m] = heading[r];
+                }
+            } else {
+                for (k, &ax) in self.base_axes.iter().enumerate() {
+                    jac[i * blk + ax * m + k] = 1.0;
+                }
             }
             let x = to3(&st.points[i]);
             for k in 0..pt.frame {
@@ -446,8 +502,12 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
     }
     fn prepare(&self, q: &Config<D>, st: &mut KinState<D>) {
-        // the base frame's origin after the joints' frame origins
+        // the base frame's origin after the joints' frame origins, and the unicycle's heading
         st.col_c[self.joints.len()] = to3(&q.base);
+        if self.unicycle {
+            let (s, c) = super::trig::sin_cos(q.joints[0]);
+            st.col_b[self.joints.len()] = Vector3::new(c, s, 0.0);
+        }
         let (ca, cb, cc, pts) = (&mut st.col_a, &mut st.col_b, &mut st.col_c, &mut st.points);
         self.walk(
             q,
@@ -460,10 +520,14 @@ impl<const D: usize> AnyDim<D> for Serial {
         );
     }
     fn velocities(&self, st: &KinState<D>, u: &[f64], out: &mut [Vector<D>]) {
-        let n1 = self.base_axes.len();
+        let n1 = self.n1();
         let mut v = Vector3::zeros();
-        for (k, &ax) in self.base_axes.iter().enumerate() {
-            v[ax] = u[k];
+        if self.unicycle {
+            v = st.col_b[self.joints.len()] * u[0];
+        } else {
+            for (k, &ax) in self.base_axes.iter().enumerate() {
+                v[ax] = u[k];
+            }
         }
         let mut omega = Vector3::zeros();
         let mut o_prev = st.col_c[self.joints.len()];
@@ -490,10 +554,14 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
     }
     fn gradient_row(&self, st: &KinState<D>, i: usize, g: &Vector<D>, out: &mut [f64]) {
-        let n1 = self.base_axes.len();
+        let n1 = self.n1();
         let g3 = to3(g);
-        for (k, &ax) in self.base_axes.iter().enumerate() {
-            out[k] = g3[ax];
+        if self.unicycle {
+            out[0] = st.col_b[self.joints.len()].dot(&g3);
+        } else {
+            for (k, &ax) in self.base_axes.iter().enumerate() {
+                out[k] = g3[ax];
+            }
         }
         let f = self.points[i].frame;
         let x = to3(&st.points[i]);
@@ -509,13 +577,19 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
     }
     fn acceleration_bounds(&self, q: &Config<D>, u: &[f64], dt: f64, out: &mut [f64]) {
-        let n1 = self.base_axes.len();
+        let n1 = self.n1();
         let mut w = 0.0f64; // sum of |rates| of the revolute joints so far
-        let mut a = 0.0f64; // bound for the current frame origin
+        // bound for the current frame origin: a unicycle's base velocity `v h(yaw)` turns at
+        // `omega` (joint 0's rate), so the base accelerates at `|v omega|`
+        let mut a = if self.unicycle {
+            (u[0] * u[1]).abs()
+        } else {
+            0.0f64
+        };
         let mut next = 0;
         let np = self.points.len();
         while next < np && self.points[next].frame == 0 {
-            out[next] = 0.0;
+            out[next] = a;
             next += 1;
         }
         for (k, j) in self.joints.iter().enumerate() {

@@ -234,6 +234,109 @@ fn random_serial(rng: &mut ChaCha8Rng, n: usize) -> Serial {
     Serial::new("urdf", vec![0, 1], joints, points).unwrap()
 }
 
+/// A random chain on a two-wheeled base: `base_yaw` in front, then `n` random joints.
+fn random_unicycle(rng: &mut ChaCha8Rng, n: usize) -> Serial {
+    let arm = random_serial(rng, n);
+    let mut joints = vec![SerialJoint {
+        name: "base_yaw".into(),
+        origin: Vector3::zeros(),
+        rotation: Matrix3::identity(),
+        axis: Vector3::z(),
+        kind: JointKind::Revolute,
+        limits: None,
+    }];
+    joints.extend(arm.joints().iter().cloned());
+    let points: Vec<SerialPoint> = arm
+        .points()
+        .iter()
+        .map(|p| SerialPoint {
+            frame: if p.frame == 0 {
+                rng.gen_range(0..2)
+            } else {
+                p.frame + 1
+            },
+            offset: p.offset,
+        })
+        .collect();
+    let mut points = points;
+    points.sort_by_key(|p| p.frame);
+    Serial::new("urdf", vec![0, 1], joints, points)
+        .unwrap()
+        .with_unicycle()
+        .unwrap()
+}
+
+/// The unicycle's Jacobians (against central differences of its exact arcs), fast view and
+/// acceleration bound (against the arcs' second differences, which the `|v omega|` term
+/// covers).
+#[test]
+fn unicycle_chains_match_independent_methods() {
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    for n in [0usize, 1, 3, 7] {
+        for _ in 0..30 {
+            let s = random_unicycle(&mut rng, n);
+            assert_eq!(Kinematics::<3>::inputs(&s), n + 2);
+            let q = Config::new(
+                rand_vec3(&mut rng, 2.0),
+                (0..=n).map(|_| rng.gen_range(-3.0..3.0)).collect(),
+            );
+            check_model(&s, &q, 1e-5, &mut rng);
+        }
+    }
+}
+
+/// The chord against a fine RK4 integration of `x' = v cos yaw, y' = v sin yaw, yaw' =
+/// omega`, and its direction: the mean heading, to rounding.
+#[test]
+fn unicycle_chord_is_the_arc_and_lies_along_the_mean_heading() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..200 {
+        let (yaw, v, dt) = (
+            rng.gen_range(-4.0..4.0),
+            rng.gen_range(-2.0..2.0),
+            rng.gen_range(0.001..0.5),
+        );
+        let omega = if rng.gen_bool(0.2) {
+            rng.gen_range(-1e-7..1e-7)
+        } else {
+            rng.gen_range(-3.0..3.0)
+        };
+        let [dx, dy] = unicycle_chord(yaw, v, omega, dt);
+        let f = |s: &[f64; 3]| [v * s[2].cos(), v * s[2].sin(), omega];
+        let mut st = [0.0, 0.0, yaw];
+        let k = 2000;
+        let h = dt / k as f64;
+        for _ in 0..k {
+            let a = f(&st);
+            let b = f(&std::array::from_fn(|i| st[i] + 0.5 * h * a[i]));
+            let c = f(&std::array::from_fn(|i| st[i] + 0.5 * h * b[i]));
+            let d = f(&std::array::from_fn(|i| st[i] + h * c[i]));
+            st = std::array::from_fn(|i| st[i] + h / 6.0 * (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]));
+        }
+        assert!(
+            (dx - st[0]).abs() < 1e-10 && (dy - st[1]).abs() < 1e-10,
+            "{dx} {dy} vs {st:?}"
+        );
+        let mean = yaw + 0.5 * omega * dt;
+        let sideways = -dx * mean.sin() + dy * mean.cos();
+        assert!(sideways.abs() < 1e-12, "sideways {sideways}");
+    }
+}
+
+/// A unicycle needs its heading as joint 0 on a base in x and y.
+#[test]
+fn unicycle_needs_a_yaw_joint_first() {
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    assert!(random_serial(&mut rng, 3).with_unicycle().is_err());
+    let s = random_unicycle(&mut rng, 2);
+    let twin = s.holonomic_twin();
+    assert_eq!(Kinematics::<3>::base_drive(&twin), BaseDrive::Axes);
+    assert_eq!(
+        Kinematics::<3>::inputs(&twin),
+        Kinematics::<3>::inputs(&s) + 1
+    );
+}
+
 #[test]
 fn general_serial_chains_match_independent_methods() {
     let mut rng = ChaCha8Rng::seed_from_u64(4);

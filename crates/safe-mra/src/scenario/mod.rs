@@ -574,7 +574,10 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             return Ok(Config::new(base, c.angles.clone()));
         };
         // a urdf robot: x, y, z (and yaw) of base_link, joints by name
-        let yaw = base_kind == crate::kinematics::BaseModel::HolonomicYaw;
+        let yaw = matches!(
+            base_kind,
+            crate::kinematics::BaseModel::HolonomicYaw | crate::kinematics::BaseModel::DiffDrive
+        );
         let want = if yaw { D + 1 } else { D };
         if c.base.len() != want {
             return Err(Error::invalid(

@@ -234,6 +234,11 @@ impl RobotSpec {
             disabled.as_deref(),
         )
         .map_err(|e| Error::invalid(opt.file.display().to_string(), e))?;
+        let geometry = if opt.base == BaseModel::DiffDrive {
+            geometry.with_unicycle()
+        } else {
+            geometry
+        };
         let joined_links = geometry.joined_links();
         let radius = u
             .bodies

@@ -368,6 +368,7 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     let mut filter = SafetyFilter::new(robot);
     let mut guard = StepGuard::new(robot);
     let mut detour_solver = TransitionSolver::new(robot);
+    let unicycle = robot.base_drive() == crate::kinematics::BaseDrive::Unicycle;
     // the input box: the settings' speeds, and the robot's own joint rate limits
     let (mut lo, mut hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
     for j in 0..m {
@@ -497,9 +498,12 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
             rep.stop = s;
             break;
         }
-        // Algorithm 1's switching test
+        // Algorithm 1's switching test. A unicycle switches as soon as every point is inside
+        // the next set: the waypoint (planned for its omnidirectional twin) guides it there,
+        // but a pose it may only reach by a long manoeuvre is not needed to be safe in the
+        // next set, only being inside it is
         if !last
-            && d_target <= settings.waypoint_tolerance
+            && (d_target <= settings.waypoint_tolerance || unicycle)
             && pts
                 .iter()
                 .enumerate()

@@ -18,7 +18,7 @@
 
 use crate::control::{ConstraintProvider, SelfCollision};
 use crate::geometry::SafeSet;
-use crate::kinematics::{Config, KinState, Kinematics, wrap_angle};
+use crate::kinematics::{BaseDrive, Config, KinState, Kinematics, wrap_angle};
 use mra_qp::{Problem, QpWorkspace, Status};
 
 /// Settings of the transition-state solver.
@@ -313,8 +313,18 @@ impl<const D: usize> TransitionSolver<D> {
             }
             self.linearize(robot, &q, ells, margin, false);
             // target delta = reference - q (unbounded angles wrapped)
-            for (k, &ax) in robot.base_axes().iter().enumerate() {
-                self.target[k] = reference.base[ax] - q.base[ax];
+            match robot.base_drive() {
+                BaseDrive::Axes => {
+                    for (k, &ax) in robot.base_axes().iter().enumerate() {
+                        self.target[k] = reference.base[ax] - q.base[ax];
+                    }
+                }
+                // a unicycle moves its base along its heading (joint 0) only
+                BaseDrive::Unicycle => {
+                    let (s, c) = q.joints[0].sin_cos();
+                    self.target[0] =
+                        (reference.base[0] - q.base[0]) * c + (reference.base[1] - q.base[1]) * s;
+                }
             }
             for j in 0..q.joints.len() {
                 let d = reference.joints[j] - q.joints[j];

@@ -111,6 +111,8 @@ pub struct TrueGeometry {
     self_pairs: Vec<(usize, usize)>,
     /// without an SRDF, pairs in contact at the first sample are exempt too
     exempt_at_start: bool,
+    /// the base is a unicycle: it moves on arcs between samples ([`TrueGeometry::with_unicycle`])
+    unicycle: bool,
 }
 
 /// A URDF `<origin>` as an isometry. (The importer has the same three lines; the verifier
@@ -365,7 +367,71 @@ impl TrueGeometry {
             base_reach,
             self_pairs,
             exempt_at_start: disabled.is_none(),
+            unicycle: false,
         })
+    }
+
+    /// The same robot on a two-wheeled base: between two samples the base moves on the
+    /// unicycle's arc (constant speed and turn rate), not on the chord. The arc's length is
+    /// `|chord| phi / sin(phi)` with `phi` half the recorded yaw change, which bounds the
+    /// travel; its midpoint is where bisection looks. The chord of such an arc lies along the
+    /// mean heading, which [`GeometryChecker::check`] checks (`sideways_steps`): a base that
+    /// moved sideways broke the assumption, and the run is not verified.
+    pub fn with_unicycle(mut self) -> Self {
+        self.unicycle = true;
+        self
+    }
+
+    /// The base's path between two samples: its length and its midpoint (straight, or the
+    /// unicycle's arc, see [`with_unicycle`](Self::with_unicycle)).
+    fn base_path(
+        &self,
+        da: &Vector3<f64>,
+        db: &Vector3<f64>,
+        qa: &[f64],
+        qb: &[f64],
+    ) -> (f64, Vector3<f64>) {
+        let chord = db - da;
+        let yaw = match self.yaw {
+            Some(i) if self.unicycle => Some((qa[i], qb[i] - qa[i])),
+            _ => None,
+        };
+        let Some((yaw_a, turn)) = yaw else {
+            return (chord.norm(), (da + db) * 0.5);
+        };
+        let sinc = |x: f64| {
+            if x.abs() < 1e-6 {
+                1.0 - x * x / 6.0
+            } else {
+                x.sin() / x
+            }
+        };
+        let phi = 0.5 * turn;
+        if phi.abs() >= std::f64::consts::FRAC_PI_2 {
+            // more than half a turn in one step: the samples do not fix the arc
+            return (f64::INFINITY, (da + db) * 0.5);
+        }
+        let mean = yaw_a + phi;
+        let along = chord.x * mean.cos() + chord.y * mean.sin();
+        // signed arc length, and the arc's point at half time: a chord of half the turn
+        let arc = along / sinc(phi);
+        let half = 0.5 * arc * sinc(0.5 * phi);
+        let dir = yaw_a + 0.5 * phi;
+        let mid = da + Vector3::new(half * dir.cos(), half * dir.sin(), 0.5 * chord.z);
+        (arc.abs().max(chord.norm()), mid)
+    }
+
+    /// How far the base moved across its mean heading between two samples (m): 0 for a
+    /// unicycle's arc.
+    pub fn sideways(&self, da: &Vector3<f64>, db: &Vector3<f64>, qa: &[f64], qb: &[f64]) -> f64 {
+        match self.yaw {
+            Some(i) => {
+                let mean = 0.5 * (qa[i] + qb[i]);
+                let c = db - da;
+                (-c.x * mean.sin() + c.y * mean.cos()).abs()
+            }
+            None => 0.0,
+        }
     }
 
     /// The index of link `name` in [`link_poses`](Self::link_poses)' output.
@@ -464,7 +530,7 @@ impl TrueGeometry {
         qa: &[f64],
         qb: &[f64],
     ) -> f64 {
-        let mut s = (db - da).norm();
+        let mut s = self.base_path(da, db, qa, qb).0;
         if let Some(i) = self.yaw {
             s += (qb[i] - qa[i]).abs() * self.base_reach[e];
         }
@@ -519,7 +585,15 @@ pub struct GeometryVerdict {
     pub min_self_clearance_continuous: f64,
     /// The element pairs checked.
     pub self_pairs: usize,
+    /// Steps where a unicycle's base moved more than [`SIDEWAYS_TOLERANCE`] across its mean
+    /// heading: motion it cannot drive, and outside the arcs the travel bound assumes.
+    pub sideways_steps: usize,
+    /// The largest such sideways motion (m).
+    pub max_sideways: f64,
 }
+
+/// How far across its mean heading a unicycle's base may move in one step (m): rounding.
+pub const SIDEWAYS_TOLERANCE: f64 = 1e-9;
 
 /// One thing whose clearance is tracked: an element against every obstacle, or a pair of
 /// elements against each other.
@@ -579,6 +653,8 @@ impl<'a> GeometryChecker<'a> {
                 min_self_clearance: f64::INFINITY,
                 min_self_clearance_continuous: f64::INFINITY,
                 self_pairs: geometry.self_pairs.len(),
+                sideways_steps: 0,
+                max_sideways: 0.0,
             },
             cutoff,
             started: false,
@@ -680,6 +756,15 @@ impl<'a> GeometryChecker<'a> {
     pub fn check(&mut self, step: usize, moved: bool, base: &Vector3<f64>, q: &[f64]) {
         self.geometry.link_poses(base, q, &mut self.poses);
         let prev = self.prev.take().filter(|_| moved);
+        if self.geometry.unicycle
+            && let Some((pb, pq)) = &prev
+        {
+            let side = self.geometry.sideways(pb, base, pq, q);
+            if !(side <= SIDEWAYS_TOLERANCE) {
+                self.verdict.sideways_steps += 1;
+            }
+            self.verdict.max_sideways = self.verdict.max_sideways.max(side);
+        }
         let mut now = vec![0.0; self.items.len()];
         let mut worst_element = (f64::INFINITY, 0usize, 0usize);
         for k in 0..self.items.len() {
@@ -792,7 +877,7 @@ impl<'a> GeometryChecker<'a> {
         if bound >= 0.0 || depth >= MAX_BISECTIONS || ca < 0.0 || cb < 0.0 {
             return bound.min(ca).min(cb);
         }
-        let bm = (ba + bb) * 0.5;
+        let bm = self.geometry.base_path(ba, bb, qa, qb).1;
         let qm: Vec<f64> = qa.iter().zip(qb).map(|(a, b)| 0.5 * (a + b)).collect();
         self.geometry.link_poses(&bm, &qm, &mut self.poses);
         let (cm, _) = self.clearance(item);
@@ -848,6 +933,44 @@ mod tests {
             disabled,
         )
         .unwrap()
+    }
+
+    /// On a two-wheeled base a step along the mean heading passes, one sideways is counted;
+    /// the arc's length (not the chord's) bounds the travel.
+    #[test]
+    fn a_unicycle_moving_sideways_is_caught_and_its_arc_bounds_the_travel() {
+        let g = TrueGeometry::from_urdf(
+            ARM,
+            Path::new("t.urdf"),
+            "base",
+            &[],
+            &["base_yaw".to_string(), "swing".to_string()],
+            None,
+        )
+        .unwrap()
+        .with_unicycle();
+        let far = [GeometryObstacle::new(vec![
+            Vector3::new(9.0, 9.0, 9.0),
+            Vector3::new(9.5, 9.0, 9.0),
+            Vector3::new(9.0, 9.5, 9.0),
+        ])];
+        let mut c = GeometryChecker::new(&g, &far, 0.25);
+        c.check(0, false, &Vector3::zeros(), &[0.0, 0.0]);
+        // an arc turning by 0.4 rad: the chord lies along the mean heading 0.2
+        let chord = 0.3 * Vector3::new(0.2f64.cos(), 0.2f64.sin(), 0.0);
+        c.check(1, true, &chord, &[0.4, 0.0]);
+        assert_eq!(c.verdict().sideways_steps, 0);
+        // the same displacement with no turn is 0.06 m sideways
+        c.check(2, true, &(chord * 2.0), &[0.4, 0.0]);
+        let v = c.verdict();
+        assert_eq!(v.sideways_steps, 1, "{v:?}");
+        assert!((v.max_sideways - 0.3 * 0.2f64.sin()).abs() < 1e-12, "{v:?}");
+        // the arc is longer than its chord by phi / sin(phi)
+        let (len, mid) = g.base_path(&Vector3::zeros(), &chord, &[0.0, 0.0], &[0.4, 0.0]);
+        assert!((len - 0.3 * 0.2 / 0.2f64.sin()).abs() < 1e-12, "{len}");
+        // the arc's midpoint: half the arc, turning by 0.1 on the way
+        let half = 0.5 * len * (0.1f64.sin() / 0.1);
+        assert!((mid - half * Vector3::new(0.1f64.cos(), 0.1f64.sin(), 0.0)).norm() < 1e-12);
     }
 
     #[test]

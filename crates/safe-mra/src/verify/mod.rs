@@ -60,6 +60,7 @@ impl Verdict {
                     && g.min_clearance >= 0.0
                     && g.min_clearance_continuous >= 0.0
                     && g.self_collision_steps == 0
+                    && g.sideways_steps == 0
                     && g.min_self_clearance >= 0.0
                     && g.min_self_clearance_continuous >= 0.0
             })

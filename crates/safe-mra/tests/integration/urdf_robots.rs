@@ -191,12 +191,19 @@ fn imported_jacobians_match_central_differences() {
     }
 }
 
-fn run_example(root: &std::path::Path, name: &str) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/robots")
-        .join(name);
+fn run_example(
+    root: &std::path::Path,
+    name: &str,
+) -> (
+    safe_mra::scenario::Problem<3>,
+    safe_mra::pipeline::Outcome<3>,
+) {
+    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let path = repo.join("examples/robots").join(name);
     let text = std::fs::read_to_string(&path).unwrap();
-    let text = text.replace("../../target/robots/", &format!("{}/", root.display()));
+    let text = text
+        .replace("../../target/robots/", &format!("{}/", root.display()))
+        .replace("../../data/", &format!("{}/data/", repo.display()));
     let Scenario::D3(p) = scenario::parse(&text).unwrap() else {
         panic!("3D expected")
     };
@@ -215,6 +222,55 @@ fn run_example(root: &std::path::Path, name: &str) {
     assert!(o.verdict.is_safe(), "{name}: {g:?}");
     // the verifier checked every collision body: more than the chain's segments
     assert!(p.bodies.len() >= 7, "{name}: {} bodies", p.bodies.len());
+    (*p, o)
+}
+
+/// A two-wheeled base drives: at every recorded step the chord between consecutive base
+/// positions lies along the mean heading to 1e-9 m (the verifier checks it too), the base
+/// both drives and turns, and the inputs are `(v, omega, joint rates)`.
+fn drives_like_a_unicycle(
+    name: &str,
+    p: &safe_mra::scenario::Problem<3>,
+    o: &pipeline::Outcome<3>,
+) {
+    use safe_mra::kinematics::BaseDrive;
+    assert_eq!(p.robot.base_drive(), BaseDrive::Unicycle, "{name}");
+    assert_eq!(p.robot.inputs(), 1 + p.robot.joint_count(), "{name}");
+    let t = &o.trajectory;
+    assert_eq!(o.report.steps + 1, t.len(), "{name}: every step recorded");
+    let (mut driven, mut turned) = (0.0f64, 0.0f64);
+    for k in 1..t.len() {
+        let (a, b) = (t.base[k - 1], t.base[k]);
+        let (ya, yb) = (t.joints_at(k - 1)[0], t.joints_at(k)[0]);
+        let mean = 0.5 * (ya + yb);
+        let sideways = -(b.x - a.x) * mean.sin() + (b.y - a.y) * mean.cos();
+        assert!(
+            sideways.abs() <= 1e-9,
+            "{name}: step {k} moved {sideways} m sideways"
+        );
+        driven += (b - a).norm();
+        turned += (yb - ya).abs();
+    }
+    assert!(
+        driven > 3.0 && turned > 0.01,
+        "{name}: drove {driven} m, turned {turned} rad"
+    );
+    let g = o.verdict.geometry.as_ref().unwrap();
+    assert_eq!(g.sideways_steps, 0, "{name}");
+}
+
+#[test]
+fn tiago_on_two_wheels_passes_the_door_and_reaches_over_the_table() {
+    let Some(root) = robots_root() else { return };
+    let (p, o) = run_example(&root, "tiago_diff_drive.toml");
+    drives_like_a_unicycle("tiago", &p, &o);
+}
+
+#[test]
+fn the_benchmark_fetch_on_two_wheels_passes_the_door_and_reaches_over_the_table() {
+    let Some(root) = robots_root() else { return };
+    let (p, o) = run_example(&root, "fetch_diff_drive.toml");
+    drives_like_a_unicycle("fetch", &p, &o);
 }
 
 #[test]
