@@ -49,7 +49,11 @@ pub struct Outcome<const D: usize> {
 /// waypoints are configurations, which the controller then drives to forward, backward and
 /// turning ([`proportional`](crate::control::proportional)), the filter checking every step.
 pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
-    crate::route::plan_avoiding_self(
+    let keep = crate::route::KeepRows {
+        self_pairs: p.self_collision.clone(),
+        floor: p.floor.clone(),
+    };
+    crate::route::plan_keeping(
         &p.scene,
         &p.robot.holonomic_twin(),
         &p.start,
@@ -57,7 +61,7 @@ pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
         p.seeds.as_deref(),
         p.regions.as_deref(),
         &p.route,
-        p.self_collision.as_ref(),
+        &keep,
     )
 }
 
@@ -139,9 +143,14 @@ pub fn simulate_and_verify<const D: usize>(
     };
     // the controller's self-collision rows (URDF robots), a copy of the problem's per run
     let mut own_pairs = p.self_collision.clone();
+    let mut own_floor = p.floor.clone();
     let mut providers: Vec<&mut dyn crate::control::ConstraintProvider<D>> = Vec::new();
     if let Some(sc) = own_pairs.as_mut() {
         providers.push(sc);
+    }
+    // the floor the base stands on (rows for every point it does not carry)
+    if let Some(f) = own_floor.as_mut() {
+        providers.push(f);
     }
     let (trajectory, report) =
         crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &p.sim, &mut obs)?;

@@ -108,6 +108,10 @@ pub struct Summary {
     pub min_self_clearance: Option<f64>,
     /// URDF robots: its certified lower bound between samples.
     pub min_self_clearance_continuous: Option<f64>,
+    /// The floor the base stands on (its height), when the base's own bodies reach below the
+    /// workspace's lower face: every other body keeps its radius above it, and the verifier
+    /// checks the true geometry against it. `null`: the lower face bounds every body.
+    pub floor_z: Option<f64>,
     /// A two-wheeled base (`diff_drive`): steps where the base moved more than 1e-9 m across
     /// its mean heading (motion it cannot drive; any such step fails verification).
     pub sideways_steps: usize,
@@ -260,6 +264,7 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
             .geometry
             .as_ref()
             .and_then(|g| finite(g.min_self_clearance_continuous)),
+        floor_z: p.floor.as_ref().map(|f| f.level()),
         sideways_steps: o.verdict.geometry.as_ref().map_or(0, |g| g.sideways_steps),
         max_sideways: (p.robot.base_drive() == crate::kinematics::BaseDrive::Unicycle)
             .then(|| o.verdict.geometry.as_ref().map(|g| g.max_sideways))

@@ -187,6 +187,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
         workspace: WorkspaceSpec {
             min: vec![0.0, 0.0],
             max: vec![total, total],
+            floor: None,
         },
         obstacles,
         robot: RobotSpec {
@@ -280,6 +281,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
         workspace: WorkspaceSpec {
             min: vec![0.0, 0.0, 0.0],
             max: vec![10.0, 6.0, 4.0],
+            floor: None,
         },
         obstacles,
         robot: RobotSpec {

@@ -4,12 +4,14 @@
 pub(crate) mod active_set;
 mod dense;
 mod filter;
+pub mod floor;
 mod nominal;
 pub mod provider;
 mod sampled;
 
 pub use dense::DenseFilter;
 pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
+pub use floor::Floor;
 pub use nominal::proportional;
 pub use provider::{Capsule, ConstraintProvider, SelfCollision};
 pub use sampled::{StepGuard, StepOutcome};

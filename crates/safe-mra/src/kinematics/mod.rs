@@ -344,6 +344,16 @@ impl<const D: usize> Robot<D> {
         r
     }
 
+    /// Whether edge point `i` moves rigidly with the base at a fixed height
+    /// ([`Serial::carried_by_base`]; never for the paper's models, whose bodies all keep the
+    /// floor).
+    pub fn carried_by_base(&self, i: usize) -> bool {
+        match &self.model {
+            Model::Serial(s) => s.carried_by_base(i),
+            _ => false,
+        }
+    }
+
     /// Any model, checked against the dimension: the rod needs a 2D workspace, the mra a 3D one,
     /// a serial chain is checked by [`serial`](Self::serial).
     pub fn new(model: Model) -> Result<Self> {

@@ -272,6 +272,26 @@ impl Serial {
         s
     }
 
+    /// Whether edge point `i` moves rigidly with the base in a plane, its height fixed: the base
+    /// does not move along z and every joint before its frame turns about a vertical axis
+    /// (`base_yaw`). Such points (a base's own bodies) may reach below the floor they stand on.
+    pub fn carried_by_base(&self, i: usize) -> bool {
+        if self.base_axes.contains(&2) {
+            return false;
+        }
+        let mut upright = Matrix3::identity();
+        for j in self.joints.iter().take(self.points[i].frame) {
+            upright *= j.rotation;
+            let axis = upright * j.axis;
+            let vertical = axis.x.abs() < 1e-12 && axis.y.abs() < 1e-12;
+            let keeps_z = (upright * Vector3::z() - Vector3::z()).norm() < 1e-12;
+            if j.kind != JointKind::Revolute || !vertical || !keeps_z {
+                return false;
+            }
+        }
+        true
+    }
+
     /// The number of base inputs (the unicycle's `v`, or one per driven axis).
     fn n1(&self) -> usize {
         if self.unicycle {

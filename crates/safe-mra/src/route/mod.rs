@@ -177,12 +177,41 @@ pub fn plan_avoiding_self<const D: usize, R: Kinematics<D>>(
     settings: &RouteSettings,
     pairs: Option<&SelfCollision<D>>,
 ) -> Result<Plan<D>> {
+    let keep = KeepRows {
+        self_pairs: pairs.cloned(),
+        floor: None,
+    };
+    plan_keeping(scene, robot, start, goal, seeds, regions, settings, &keep)
+}
+
+/// The rows beyond the safe sets that every transition state respects, so that the filter,
+/// which keeps them at every step, can reach it.
+#[derive(Clone, Debug)]
+pub struct KeepRows<const D: usize> {
+    /// The controller's self-collision pairs (kept apart by the transition margin).
+    pub self_pairs: Option<SelfCollision<D>>,
+    /// The floor the base stands on.
+    pub floor: Option<crate::control::Floor<D>>,
+}
+
+/// [`plan_avoiding_self`] with every row of `keep` (self-collision pairs, the floor).
+#[allow(clippy::too_many_arguments)]
+pub fn plan_keeping<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    seeds: Option<&[Vec<Vector<D>>]>,
+    regions: Option<&[Region<D>]>,
+    settings: &RouteSettings,
+    keep: &KeepRows<D>,
+) -> Result<Plan<D>> {
     let between = match (regions, seeds) {
         (Some(r), _) => Between::Regions(r),
         (None, Some(s)) => Between::Seeds(s),
         (None, None) => Between::Automatic,
     };
-    plan_between(scene, robot, start, goal, between, settings, pairs)
+    plan_between(scene, robot, start, goal, between, settings, Some(keep))
 }
 
 /// As [`plan`], through given regions (saved ones, checked against the scene by
@@ -222,9 +251,9 @@ fn plan_between<const D: usize, R: Kinematics<D>>(
     goal: &Config<D>,
     between: Between<'_, D>,
     settings: &RouteSettings,
-    pairs: Option<&SelfCollision<D>>,
+    keep: Option<&KeepRows<D>>,
 ) -> Result<Plan<D>> {
-    let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind, pairs);
+    let with = |kind| plan_with(scene, robot, start, goal, between, settings, kind, keep);
     // bodies of different radii: a polytope shrunk by a body's radius is exact, an ellipsoid
     // shrunk about its centre is conservative (SafeSet::barrier_margin), so `auto` tries the
     // polytopes first for such robots
@@ -288,10 +317,11 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
     between: Between<'_, D>,
     settings: &RouteSettings,
     kind: SafeSetKind,
-    pairs: Option<&SelfCollision<D>>,
+    keep: Option<&KeepRows<D>>,
 ) -> Result<Plan<D>> {
     let mut g = Graph::new(kind, scene, robot, start, goal, settings);
-    g.solver.self_pairs = pairs.cloned();
+    g.solver.self_pairs = keep.and_then(|k| k.self_pairs.clone());
+    g.solver.floor = keep.and_then(|k| k.floor.clone());
     let margin = settings.transition.margin;
     let mut iris: IrisSettings = settings.iris;
     if iris.bounds.is_none() {

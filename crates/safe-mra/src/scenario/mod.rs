@@ -152,6 +152,12 @@ pub struct WorkspaceSpec {
     pub min: Vec<f64>,
     /// Upper corner.
     pub max: Vec<f64>,
+    /// Whether the lower face of a 3D workspace is a floor the base stands on (default true):
+    /// the bodies the base carries rigidly may reach below it (wheels, a base plate), every
+    /// other body keeps its radius above it ([`crate::control::Floor`]). `false` for a robot
+    /// with no floor (a drone arm): the lower face is a bound like the others.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub floor: Option<bool>,
 }
 
 /// One `[[obstacles]]` entry: a box (`min`, `max`), a convex polytope (`vertices`), a point
@@ -282,6 +288,10 @@ pub struct Problem<const D: usize> {
     /// Per body of `bodies`: its chain frame and the links it covers (URDF robots; empty for
     /// the paper's models).
     pub body_links: Vec<(usize, Vec<String>)>,
+    /// The floor the base stands on, when a body it carries reaches below the workspace's
+    /// lower face ([`floor_of`]): rows for every other point, and the regions grown down to
+    /// hold the carried bodies. `None`: the lower face bounds every body, as before.
+    pub floor: Option<crate::control::Floor<D>>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -541,7 +551,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             ),
         ));
     }
-    let (scene, verify_obstacles) = scene_of::<D>(&file.workspace, &file.obstacles, dir)?;
+    let (mut scene, verify_obstacles) = scene_of::<D>(&file.workspace, &file.obstacles, dir)?;
     let built = file.robot.build_robot::<D>(dir)?;
     // each body its own radius: the regions keep the smallest from obstacles, and every edge
     // point stays as much deeper inside its safe set as its widest body exceeds that
@@ -663,6 +673,17 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             radius: b.radius,
         })
         .collect();
+    // the floor needs the verifier's true geometry to be checked: URDF robots in 3D
+    let floor = if file.workspace.floor.unwrap_or(true) && built.geometry.is_some() {
+        floor_of(
+            &mut scene,
+            &robot,
+            &bodies,
+            &[(&start, "start"), (&goal, "goal")],
+        )?
+    } else {
+        None
+    };
     for (q, what) in [(&start, "start"), (&goal, "goal")] {
         check_free(&scene, &verify_obstacles, &robot, &bodies, q, what)?;
     }
@@ -759,11 +780,16 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
                     )
                 })
                 .collect();
+            let g = match &floor {
+                Some(f) => g.with_floor(f.level()),
+                None => g,
+            };
             Some((g, obstacles))
         }
         _ => None,
     };
     Ok(Problem {
+        floor,
         geometry,
         warnings,
         self_collision,
@@ -784,6 +810,74 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         sim,
         file,
     })
+}
+
+/// Room (m) below the lowest body the base carries when the regions are grown down past the
+/// floor for it.
+pub const FLOOR_ROOM: f64 = 0.05;
+
+/// The floor under a robot that stands on the workspace's lower face (3D URDF robots, whose
+/// true geometry the verifier checks against it): when a body
+/// whose both ends the base carries rigidly ([`Robot::carried_by_base`]) reaches below that
+/// face at the start or goal, the scene's lower bound moves down to hold it (by
+/// [`FLOOR_ROOM`]), and the floor becomes rows for every other edge point, each keeping its
+/// widest body's radius above it. A body the base does not carry that reaches below the floor
+/// is an error naming it. `None` when every body is above the face already: the face then keeps
+/// every body inside, as it always did.
+pub fn floor_of<const D: usize>(
+    scene: &mut Scene<D>,
+    robot: &Robot<D>,
+    bodies: &[crate::verify::Body],
+    poses: &[(&Config<D>, &str)],
+) -> Result<Option<crate::control::Floor<D>>> {
+    if D != 3 {
+        return Ok(None);
+    }
+    let level = scene.lower[D - 1];
+    let carried =
+        |b: &crate::verify::Body| robot.carried_by_base(b.a) && robot.carried_by_base(b.b);
+    let mut pts = vec![Vector::<D>::zeros(); robot.edge_points()];
+    let mut lowest = f64::INFINITY;
+    for (q, _) in poses {
+        robot.positions(q, &mut pts);
+        for b in bodies.iter().filter(|b| carried(b)) {
+            lowest = lowest.min(pts[b.a][D - 1].min(pts[b.b][D - 1]) - b.radius);
+        }
+    }
+    let tol = 1e-6 * scene.extent();
+    if !(lowest < level + tol) {
+        return Ok(None);
+    }
+    // every other body keeps its radius above the floor: one row per edge point, its widest
+    let mut radius = vec![f64::NEG_INFINITY; robot.edge_points()];
+    for b in bodies.iter().filter(|b| !carried(b)) {
+        for i in [b.a, b.b] {
+            radius[i] = radius[i].max(b.radius);
+        }
+    }
+    for (q, what) in poses {
+        robot.positions(q, &mut pts);
+        for (i, r) in radius.iter().enumerate() {
+            if r.is_finite() && !(pts[i][D - 1] - r > level + tol) {
+                return Err(Error::invalid(
+                    *what,
+                    format!(
+                        "edge point {} at {:?} is below the floor z = {level} (with its body radius {r}); only the bodies the base carries may reach below it",
+                        i + 1,
+                        pts[i].as_slice()
+                    ),
+                ));
+            }
+        }
+    }
+    let watched: Vec<(usize, f64)> = radius
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.is_finite())
+        .map(|(i, r)| (i, *r))
+        .collect();
+    scene.lower[D - 1] = lowest - FLOOR_ROOM;
+    Ok(Some(crate::control::Floor::new(level, watched)))
 }
 
 /// The configuration must lie strictly inside the workspace and every body clear of every

@@ -16,7 +16,7 @@
 //! feasible, so the result is always a certified transition state. Failure is reported with the
 //! best barrier value reached, never hidden.
 
-use crate::control::{ConstraintProvider, SelfCollision};
+use crate::control::SelfCollision;
 use crate::geometry::SafeSet;
 use crate::kinematics::{BaseDrive, Config, KinState, Kinematics, wrap_angle};
 use mra_qp::{Problem, QpWorkspace, Status};
@@ -67,6 +67,9 @@ pub struct TransitionSolver<const D: usize> {
     pub self_pairs: Option<SelfCollision<D>>,
     /// Added to the pairs' barriers so that `margin` asks [`SELF_MARGIN`] of them.
     self_offset: f64,
+    /// The floor every transition state keeps the robot's points above (by 5 mm, as the
+    /// self pairs), when the base stands on it.
+    pub floor: Option<crate::control::Floor<D>>,
 }
 
 /// Self-collision pairs closer than this (m) are linearized in each SQP step.
@@ -93,6 +96,7 @@ impl<const D: usize> TransitionSolver<D> {
             pts: vec![crate::geometry::Vector::<D>::zeros(); n],
             self_pairs: None,
             self_offset: 0.0,
+            floor: None,
         }
     }
 
@@ -113,6 +117,9 @@ impl<const D: usize> TransitionSolver<D> {
         }
         if let Some(sc) = &self.self_pairs {
             h = h.min(sc.min_barrier(&self.pts) + self.self_offset);
+        }
+        if let Some(f) = &self.floor {
+            h = h.min(f.min_barrier(&self.pts) + self.self_offset);
         }
         h
     }
@@ -152,29 +159,48 @@ impl<const D: usize> TransitionSolver<D> {
                 }
             }
         }
-        if let Some(sc) = self.self_pairs.as_mut() {
-            // self-collision pairs near enough to matter within a step, linearized the same way
+        // self-collision pairs and floor rows near enough to matter within a step, linearized
+        // the same way
+        if let Some(mut sc) = self.self_pairs.take() {
             sc.activation = SELF_ACTIVATION;
-            if sc.update(&self.kin.points) {
-                for k in 0..sc.rows() {
-                    let (_, h, terms) = sc.row(k);
-                    for j in 0..m {
-                        let mut v = 0.0;
-                        for t in terms {
-                            for r in 0..D {
-                                v += t.g[r] * self.kin.jac(t.point, r, j);
-                            }
-                        }
-                        self.a.push(v);
-                    }
-                    if with_tau {
-                        self.a.push(-1.0);
-                    }
-                    self.b.push(shift - (h + self.self_offset));
-                }
-            }
+            self.push_rows(&mut sc, shift, with_tau);
+            self.self_pairs = Some(sc);
+        }
+        if let Some(mut f) = self.floor.take() {
+            f.activation = SELF_ACTIVATION;
+            self.push_rows(&mut f, shift, with_tau);
+            self.floor = Some(f);
         }
         debug_assert_eq!(self.a.len(), cols * self.b.len());
+    }
+
+    /// The rows of `provider` at the linearized points: `h + offset + g^T J delta >= shift`.
+    fn push_rows(
+        &mut self,
+        provider: &mut dyn crate::control::ConstraintProvider<D>,
+        shift: f64,
+        with_tau: bool,
+    ) {
+        let m = self.kin.inputs();
+        if !provider.update(&self.kin.points) {
+            return;
+        }
+        for k in 0..provider.rows() {
+            let (_, h, terms) = provider.row(k);
+            for j in 0..m {
+                let mut v = 0.0;
+                for t in terms {
+                    for r in 0..D {
+                        v += t.g[r] * self.kin.jac(t.point, r, j);
+                    }
+                }
+                self.a.push(v);
+            }
+            if with_tau {
+                self.a.push(-1.0);
+            }
+            self.b.push(shift - (h + self.self_offset));
+        }
     }
 
     /// The step box: the trust region, intersected with the joints' position limits (so every

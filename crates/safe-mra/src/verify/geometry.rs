@@ -113,6 +113,10 @@ pub struct TrueGeometry {
     exempt_at_start: bool,
     /// the base is a unicycle: it moves on arcs between samples ([`TrueGeometry::with_unicycle`])
     unicycle: bool,
+    /// the floor's height, if the robot stands on one ([`TrueGeometry::with_floor`])
+    floor: Option<f64>,
+    /// per element: its link is carried by the base at a fixed height (exempt from the floor)
+    on_floor: Vec<bool>,
 }
 
 /// A URDF `<origin>` as an isometry. (The importer has the same three lines; the verifier
@@ -368,7 +372,34 @@ impl TrueGeometry {
             self_pairs,
             exempt_at_start: disabled.is_none(),
             unicycle: false,
+            floor: None,
+            on_floor: Vec::new(),
         })
+    }
+
+    /// The same robot standing on a floor at height `level`: every element but those of
+    /// `base_link` and the links joined to it through fixed joints only (which may reach below
+    /// the floor they stand on) is checked against the half space below it like an obstacle
+    /// (reported with the obstacles, index one past the last).
+    pub fn with_floor(mut self, level: f64) -> Self {
+        let mut carried = vec![false; self.links.len()];
+        carried[self.base] = true;
+        for &(k, down) in &self.order {
+            let j = &self.joints[k];
+            let (from, to) = if down {
+                (j.parent, j.child)
+            } else {
+                (j.child, j.parent)
+            };
+            if carried[from]
+                && (matches!(j.motion, Motion::Fixed) || matches!(j.source, Source::Held))
+            {
+                carried[to] = true;
+            }
+        }
+        self.on_floor = self.elements.iter().map(|e| carried[e.link]).collect();
+        self.floor = Some(level);
+        self
     }
 
     /// The same robot on a two-wheeled base: between two samples the base moves on the
@@ -704,6 +735,30 @@ impl<'a> GeometryChecker<'a> {
                         };
                         if lb < best.0 {
                             best = (lb, oi);
+                        }
+                    }
+                    // the floor, for an element the base does not carry: its lowest vertex
+                    // less its radius (index: one past the obstacles)
+                    if let Some(level) = g.floor
+                        && !g.on_floor[e]
+                    {
+                        let low = c[2] - el.extent - level;
+                        let lb = if low > self.cutoff {
+                            low
+                        } else {
+                            if !placed {
+                                self.place(e, &mut world);
+                            }
+                            let z = world.iter().map(|v| v[2]).fold(f64::INFINITY, f64::min);
+                            let h = z - level;
+                            if h > 0.0 {
+                                h - el.radius
+                            } else {
+                                -(el.radius.max(CONTACT))
+                            }
+                        };
+                        if !(lb >= best.0) {
+                            best = (lb, self.obstacles.len());
                         }
                     }
                     best

@@ -198,9 +198,21 @@ fn run_example(
     safe_mra::scenario::Problem<3>,
     safe_mra::pipeline::Outcome<3>,
 ) {
+    run_example_as(root, name, |t| t)
+}
+
+/// [`run_example`] of the example's text as `edit` changes it.
+fn run_example_as(
+    root: &std::path::Path,
+    name: &str,
+    edit: impl Fn(String) -> String,
+) -> (
+    safe_mra::scenario::Problem<3>,
+    safe_mra::pipeline::Outcome<3>,
+) {
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
     let path = repo.join("examples/robots").join(name);
-    let text = std::fs::read_to_string(&path).unwrap();
+    let text = edit(std::fs::read_to_string(&path).unwrap());
     let text = text
         .replace("../../target/robots/", &format!("{}/", root.display()))
         .replace("../../data/", &format!("{}/data/", repo.display()));
@@ -257,6 +269,25 @@ fn drives_like_a_unicycle(
     );
     let g = o.verdict.geometry.as_ref().unwrap();
     assert_eq!(g.sideways_steps, 0, "{name}");
+    // standing on the floor at z = 0, the base's bodies reaching below it
+    assert_eq!(p.floor.as_ref().map(|f| f.level()), Some(0.0), "{name}");
+}
+
+/// The same scenes on an omnidirectional base (`holonomic_yaw`), the floor at z = 0.
+#[test]
+fn the_two_wheel_scenes_also_succeed_on_an_omnidirectional_base_on_the_floor() {
+    let Some(root) = robots_root() else { return };
+    for name in ["tiago_diff_drive.toml", "fetch_diff_drive.toml"] {
+        let (p, _) = run_example_as(&root, name, |t| {
+            t.replace("base = \"diff_drive\"", "base = \"holonomic_yaw\"")
+        });
+        assert_eq!(
+            p.robot.base_drive(),
+            safe_mra::kinematics::BaseDrive::Axes,
+            "{name}"
+        );
+        assert_eq!(p.floor.as_ref().map(|f| f.level()), Some(0.0), "{name}");
+    }
 }
 
 #[test]
@@ -354,4 +385,124 @@ fn every_shipped_urdf_loads_or_is_refused_cleanly() {
         files.len()
     );
     assert!(loaded > 20, "{loaded} loaded, {refused} refused");
+}
+
+/// Runs TIAGo on two wheels (the floor at z = 0) under a nominal that drives its arm's tip
+/// straight down as fast as it can, for 20 s, through the filter and the step guard, in the
+/// workspace box alone as its safe set (grown below the floor for the wheels, so only the
+/// floor's rows, when given, keep the arm up); returns the true geometry's verdict (floor
+/// included) and the lowest a watched body's surface reached (its axis less its radius).
+fn arm_driven_into_the_floor(
+    with_floor_rows: bool,
+) -> (safe_mra::verify::geometry::GeometryVerdict, f64) {
+    use safe_mra::control::{ConstraintProvider, FilterParams, SafetyFilter, StepGuard};
+    use safe_mra::verify::geometry::GeometryChecker;
+    let root = robots_root().unwrap();
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/robots/tiago_diff_drive.toml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("../../target/robots/", &format!("{}/", root.display()));
+    let Scenario::D3(p) = scenario::parse(&text).unwrap() else {
+        panic!("3D expected")
+    };
+    let mut floor = p
+        .floor
+        .clone()
+        .expect("the base's bodies reach below z = 0: a floor");
+    let watched = floor.points().to_vec();
+    let set = p.scene.workspace_polytope();
+    let robot = &p.robot;
+    let (g, obstacles) = p.geometry.as_ref().unwrap();
+    let mut check = GeometryChecker::new(g, obstacles, 0.25);
+    let mut filter = SafetyFilter::new(robot);
+    let mut guard = StepGuard::new(robot);
+    let mut kin = KinState::for_robot(robot);
+    let m = robot.inputs();
+    let (mut nominal, mut u) = (vec![0.0; m], vec![0.0; m]);
+    let tip = robot.edge_points() - 1;
+    let mut q = p.start.clone();
+    let params = FilterParams {
+        alpha: p.sim.alpha,
+        weights: None,
+        lower: None,
+        upper: None,
+        margin: 0.0,
+    };
+    let mut lowest = f64::INFINITY;
+    check.check(0, false, &q.base, &q.joints);
+    for step in 1..=2000 {
+        // the tip straight down: u = -J_tip^T e_z
+        robot.prepare(&q, &mut kin);
+        robot.gradient_row(&kin, tip, &Vector3::new(0.0, 0.0, -1.0), &mut nominal);
+        for v in nominal.iter_mut() {
+            *v *= 3.0;
+        }
+        let mut rows: Vec<&mut dyn ConstraintProvider<3>> = Vec::new();
+        if with_floor_rows {
+            rows.push(&mut floor);
+        }
+        let out = filter
+            .filter_with(robot, &q, &set, &mut rows, &nominal, &params)
+            .unwrap();
+        u.copy_from_slice(out.u);
+        guard.certify_with(
+            robot,
+            &q,
+            &filter.kinematics().points,
+            &mut u,
+            &set,
+            &rows,
+            p.sim.dt,
+        );
+        q = guard.next().clone();
+        for &(i, r) in &watched {
+            lowest = lowest.min(guard.next_points()[i].z - r);
+        }
+        check.check(step, true, &q.base, &q.joints);
+    }
+    (check.verdict(), lowest)
+}
+
+/// The floor's rows stop an arm driven into the floor just above it: its bodies keep their
+/// radius above z = 0 and the true geometry (floor included) has 0 contacts at and between
+/// the samples. Without them the same nominal takes the bodies below the floor.
+#[test]
+fn a_nominal_driving_the_arm_into_the_floor_is_stopped_above_it() {
+    if robots_root().is_none() {
+        return;
+    }
+    let (v, lowest) = arm_driven_into_the_floor(true);
+    assert_eq!(v.colliding_steps, 0, "{v:?}");
+    assert!(v.min_clearance_continuous >= 0.0, "{v:?}");
+    assert!(
+        (-1e-9..0.05).contains(&lowest),
+        "the arm's lowest body surface {lowest}"
+    );
+    let (_, lowest) = arm_driven_into_the_floor(false);
+    assert!(
+        lowest < -0.01,
+        "without the floor rows the bodies stayed above: {lowest}"
+    );
+}
+
+/// `[workspace] floor = false` (a robot with no floor): the lower face bounds every body again,
+/// so the TIAGo standing at z = 0 is refused, naming the body below it.
+#[test]
+fn without_a_floor_a_base_reaching_below_the_lower_face_is_refused() {
+    let Some(root) = robots_root() else { return };
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/robots/tiago_diff_drive.toml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("../../target/robots/", &format!("{}/", root.display()))
+        .replace(
+            "max = [8.0, 5.0, 2.0]",
+            "max = [8.0, 5.0, 2.0]\nfloor = false",
+        );
+    let e = scenario::parse(&text).unwrap_err().to_string();
+    assert!(
+        e.contains("start") && e.contains("outside the workspace"),
+        "{e}"
+    );
 }
