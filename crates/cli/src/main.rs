@@ -191,6 +191,14 @@ enum Command {
         /// Scenario file or built-in name.
         scenario: String,
     },
+    /// The verifier's clearances (obstacles and floor, self) of each pose of a CSV in
+    /// trajectory.csv's columns (a URDF robot's true geometry, its own kinematics).
+    Poses {
+        /// Scenario file.
+        scenario: String,
+        /// The poses: a CSV with trajectory.csv's configuration columns.
+        poses: PathBuf,
+    },
 }
 
 fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
@@ -266,6 +274,7 @@ fn main() -> ExitCode {
         }) => commands::batch::suite(scenes, seed, boxes, kind, safe_set, jobs, out),
         Some(Command::Scenarios) => commands::scenarios::run(),
         Some(Command::Bodies { scenario }) => commands::bodies::run(&scenario),
+        Some(Command::Poses { scenario, poses }) => commands::poses::run(&scenario, &poses),
         Some(Command::Mbm {
             dir,
             robot,

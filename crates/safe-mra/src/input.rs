@@ -32,6 +32,8 @@ pub enum Kind {
     Regions,
     /// A seeds file or any other small text input.
     Text,
+    /// A table of poses (CSV, as `trajectory.csv`).
+    Table,
 }
 
 impl Kind {
@@ -44,7 +46,7 @@ impl Kind {
             Kind::Mesh => 256 * MIB,
             Kind::Cloud => 1024 * MIB,
             Kind::Image => 256 * MIB,
-            Kind::Regions => 256 * MIB,
+            Kind::Regions | Kind::Table => 256 * MIB,
         }
     }
 
@@ -58,6 +60,7 @@ impl Kind {
             Kind::Image => "image",
             Kind::Regions => "regions",
             Kind::Text => "text",
+            Kind::Table => "table",
         }
     }
 }

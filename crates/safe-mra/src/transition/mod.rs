@@ -76,7 +76,7 @@ pub struct TransitionSolver<const D: usize> {
 const SELF_ACTIVATION: f64 = 0.1;
 /// What transition states keep between self-collision pairs (m), instead of the safe sets'
 /// margin: pairs start close (an arm folded at its side), and the filter only needs room.
-const SELF_MARGIN: f64 = 0.005;
+const SELF_MARGIN: f64 = 0.001;
 
 impl<const D: usize> TransitionSolver<D> {
     /// Buffers for `robot`.

@@ -657,6 +657,8 @@ pub struct GeometryChecker<'a> {
     cutoff: f64,
     started: bool,
     prev: Option<(Vector3<f64>, Vec<f64>)>,
+    /// the last sample: smallest obstacle clearance, smallest self clearance and its pair
+    sample: (f64, f64, Option<(usize, usize)>),
 }
 
 impl<'a> GeometryChecker<'a> {
@@ -690,6 +692,7 @@ impl<'a> GeometryChecker<'a> {
             cutoff,
             started: false,
             prev: None,
+            sample: (f64::INFINITY, f64::INFINITY, None),
         }
     }
 
@@ -865,13 +868,19 @@ impl<'a> GeometryChecker<'a> {
                     .count();
             }
         }
-        let (mut min_obs, mut min_self) = (f64::INFINITY, f64::INFINITY);
+        let (mut min_obs, mut min_self, mut pair) = (f64::INFINITY, f64::INFINITY, None);
         for (item, c) in self.items.iter().zip(&now) {
             match item {
                 Item::Element(_) => min_obs = min_obs.min(*c),
-                Item::Pair(..) => min_self = min_self.min(*c),
+                Item::Pair(a, b) => {
+                    if !(*c >= min_self) {
+                        min_self = *c;
+                        pair = Some((*a, *b));
+                    }
+                }
             }
         }
+        self.sample = (min_obs, min_self, pair);
         if min_obs < 0.0 {
             self.verdict.colliding_steps += 1;
         }
@@ -939,6 +948,13 @@ impl<'a> GeometryChecker<'a> {
         let l = self.interval(item, ba, qa, ca, &bm, &qm, cm, depth + 1);
         let r = self.interval(item, &bm, &qm, cm, bb, qb, cb, depth + 1);
         l.min(r)
+    }
+
+    /// The last checked sample: the smallest clearance of an element to an obstacle (or the
+    /// floor), the smallest clearance between a checked pair of elements, and that pair
+    /// (element indices; infinite and `None` without pairs).
+    pub fn sample(&self) -> (f64, f64, Option<(usize, usize)>) {
+        self.sample
     }
 
     /// The verdict so far.
