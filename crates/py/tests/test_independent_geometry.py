@@ -4,7 +4,7 @@
   convex hulls, the verifier's own model of them; its SRDF's pairs removed): `safe-mra poses`
   and coal agree on which configurations touch, and the verifier's smallest distance between
   two parts that may touch is coal's (or a lower bound of it, never above).
-- The two-wheel runs (TIAGo, Fetch) replayed through coal with the real (non-convex) meshes:
+- The two-wheel runs (TIAGo, Stretch, Fetch) replayed through coal with the real (non-convex) meshes:
   no part meets an obstacle, no part the base does not carry meets the floor, no pair that may
   not touch meets, at the recorded steps.
 
@@ -266,7 +266,7 @@ def replay(name, every=5):
     return hits, checked, len(pairs)
 
 
-@pytest.mark.parametrize("name", ["tiago_diff_drive.toml", "fetch_diff_drive.toml"])
+@pytest.mark.parametrize("name", ["tiago_diff_drive.toml", "stretch_diff_drive.toml", "fetch_diff_drive.toml"])
 def test_two_wheel_runs_replay_clear_through_coal(name):
     setup()
     hits, checked, npairs = replay(name)

@@ -194,10 +194,22 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let traj = dir.join("trajectory.csv");
-    let out = bin().args(["poses", "mobile_arm"]).arg(&traj).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .args(["poses", "mobile_arm"])
+        .arg(&traj)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     let rows: Vec<&str> = text.lines().skip(1).collect();
     let steps = std::fs::read_to_string(&traj).unwrap().lines().count() - 1;
@@ -208,19 +220,33 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
     }
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "base_x,base_y\n1,2\n").unwrap();
-    let out = bin().args(["poses", "mobile_arm"]).arg(&bad).output().unwrap();
+    let out = bin()
+        .args(["poses", "mobile_arm"])
+        .arg(&bad)
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("bad.csv") && err.contains("no column \"base_z\""), "{err}");
+    assert!(
+        err.contains("bad.csv") && err.contains("no column \"base_z\""),
+        "{err}"
+    );
     let header = std::fs::read_to_string(&traj).unwrap();
     let header = header.lines().next().unwrap();
     let n = header.split(',').count();
     let mut row = vec!["0"; n];
     row[4] = "nan";
     std::fs::write(&bad, format!("{header}\n{}\n", row.join(","))).unwrap();
-    let out = bin().args(["poses", "mobile_arm"]).arg(&bad).output().unwrap();
+    let out = bin()
+        .args(["poses", "mobile_arm"])
+        .arg(&bad)
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("row 1") && err.contains("not a finite number"), "{err}");
+    assert!(
+        err.contains("row 1") && err.contains("not a finite number"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -82,12 +82,15 @@ struct Row<const D: usize> {
 /// each other) have no direction to push: the update fails and the filter stops.
 ///
 /// # Between samples
-/// Every point of a segment moves no faster than its faster end, and an edge point moving with
+/// The distance of two segments does not change when both move by the same translation, so
+/// it may be measured with every end relative to P's first end `x_a`: `y_i = x_i - x_a`. It is
+/// then 1-Lipschitz in P's other end and in Q's ends together: it changes at most at
+/// `|y_b'| + max(|y_c'|, |y_d'|)`. A difference of two edge points moving with
 /// `|d^2 x / dt^2| <= A` over a step of length `dt` has speed at most
-/// `|x(dt) - x(0)| / dt + A dt` (its velocity is within `A dt` of the mean). The distance of two
-/// segments is then Lipschitz in time with `L` the sum of the two bodies' end-speed bounds, so
-/// over the step it is at least `min(h(0), h(dt), (h(0) + h(dt) - L dt) / 2)`; the guard
-/// certifies a step when that is `>= 0` for every pair.
+/// `|y(dt) - y(0)| / dt + (A_i + A_a) dt` (its velocity is within that of the mean), so with
+/// `L` that bound the distance over the step is at least
+/// `min(h(0), h(dt), (h(0) + h(dt) - L dt) / 2)`; the guard certifies a step when that is
+/// `>= 0` for every pair. A base driving both bodies adds nothing to `L`.
 #[derive(Clone, Debug)]
 pub struct SelfCollision<const D: usize> {
     bodies: Vec<Capsule>,
@@ -311,12 +314,18 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
         if !(dt > 0.0 && dt.is_finite()) {
             return false;
         }
-        // written so that NaN fails every comparison: fail closed
-        let speed = |i: usize| (after[i] - before[i]).norm() / dt + accel[i] * dt;
+        // written so that NaN fails every comparison: fail closed. The speed of `x_i - x_o`:
+        // its mean over the step plus what the two accelerations can add
+        let speed = |i: usize, o: usize| {
+            ((after[i] - after[o]) - (before[i] - before[o])).norm() / dt
+                + (accel[i] + accel[o]) * dt
+        };
         for k in 0..self.pairs.len() {
             let (i, j) = self.pairs[k];
             let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
-            let l = speed(bp.a).max(speed(bp.b)) + speed(bq.a).max(speed(bq.b));
+            // relative to P's first end (distances do not change under a common translation,
+            // so a base driving both bodies costs nothing): P's other end, Q's faster end
+            let l = speed(bp.b, bp.a) + speed(bq.a, bp.a).max(speed(bq.b, bp.a));
             if !(l.is_finite() && l >= 0.0) {
                 return false;
             }

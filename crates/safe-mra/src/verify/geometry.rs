@@ -28,7 +28,9 @@
 //! distance from joint `j` to any point of `e` whatever the configuration: the lengths of the
 //! joint origins between them, the prismatic strokes, and `e`'s own extent), so its clearance
 //! at any time is at least `(c_a + c_b - s_e) / 2` (clearance is 1-Lipschitz and the point is
-//! within `t` of `x_a` and `s_e - t` of `x_b` along its path). Where that bound is negative
+//! within `t` of `x_a` and `s_e - t` of `x_b` along its path). For a pair of elements the
+//! distance between them counts only the joints on one element's path and not the other's (a
+//! rigid motion of both, the base's included, does not change it). Where that bound is negative
 //! the interval is bisected (the clearance at the midpoint computed exactly), to a depth of
 //! [`MAX_BISECTIONS`]; a bound still negative there is reported as it is: not certified.
 
@@ -452,6 +454,33 @@ impl TrueGeometry {
         (arc.abs().max(chord.norm()), mid)
     }
 
+    /// A bound on how much the distance between elements `a` and `b` changes from `q_a` to
+    /// `q_b` (straight in configuration space). The distance between two bodies does not change
+    /// under a rigid motion of both, and the base's motion and every joint on both elements'
+    /// paths from `base_link` (the path to their lowest common link) move both rigidly. So only
+    /// the joints on one path and not the other count, each with its reach bound: `sum_j
+    /// |dq_j| R_je` over the two paths' difference.
+    fn relative_travel(&self, a: usize, b: usize, qa: &[f64], qb: &[f64]) -> f64 {
+        let (ra, rb) = (&self.reach[a], &self.reach[b]);
+        let mut s = 0.0;
+        for (mine, other) in [(ra, rb), (rb, ra)] {
+            for &(k, r) in mine {
+                if other.iter().any(|&(j, _)| j == k) {
+                    continue;
+                }
+                let d = (self.joint_value(k, qb) - self.joint_value(k, qa)).abs();
+                if d > 0.0 {
+                    s += d * r;
+                }
+            }
+        }
+        // NaN stays NaN (the interval bound then fails closed)
+        if qa.iter().chain(qb).any(|v| !v.is_finite()) {
+            return f64::NAN;
+        }
+        s
+    }
+
     /// How far the base moved across its mean heading between two samples (m): 0 for a
     /// unicycle's arc.
     pub fn sideways(&self, da: &Vector3<f64>, db: &Vector3<f64>, qa: &[f64], qb: &[f64]) -> f64 {
@@ -803,9 +832,7 @@ impl<'a> GeometryChecker<'a> {
     ) -> f64 {
         match item {
             Item::Element(e) => self.geometry.travel(e, da, db, qa, qb),
-            Item::Pair(a, b) => {
-                self.geometry.travel(a, da, db, qa, qb) + self.geometry.travel(b, da, db, qa, qb)
-            }
+            Item::Pair(a, b) => self.geometry.relative_travel(a, b, qa, qb),
         }
     }
 
@@ -1042,6 +1069,50 @@ mod tests {
         // the arc's midpoint: half the arc, turning by 0.1 on the way
         let half = 0.5 * len * (0.1f64.sin() / 0.1);
         assert!((mid - half * Vector3::new(0.1f64.cos(), 0.1f64.sin(), 0.0)).norm() < 1e-12);
+    }
+
+    /// Between samples a pair's distance bound counts only the joints that move one element
+    /// relative to the other: the base driving both (a metre in one step) leaves a pair 5 mm
+    /// apart certified at 5 mm, where adding both elements' full travel would not certify it.
+    #[test]
+    fn a_pair_carried_together_by_the_base_keeps_its_distance_between_samples() {
+        let g = TrueGeometry::from_urdf(
+            ARM,
+            Path::new("t.urdf"),
+            "base",
+            &[],
+            &["base_yaw".to_string(), "swing".to_string()],
+            None,
+        )
+        .unwrap();
+        let far = [GeometryObstacle::new(vec![
+            Vector3::new(9.0, 9.0, 9.0),
+            Vector3::new(9.5, 9.0, 9.0),
+            Vector3::new(9.0, 9.5, 9.0),
+        ])];
+        // swing the hand down until it is 2 to 8 mm from the base box
+        let mut c = GeometryChecker::new(&g, &far, 0.25);
+        let swing = (0..4000)
+            .map(|k| k as f64 * 0.001)
+            .find(|&a| {
+                c.check(0, false, &Vector3::zeros(), &[0.0, a]);
+                (0.002..0.008).contains(&c.sample().1)
+            })
+            .expect("a swing angle with the hand just above the base");
+        let mut c = GeometryChecker::new(&g, &far, 0.25);
+        c.check(0, false, &Vector3::zeros(), &[0.0, swing]);
+        let near = c.sample().1;
+        // the base drives a metre and turns: the pair moves rigidly
+        c.check(1, true, &Vector3::new(1.0, 0.0, 0.0), &[0.5, swing]);
+        let v = c.verdict();
+        assert!((v.min_self_clearance - near).abs() < 1e-9, "{v:?}");
+        assert!(
+            (v.min_self_clearance_continuous - near).abs() < 1e-9,
+            "the rigid motion cost the pair's bound: {v:?}"
+        );
+        // the swing moving it does count
+        c.check(2, true, &Vector3::new(1.0, 0.0, 0.0), &[0.5, swing + 0.05]);
+        assert!(c.verdict().min_self_clearance_continuous < near - 1e-4);
     }
 
     #[test]

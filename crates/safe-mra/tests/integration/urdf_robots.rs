@@ -277,7 +277,11 @@ fn drives_like_a_unicycle(
 #[test]
 fn the_two_wheel_scenes_also_succeed_on_an_omnidirectional_base_on_the_floor() {
     let Some(root) = robots_root() else { return };
-    for name in ["tiago_diff_drive.toml", "fetch_diff_drive.toml"] {
+    for name in [
+        "tiago_diff_drive.toml",
+        "stretch_diff_drive.toml",
+        "fetch_diff_drive.toml",
+    ] {
         let (p, _) = run_example_as(&root, name, |t| {
             t.replace("base = \"diff_drive\"", "base = \"holonomic_yaw\"")
         });
@@ -295,6 +299,13 @@ fn tiago_on_two_wheels_passes_the_door_and_reaches_over_the_table() {
     let Some(root) = robots_root() else { return };
     let (p, o) = run_example(&root, "tiago_diff_drive.toml");
     drives_like_a_unicycle("tiago", &p, &o);
+}
+
+#[test]
+fn stretch_on_two_wheels_passes_the_door_and_reaches_over_the_table() {
+    let Some(root) = robots_root() else { return };
+    let (p, o) = run_example(&root, "stretch_diff_drive.toml");
+    drives_like_a_unicycle("stretch", &p, &o);
 }
 
 #[test]
