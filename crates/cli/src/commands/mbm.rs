@@ -9,7 +9,9 @@
 
 use crate::io::{CliError, CliResult};
 use safe_mra::scenario::RobotSpec;
-use safe_mra::scenario::moveit::{PoseCheck, check_pose, configuration, read_request, read_scene};
+use safe_mra::scenario::moveit::{
+    PoseCheck, check_pose, configuration, read_request, read_scene, true_clearance,
+};
 use safe_mra::verify::VerifyObstacle;
 use serde::Deserialize;
 use std::io::Write;
@@ -112,8 +114,13 @@ pub fn run(
                 .trim_end_matches(".yaml")
                 .to_string();
             let request = cd.join(format!("request{id}.yaml"));
-            let obstacles: Vec<(String, VerifyObstacle<3>)> = read_scene(&scene)
-                .map_err(CliError)?
+            let scene_obstacles = read_scene(&scene).map_err(CliError)?;
+            let true_obstacles: Vec<safe_mra::verify::geometry::GeometryObstacle> =
+                scene_obstacles
+                    .iter()
+                    .map(|o| safe_mra::verify::geometry::GeometryObstacle::new(o.vertices.clone()))
+                    .collect();
+            let obstacles: Vec<(String, VerifyObstacle<3>)> = scene_obstacles
                 .into_iter()
                 .map(|o| (o.name, VerifyObstacle::new(o.vertices)))
                 .collect();
@@ -128,13 +135,23 @@ pub fn run(
                 &built.urdf_names,
                 given,
             ) {
-                Ok(q) => check_pose(&built.robot, &built.bodies, &pairs, &obstacles, &q),
+                Ok(q) => {
+                    let mut p = check_pose(&built.robot, &built.bodies, &pairs, &obstacles, &q);
+                    // beside a refusal, what the links' true geometry says
+                    if !p.accepted()
+                        && let Some(g) = &built.geometry
+                    {
+                        p.true_clearance = Some(true_clearance(g, &true_obstacles, &q));
+                    }
+                    p
+                }
                 Err(e) => PoseCheck {
                     clearance: f64::NAN,
                     closest: None,
                     self_clearance: f64::NAN,
                     self_closest: None,
                     refused: Some(e),
+                    true_clearance: None,
                 },
             };
             rows.push(Row {
@@ -178,8 +195,11 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
         let mut w = Vec::new();
         if !(p.clearance > 0.0) {
             let (b, o) = p.closest.clone().unwrap_or((0, "?".into()));
+            let truth = p
+                .true_clearance
+                .map_or(String::new(), |t| format!("; the true geometry's {t:+.4} m"));
             w.push(format!(
-                "{} meets {o} (clearance {:.4} m)",
+                "{} meets {o} (clearance {:.4} m{truth})",
                 name(b),
                 p.clearance
             ));
@@ -207,6 +227,8 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
                 "class": r.class, "problem": r.problem,
                 "start_accepted": r.start.accepted(), "goal_accepted": r.goal.accepted(),
                 "start_clearance": finite(r.start.clearance), "goal_clearance": finite(r.goal.clearance),
+                "start_true_clearance": r.start.true_clearance.and_then(finite),
+                "goal_true_clearance": r.goal.true_clearance.and_then(finite),
                 "start_self_clearance": finite(r.start.self_clearance),
                 "goal_self_clearance": finite(r.goal.self_clearance),
                 "start_self_overlap": r.start.self_overlap(), "goal_self_overlap": r.goal.self_overlap(),

@@ -381,6 +381,9 @@ pub struct PoseCheck {
     pub self_closest: Option<(usize, usize)>,
     /// Why the configuration cannot be built (a joint far outside its limits), if so.
     pub refused: Option<String>,
+    /// The links' true collision geometry's smallest clearance to an obstacle, by the
+    /// verifier's own kinematics (`None` when not computed).
+    pub true_clearance: Option<f64>,
 }
 
 impl PoseCheck {
@@ -460,5 +463,19 @@ pub fn check_pose(
         self_clearance,
         self_closest,
         refused: None,
+        true_clearance: None,
     }
+}
+
+/// The true geometry's smallest clearance to `obstacles` at configuration `q` (base at the
+/// origin; `q`'s joints in the verifier's coordinate order), by the verifier's own kinematics
+/// and the links' collision meshes and primitives ([`crate::verify::geometry`]).
+pub fn true_clearance(
+    geometry: &crate::verify::geometry::TrueGeometry,
+    obstacles: &[crate::verify::geometry::GeometryObstacle],
+    q: &crate::kinematics::Config<3>,
+) -> f64 {
+    let mut check = crate::verify::geometry::GeometryChecker::new(geometry, obstacles, f64::INFINITY);
+    check.check(0, false, &q.base, &q.joints);
+    check.sample().0
 }
