@@ -115,11 +115,10 @@ pub fn run(
                 .to_string();
             let request = cd.join(format!("request{id}.yaml"));
             let scene_obstacles = read_scene(&scene).map_err(CliError)?;
-            let true_obstacles: Vec<safe_mra::verify::geometry::GeometryObstacle> =
-                scene_obstacles
-                    .iter()
-                    .map(|o| safe_mra::verify::geometry::GeometryObstacle::new(o.vertices.clone()))
-                    .collect();
+            let true_obstacles: Vec<safe_mra::verify::geometry::GeometryObstacle> = scene_obstacles
+                .iter()
+                .map(|o| safe_mra::verify::geometry::GeometryObstacle::new(o.vertices.clone()))
+                .collect();
             let obstacles: Vec<(String, VerifyObstacle<3>)> = scene_obstacles
                 .into_iter()
                 .map(|o| (o.name, VerifyObstacle::new(o.vertices)))
@@ -195,9 +194,9 @@ fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> C
         let mut w = Vec::new();
         if !(p.clearance > 0.0) {
             let (b, o) = p.closest.clone().unwrap_or((0, "?".into()));
-            let truth = p
-                .true_clearance
-                .map_or(String::new(), |t| format!("; the true geometry's {t:+.4} m"));
+            let truth = p.true_clearance.map_or(String::new(), |t| {
+                format!("; the true geometry's {t:+.4} m")
+            });
             w.push(format!(
                 "{} meets {o} (clearance {:.4} m{truth})",
                 name(b),

@@ -475,7 +475,8 @@ pub fn true_clearance(
     obstacles: &[crate::verify::geometry::GeometryObstacle],
     q: &crate::kinematics::Config<3>,
 ) -> f64 {
-    let mut check = crate::verify::geometry::GeometryChecker::new(geometry, obstacles, f64::INFINITY);
+    let mut check =
+        crate::verify::geometry::GeometryChecker::new(geometry, obstacles, f64::INFINITY);
     check.check(0, false, &q.base, &q.joints);
     check.sample().0
 }
