@@ -86,6 +86,22 @@ impl<const D: usize> DenseFilter<D> {
         nominal: &[f64],
         params: &FilterParams<'_>,
     ) -> Result<FilterOutput<'_>> {
+        self.filter_with(robot, q, set, &mut [], nominal, params)
+    }
+
+    /// Same contract as [`SafetyFilter::filter_with`](super::SafetyFilter::filter_with): the
+    /// rows of every provider (after its `update` at the edge points) join the constraint
+    /// matrix, each `sum_t g_t^T J_{i_t} u >= -alpha h` from the dense Jacobians, after the
+    /// joint-limit rows. A provider that cannot give its rows stops the robot.
+    pub fn filter_with(
+        &mut self,
+        robot: &impl Kinematics<D>,
+        q: &Config<D>,
+        set: &impl SafeSet<D>,
+        providers: &mut [&mut dyn super::ConstraintProvider<D>],
+        nominal: &[f64],
+        params: &FilterParams<'_>,
+    ) -> Result<FilterOutput<'_>> {
         let scale = check_call(robot, &self.kin, q, nominal, params)?;
         let inv = 1.0 / scale;
         let n = robot.edge_points();
@@ -136,17 +152,37 @@ impl<const D: usize> DenseFilter<D> {
                 }
             }
         }
+        let mut provided = true;
+        for (pi, p) in providers.iter_mut().enumerate() {
+            provided &= p.update(&self.kin.points);
+            for r in 0..p.rows() {
+                let (key, h, terms) = p.row(r);
+                for c in 0..m {
+                    let mut v = 0.0;
+                    for t in terms {
+                        for ax in 0..D {
+                            v += t.g[ax] * self.kin.jac(t.point, ax, c);
+                        }
+                    }
+                    self.a.push(v);
+                }
+                self.b.push(-params.alpha * h * inv);
+                self.ids
+                    .push(FilterConstraint::Provided { provider: pi, key });
+            }
+        }
         for j in 0..m {
             self.target[j] = nominal[j] * inv;
             self.lo[j] = params.lower.map_or(f64::NEG_INFINITY, |l| l[j] * inv);
             self.hi[j] = params.upper.map_or(f64::INFINITY, |h| h[j] * inv);
         }
-        if !(self
-            .a
-            .iter()
-            .chain(&self.b)
-            .chain(&self.h)
-            .all(|v| v.is_finite()))
+        if !provided
+            || !(self
+                .a
+                .iter()
+                .chain(&self.b)
+                .chain(&self.h)
+                .all(|v| v.is_finite()))
         {
             // an overflowing barrier is no constraint: fail closed, as the fast path does
             self.u.fill(0.0);

@@ -406,3 +406,76 @@ fn huge_nominal_inputs_are_scaled_not_infeasible() {
         }
     }
 }
+
+/// The constraint providers' rows (self-collision pairs and the floor) in the fast step against
+/// the same rows assembled densely: the benchmark Fetch on two wheels standing on the floor, at
+/// 300 random configurations (many with pairs near or in contact and points near the floor),
+/// random nominals, a polytope around the robot. Solutions agree to 1e-9, status kinds exactly,
+/// and the rows are really in play (some are active).
+#[test]
+fn provider_rows_match_the_dense_reference() {
+    use safe_mra::control::ConstraintProvider;
+    let repo = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let text = std::fs::read_to_string(repo.join("examples/robots/fetch_diff_drive.toml"))
+        .unwrap()
+        .replace("../../data/", &format!("{}/data/", repo.display()));
+    let safe_mra::scenario::Scenario::D3(p) = safe_mra::scenario::parse(&text).unwrap() else {
+        panic!("3D expected")
+    };
+    let robot = &p.robot;
+    let (sc, floor) = (p.self_collision.clone().unwrap(), p.floor.clone().unwrap());
+    let mut rng = SplitMix::new(23);
+    let mut fast = SafetyFilter::new(robot);
+    let mut dense = DenseFilter::new(robot);
+    let mut pts = vec![Vector::<3>::zeros(); robot.edge_points()];
+    let (mut provided_active, mut optimal) = (0, 0);
+    for _ in 0..300 {
+        let mut q = p.start.clone();
+        for (j, v) in q.joints.iter_mut().enumerate() {
+            let [lo, hi] = robot.joint_limits(j);
+            *v = rng.range(lo.max(-3.0), hi.min(3.0).max(lo.max(-3.0)));
+        }
+        robot.positions(&q, &mut pts);
+        let set = polytope_around(&mut rng, &pts, false);
+        let nominal: Vec<f64> = (0..robot.inputs()).map(|_| 2.0 * rng.normal()).collect();
+        let params = FilterParams::default();
+        let (mut s1, mut f1) = (sc.clone(), floor.clone());
+        let (mut s2, mut f2) = (sc.clone(), floor.clone());
+        let mut rows_fast: Vec<&mut dyn ConstraintProvider<3>> = vec![&mut s1, &mut f1];
+        let a = fast
+            .filter_with(robot, &q, &set, &mut rows_fast, &nominal, &params)
+            .unwrap();
+        let (ua, sa) = (a.u.to_vec(), a.status);
+        let used = fast
+            .active_constraints()
+            .0
+            .iter()
+            .any(|c| matches!(c, safe_mra::control::FilterConstraint::Provided { .. }));
+        let mut rows_dense: Vec<&mut dyn ConstraintProvider<3>> = vec![&mut s2, &mut f2];
+        let b = dense
+            .filter_with(robot, &q, &set, &mut rows_dense, &nominal, &params)
+            .unwrap();
+        // the same kind of status (an infeasible problem may name another of its rows)
+        assert_eq!(
+            std::mem::discriminant(&sa),
+            std::mem::discriminant(&b.status),
+            "statuses {sa:?} and {:?} at {:?}",
+            b.status,
+            q.joints
+        );
+        for (x, y) in ua.iter().zip(b.u) {
+            assert!(
+                (x - y).abs() <= 1e-9 * (1.0 + y.abs()),
+                "fast {ua:?} vs dense {:?}",
+                b.u
+            );
+        }
+        optimal += usize::from(sa == FilterStatus::Optimal);
+        provided_active += usize::from(used && sa == FilterStatus::Optimal);
+    }
+    eprintln!("{optimal} optimal of 300, {provided_active} with a provider row active");
+    assert!(
+        provided_active > 30,
+        "{provided_active} steps used a provider row"
+    );
+}
