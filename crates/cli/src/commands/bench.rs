@@ -6,9 +6,16 @@
 //! in-run numbers of `--scenario` show the closed-loop warm start. Timing is in batches of 32
 //! steps (clock overhead out); ours and the peers alternate in rounds so that a noisy machine
 //! slows both alike, and the table reports the median batch.
+//!
+//! With `--robot`, the scenario's constraint providers take part: its self-collision pairs and
+//! its floor, in our step and in the dense QP the peers solve (their rows assembled from the
+//! dense Jacobians, `DenseFilter::filter_with`). The random configurations are then drawn clear
+//! of self-contact and of the floor, as a robot in closed loop is.
 
 use crate::io::{CliError, CliResult, to_json, write_file};
-use safe_mra::control::{DenseFilter, FilterParams, SafetyFilter};
+use safe_mra::control::{
+    ConstraintProvider, DenseFilter, FilterParams, Floor, SafetyFilter, SelfCollision,
+};
 use safe_mra::kinematics::Kinematics;
 #[cfg(feature = "clarabel")]
 use safe_mra::mra_qp::{Problem, reference};
@@ -79,47 +86,105 @@ fn time_batches(samples: &mut Vec<f64>, batches: usize, mut step: impl FnMut(usi
     std::hint::black_box(sink);
 }
 
+/// The constraint providers of a `--robot` bench (none for the random MRAs).
+#[derive(Clone, Default)]
+struct Rows {
+    self_pairs: Option<SelfCollision<3>>,
+    floor: Option<Floor<3>>,
+}
+
+impl Rows {
+    /// `f` with the providers as the filter takes them, without allocating.
+    fn with<R>(&mut self, f: impl FnOnce(&mut [&mut dyn ConstraintProvider<3>]) -> R) -> R {
+        match (self.self_pairs.as_mut(), self.floor.as_mut()) {
+            (Some(a), Some(b)) => f(&mut [a, b]),
+            (Some(a), None) => f(&mut [a]),
+            (None, Some(b)) => f(&mut [b]),
+            (None, None) => f(&mut []),
+        }
+    }
+
+    /// Whether the robot at `points` is clear of itself and of the floor.
+    fn clear(&self, points: &[safe_mra::geometry::Vector<3>]) -> bool {
+        self.self_pairs
+            .as_ref()
+            .is_none_or(|s| s.min_barrier(points) > 0.0)
+            && self
+                .floor
+                .as_ref()
+                .is_none_or(|f| f.min_barrier(points) > 0.0)
+    }
+}
+
 /// One cold control step per call, cycling through `instances`.
 fn step_timer<'a>(
     instances: &'a [FilterInstance<3>],
     filter: &'a mut SafetyFilter<3>,
+    rows: &'a mut Rows,
 ) -> impl FnMut(usize) -> f64 + 'a {
     let params = FilterParams::default();
     move |k| {
         let inst = &instances[k % instances.len()];
         filter.reset_warm_start();
-        let out = filter
-            .filter(
-                &inst.robot,
-                &inst.config,
-                &inst.ellipsoid,
-                &inst.nominal,
-                &params,
-            )
-            .expect("valid instance");
-        out.u[0]
+        rows.with(|providers| {
+            let out = filter
+                .filter_with(
+                    &inst.robot,
+                    &inst.config,
+                    &inst.ellipsoid,
+                    providers,
+                    &inst.nominal,
+                    &params,
+                )
+                .expect("valid instance");
+            out.u[0]
+        })
     }
 }
 
 /// The dense QPs of the instances: `(K, A, b)`.
-fn dense_qps(instances: &[FilterInstance<3>]) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+fn dense_qps(
+    instances: &[FilterInstance<3>],
+    rows: &mut Rows,
+) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
     let mut dense = DenseFilter::new(&instances[0].robot);
-    instances
+    let mut qps: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = instances
         .iter()
         .map(|i| {
-            dense
-                .filter(
-                    &i.robot,
-                    &i.config,
-                    &i.ellipsoid,
-                    &i.nominal,
-                    &FilterParams::default(),
-                )
-                .expect("valid instance");
+            rows.with(|providers| {
+                dense
+                    .filter_with(
+                        &i.robot,
+                        &i.config,
+                        &i.ellipsoid,
+                        providers,
+                        &i.nominal,
+                        &FilterParams::default(),
+                    )
+                    .expect("valid instance");
+            });
             let (a, b) = dense.constraints();
             (i.nominal.clone(), a.to_vec(), b.to_vec())
         })
-        .collect()
+        .collect();
+    pad_rows(&mut qps);
+    qps
+}
+
+/// Pads the QPs to the most rows any has, with rows no input meets (`u_0 >= -1e30`, DAQP's
+/// minus infinity): a DAQP workspace has one size, and the providers give each state its own
+/// number of rows.
+fn pad_rows(qps: &mut [(Vec<f64>, Vec<f64>, Vec<f64>)]) {
+    let most = qps.iter().map(|q| q.2.len()).max().unwrap_or(0);
+    for (k, a, b) in qps.iter_mut() {
+        let n = k.len();
+        while b.len() < most {
+            let at = a.len();
+            a.resize(at + n, 0.0);
+            a[at] = 1.0;
+            b.push(-1e30);
+        }
+    }
 }
 
 /// Median Clarabel time (microseconds) on the same QPs (setup included, as a per-step user
@@ -155,6 +220,7 @@ mod peer {
         qps: &[(Vec<f64>, Vec<f64>, Vec<f64>)],
         steps: usize,
         ours: &mut Vec<f64>,
+        rows: &mut Rows,
     ) -> CliResult<(f64, f64)> {
         let n = qps[0].0.len();
         let mut dq: Vec<Qp> = qps.iter().map(|(k, a, b)| Qp::from_cbf(k, a, b)).collect();
@@ -166,17 +232,21 @@ mod peer {
         for (i, q) in dq.iter_mut().enumerate() {
             let flag = ws.solve(q, &mut x);
             let inst = &instances[i];
-            let out = filter
-                .filter(
-                    &inst.robot,
-                    &inst.config,
-                    &inst.ellipsoid,
-                    &inst.nominal,
-                    &FilterParams::default(),
-                )
-                .expect("valid");
-            let off = out
-                .u
+            let u: Vec<f64> = rows.with(|providers| {
+                filter
+                    .filter_with(
+                        &inst.robot,
+                        &inst.config,
+                        &inst.ellipsoid,
+                        providers,
+                        &inst.nominal,
+                        &FilterParams::default(),
+                    )
+                    .expect("valid")
+                    .u
+                    .to_vec()
+            });
+            let off = u
                 .iter()
                 .zip(&x)
                 .map(|(a, b)| (a - b).abs())
@@ -191,7 +261,7 @@ mod peer {
         let rounds = 10;
         let per = (steps / BATCH / rounds).max(1);
         for _ in 0..rounds {
-            time_batches(ours, per, step_timer(instances, &mut filter));
+            time_batches(ours, per, step_timer(instances, &mut filter, rows));
             time_batches(&mut reuse, per, |k| {
                 let q = &mut dq[k % qps.len()];
                 ws.solve(q, &mut x);
@@ -215,6 +285,7 @@ mod peer {
         _: &[(Vec<f64>, Vec<f64>, Vec<f64>)],
         _: usize,
         _: &mut Vec<f64>,
+        _: &mut Rows,
     ) -> CliResult<(f64, f64)> {
         Err(CliError(
             "--vs-daqp: this binary was built without DAQP; run tools/fetch_daqp.sh, then \
@@ -240,12 +311,19 @@ fn exponent(rows: &[(f64, f64)]) -> Option<f64> {
 /// Largest `--steps`.
 pub const MAX_STEPS: usize = 10_000_000;
 
-/// The robot of scenario `name` (a file or built-in name), its label and base height.
-fn scenario_robot(name: &str) -> CliResult<(String, safe_mra::kinematics::Robot<3>, f64)> {
+/// The robot of scenario `name` (a file or built-in name), its label, base height and
+/// constraint providers (self-collision pairs, the floor).
+fn scenario_robot(name: &str) -> CliResult<(String, safe_mra::kinematics::Robot<3>, f64, Rows)> {
     match super::run::load(Some(name), None)? {
-        safe_mra::scenario::Scenario::D3(p) => {
-            Ok((p.name.clone(), p.robot.clone(), p.start.base[2]))
-        }
+        safe_mra::scenario::Scenario::D3(p) => Ok((
+            p.name.clone(),
+            p.robot.clone(),
+            p.start.base[2],
+            Rows {
+                self_pairs: p.self_collision.clone(),
+                floor: p.floor.clone(),
+            },
+        )),
         safe_mra::scenario::Scenario::D2(_) => {
             Err(CliError(format!("--robot {name}: a 3D scenario is needed")))
         }
@@ -253,16 +331,25 @@ fn scenario_robot(name: &str) -> CliResult<(String, safe_mra::kinematics::Robot<
 }
 
 /// Times one table row: our step (and DAQP on the same QPs with `vs_daqp`), Clarabel.
-fn time_row(instances: &[FilterInstance<3>], steps: usize, vs_daqp: bool) -> CliResult<Row> {
+fn time_row(
+    instances: &[FilterInstance<3>],
+    steps: usize,
+    vs_daqp: bool,
+    rows: &mut Rows,
+) -> CliResult<Row> {
     let robot = &instances[0].robot;
     let n = robot.edge_points();
-    let qps = dense_qps(instances);
+    let qps = dense_qps(instances, rows);
     let mut ours = Vec::new();
     let daqp = if vs_daqp {
-        Some(peer::time(instances, &qps, steps, &mut ours)?)
+        Some(peer::time(instances, &qps, steps, &mut ours, rows)?)
     } else {
         let mut filter = SafetyFilter::new(robot);
-        time_batches(&mut ours, steps / BATCH, step_timer(instances, &mut filter));
+        time_batches(
+            &mut ours,
+            steps / BATCH,
+            step_timer(instances, &mut filter, rows),
+        );
         None
     };
     let step = median(&mut ours);
@@ -321,20 +408,42 @@ pub fn run(
     );
     let mut fit = Vec::new();
     if let Some(name) = robot {
-        let (label, robot, height) = scenario_robot(&name)?;
+        let (label, robot, height, mut providers) = scenario_robot(&name)?;
         let mut rng = SplitMix::new(77);
-        let instances: Vec<_> = (0..64)
-            .map(|_| robot_instance(&mut rng, &robot, height))
-            .collect();
+        // configurations clear of self-contact and of the floor, as in closed loop
+        let mut pts = vec![safe_mra::geometry::Vector::<3>::zeros(); robot.edge_points()];
+        let mut instances = Vec::new();
+        for _ in 0..100_000 {
+            if instances.len() == 64 {
+                break;
+            }
+            let inst = robot_instance(&mut rng, &robot, height);
+            robot.positions(&inst.config, &mut pts);
+            if providers.clear(&pts) {
+                instances.push(inst);
+            }
+        }
+        if instances.len() < 64 {
+            return Err(CliError(format!(
+                "--robot {name}: found only {} random configurations clear of self-contact and the floor",
+                instances.len()
+            )));
+        }
         println!(
-            "robot {label}: {} edge points, {} inputs, {} joints with position limits",
+            "robot {label}: {} edge points, {} inputs, {} joints with position limits, {} self pairs{}",
             robot.edge_points(),
             robot.inputs(),
             (0..robot.joint_count())
                 .filter(|&j| robot.joint_limits(j)[0].is_finite())
-                .count()
+                .count(),
+            providers.self_pairs.as_ref().map_or(0, |s| s.pairs().len()),
+            if providers.floor.is_some() {
+                ", the floor"
+            } else {
+                ""
+            }
         );
-        let mut row = time_row(&instances, steps, vs_daqp)?;
+        let mut row = time_row(&instances, steps, vs_daqp, &mut providers)?;
         row.robot = Some(label);
         rows.push(row);
     } else {
@@ -342,7 +451,7 @@ pub fn run(
             let mut rng = SplitMix::new(1000 + n as u64);
             let robot = random_mra(&mut rng, n);
             let instances: Vec<_> = (0..64).map(|_| mra_instance(&mut rng, &robot)).collect();
-            let row = time_row(&instances, steps, vs_daqp)?;
+            let row = time_row(&instances, steps, vs_daqp, &mut Rows::default())?;
             if n >= 10 {
                 fit.push((n as f64, row.step_us));
             }
