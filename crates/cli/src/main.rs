@@ -123,9 +123,14 @@ enum Command {
         #[arg(long)]
         vs_daqp: bool,
         /// Time the step of this scenario's robot (a file or built-in name, 3D; e.g. a URDF
-        /// robot) at random configurations inside its joint limits, instead of random MRAs.
+        /// robot) at random configurations inside its joint limits, instead of random MRAs,
+        /// with its self-collision pairs and floor.
         #[arg(long)]
         robot: Option<String>,
+        /// With --robot: leave out the self-collision pairs and the floor (the safe set's and
+        /// the joint limits' rows only).
+        #[arg(long, requires = "robot")]
+        without_providers: bool,
     },
     /// Run many scenario files in parallel; one row per scenario in DIR/batch.jsonl.
     Batch {
@@ -261,7 +266,16 @@ fn main() -> ExitCode {
             scenario,
             vs_daqp,
             robot,
-        }) => commands::bench::run(n_ep, json, steps, scenario, vs_daqp, robot),
+            without_providers,
+        }) => commands::bench::run(
+            n_ep,
+            json,
+            steps,
+            scenario,
+            vs_daqp,
+            robot,
+            without_providers,
+        ),
         Some(Command::Batch { files, jobs, out }) => commands::batch::batch(files, jobs, out),
         Some(Command::Suite {
             scenes,

@@ -384,6 +384,7 @@ pub fn run(
     scenario: bool,
     vs_daqp: bool,
     robot: Option<String>,
+    without_providers: bool,
 ) -> CliResult<ExitCode> {
     let counts = n_ep.unwrap_or_else(|| vec![2, 3, 4, 5, 6, 10, 20, 50, 100]);
     let max = safe_mra::scenario::MAX_EDGE_POINTS;
@@ -409,6 +410,9 @@ pub fn run(
     let mut fit = Vec::new();
     if let Some(name) = robot {
         let (label, robot, height, mut providers) = scenario_robot(&name)?;
+        if without_providers {
+            providers = Rows::default();
+        }
         let mut rng = SplitMix::new(77);
         // configurations clear of self-contact and of the floor, as in closed loop
         let mut pts = vec![safe_mra::geometry::Vector::<3>::zeros(); robot.edge_points()];
