@@ -359,6 +359,24 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
             }
         }
         for (pi, p) in self.providers.iter().enumerate() {
+            // one call for all the rows where the provider keeps them in a slice
+            if let Some(rows) = p.row_slice() {
+                for r in rows {
+                    let au: f64 = r.terms().iter().map(|t| t.g.dot(&self.vel[t.point])).sum();
+                    let b = -self.alpha * r.h * self.inv_scale;
+                    if au < b {
+                        consider(
+                            FilterConstraint::Provided {
+                                provider: pi,
+                                key: r.key,
+                            },
+                            au,
+                            b,
+                        );
+                    }
+                }
+                continue;
+            }
             for k in 0..p.rows() {
                 let (key, h, terms) = p.row(k);
                 let au: f64 = terms.iter().map(|t| t.g.dot(&self.vel[t.point])).sum();

@@ -17,7 +17,7 @@
 //! `min_t h(t) >= min(h(0), h(dt)) - A dt^2 / 8`. The guard certifies a step when that is
 //! `>= 0` for every point.
 
-use super::provider::{ConstraintProvider, Term};
+use super::provider::{ConstraintProvider, ProvidedRow, Term};
 use crate::geometry::Vector;
 
 /// The floor's rows (see the module docs).
@@ -29,7 +29,7 @@ pub struct Floor<const D: usize> {
     level: f64,
     /// Points higher than this above their clearance get no row this step (m).
     pub activation: f64,
-    rows: Vec<(usize, f64, [Term<D>; 1])>,
+    rows: Vec<ProvidedRow<D>>,
     /// per watched point: its row this step (`usize::MAX`: none)
     slot: Vec<usize>,
 }
@@ -95,14 +95,9 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
                 continue;
             }
             self.slot[k] = self.rows.len();
-            self.rows.push((
-                k,
-                h,
-                [Term {
-                    point: self.points[k].0,
-                    g: up,
-                }],
-            ));
+            let mut row = ProvidedRow::new(k, h);
+            row.add(self.points[k].0, up);
+            self.rows.push(row);
         }
         true
     }
@@ -112,13 +107,17 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
     }
 
     fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
-        let (key, h, terms) = &self.rows[k];
-        (*key, *h, terms)
+        let r = &self.rows[k];
+        (r.key, r.h, r.terms())
     }
 
     fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
-        let (_, h, terms) = self.rows.get(*self.slot.get(key)?)?;
-        Some((*h, terms))
+        let r = self.rows.get(*self.slot.get(key)?)?;
+        Some((r.h, r.terms()))
+    }
+
+    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
+        Some(&self.rows)
     }
 
     fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {

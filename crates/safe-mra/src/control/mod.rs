@@ -13,5 +13,5 @@ pub use dense::DenseFilter;
 pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
 pub use floor::Floor;
 pub use nominal::proportional;
-pub use provider::{Capsule, ConstraintProvider, SelfCollision};
+pub use provider::{Capsule, ConstraintProvider, ProvidedRow, SelfCollision};
 pub use sampled::{StepGuard, StepOutcome};

@@ -44,6 +44,12 @@ pub trait ConstraintProvider<const D: usize> {
     fn row(&self, k: usize) -> (usize, f64, &[Term<D>]);
     /// The row with stable key `key`, if the last update kept it.
     fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])>;
+    /// The kept rows as one slice, for a provider that stores them as [`ProvidedRow`]s: the
+    /// filter's search for the most violated row then calls the provider once per pass, not
+    /// once per row. `None` (the default): the filter goes through [`row`](Self::row).
+    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
+        None
+    }
     /// Whether the held step from `before` to `after` (edge points at both samples, with the
     /// model's acceleration bounds `accel` over `dt`) keeps every barrier of the provider
     /// `>= 0` for the whole step, not only at the samples. Fails closed on non-finite input.
@@ -61,12 +67,51 @@ pub struct Capsule {
     pub radius: f64,
 }
 
+/// A kept row as a provider may store it: its stable key, barrier value and up to
+/// [`MAX_TERMS`] terms.
 #[derive(Clone, Copy, Debug)]
-struct Row<const D: usize> {
-    key: usize,
-    h: f64,
+pub struct ProvidedRow<const D: usize> {
+    /// The stable key ([`ConstraintProvider::row`]).
+    pub key: usize,
+    /// The barrier value `h`.
+    pub h: f64,
     terms: [Term<D>; MAX_TERMS],
     len: usize,
+}
+
+impl<const D: usize> ProvidedRow<D> {
+    /// A row of `key` and `h` with no terms yet.
+    pub fn new(key: usize, h: f64) -> Self {
+        let zero = Term {
+            point: 0,
+            g: Vector::<D>::zeros(),
+        };
+        ProvidedRow {
+            key,
+            h,
+            terms: [zero; MAX_TERMS],
+            len: 0,
+        }
+    }
+
+    /// Adds `g . v_point` to the row's derivative (merged with a term of the same point).
+    /// Returns `false` when the row already has [`MAX_TERMS`] other points.
+    pub fn add(&mut self, point: usize, g: Vector<D>) -> bool {
+        if let Some(t) = self.terms[..self.len].iter_mut().find(|t| t.point == point) {
+            t.g += g;
+        } else if self.len < MAX_TERMS {
+            self.terms[self.len] = Term { point, g };
+            self.len += 1;
+        } else {
+            return false;
+        }
+        true
+    }
+
+    /// The row's terms.
+    pub fn terms(&self) -> &[Term<D>] {
+        &self.terms[..self.len]
+    }
 }
 
 /// Self-collision: one barrier per pair of capsule bodies that may meet,
@@ -99,11 +144,14 @@ pub struct SelfCollision<const D: usize> {
     pub activation: f64,
     /// Kept between the bodies beyond their radii (m, default 0).
     pub margin: f64,
-    rows: Vec<Row<D>>,
+    rows: Vec<ProvidedRow<D>>,
     /// per pair: its row this step (`usize::MAX`: none)
     slot: Vec<usize>,
     /// per pair: how far its bodies may overlap (m, `>= 0`; see [`with_allowance`](Self::with_allowance))
     allowance: Vec<f64>,
+    /// per body: its bounding sphere at the last update (centre, radius), computed once for
+    /// all the pairs it is in
+    balls: Vec<(Vector<D>, f64)>,
 }
 
 /// Closest points of the segments `[p0, p1]` and `[q0, q1]`: parameters `(s, t)` in `[0, 1]`.
@@ -154,6 +202,7 @@ impl<const D: usize> SelfCollision<D> {
     /// Rows for `pairs` of `bodies` (indices into `bodies`; every index must exist).
     pub fn new(bodies: Vec<Capsule>, pairs: Vec<(usize, usize)>) -> Self {
         let n = pairs.len();
+        let balls = vec![(Vector::<D>::zeros(), 0.0); bodies.len()];
         SelfCollision {
             bodies,
             pairs,
@@ -162,6 +211,7 @@ impl<const D: usize> SelfCollision<D> {
             rows: Vec::with_capacity(n),
             slot: vec![usize::MAX; n],
             allowance: vec![0.0; n],
+            balls,
         }
     }
 
@@ -247,12 +297,21 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
     fn update(&mut self, points: &[Vector<D>]) -> bool {
         self.rows.clear();
         self.slot.fill(usize::MAX);
+        // every body's bounding sphere once, then each pair's far test without a square root
+        for (ball, b) in self.balls.iter_mut().zip(&self.bodies) {
+            let (x, y) = (&points[b.a], &points[b.b]);
+            *ball = ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius);
+        }
         for k in 0..self.pairs.len() {
-            let bound = self.sphere_bound(k, points);
-            if bound > self.activation {
+            let (i, j) = self.pairs[k];
+            let ((cp, rp), (cq, rq)) = (&self.balls[i], &self.balls[j]);
+            // far: |cp - cq| - rp - rq - margin + allowance > activation
+            let reach = rp + rq + self.margin - self.allowance[k] + self.activation;
+            let d2 = (cp - cq).norm_squared();
+            if reach > 0.0 && d2 > reach * reach {
                 continue;
             }
-            if !bound.is_finite() {
+            if !d2.is_finite() || !reach.is_finite() {
                 return false;
             }
             let (h, s, t, w, d) = self.pair_barrier(k, points);
@@ -268,28 +327,12 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
             let n = w / d;
             let (i, j) = self.pairs[k];
             let (bp, bq) = (self.bodies[i], self.bodies[j]);
-            let zero = Term {
-                point: 0,
-                g: Vector::<D>::zeros(),
-            };
-            let mut row = Row {
-                key: k,
-                h,
-                terms: [zero; MAX_TERMS],
-                len: 0,
-            };
-            let mut add = |point: usize, g: Vector<D>| {
-                if let Some(t) = row.terms[..row.len].iter_mut().find(|t| t.point == point) {
-                    t.g += g;
-                } else {
-                    row.terms[row.len] = Term { point, g };
-                    row.len += 1;
-                }
-            };
-            add(bp.a, n * (1.0 - s));
-            add(bp.b, n * s);
-            add(bq.a, -n * (1.0 - t));
-            add(bq.b, -n * t);
+            let mut row = ProvidedRow::new(k, h);
+            // four ends at most: the two segments' (a sphere's end twice is merged)
+            row.add(bp.a, n * (1.0 - s));
+            row.add(bp.b, n * s);
+            row.add(bq.a, -n * (1.0 - t));
+            row.add(bq.b, -n * t);
             self.slot[k] = self.rows.len();
             self.rows.push(row);
         }
@@ -302,7 +345,11 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
 
     fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
         let r = &self.rows[k];
-        (r.key, r.h, &r.terms[..r.len])
+        (r.key, r.h, r.terms())
+    }
+
+    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
+        Some(&self.rows)
     }
 
     fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
