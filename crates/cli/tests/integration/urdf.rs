@@ -181,6 +181,20 @@ fn malformed_robot_files_exit_2_naming_file_and_element() {
     );
 }
 
+/// `safe-mra poses mobile_arm FILE`: exit code, stdout, stderr.
+fn poses(file: &Path) -> (Option<i32>, String, String) {
+    let out = bin()
+        .args(["poses", "mobile_arm"])
+        .arg(file)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
+}
+
 /// `safe-mra poses`: a run's own trajectory is a poses file (one row out per row in, every
 /// clearance positive for a verified run); a missing column or a bad number exits 2 naming
 /// the file, the column and the row.
@@ -200,17 +214,8 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
         String::from_utf8_lossy(&out.stderr)
     );
     let traj = dir.join("trajectory.csv");
-    let out = bin()
-        .args(["poses", "mobile_arm"])
-        .arg(&traj)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
+    let (code, text, err) = poses(&traj);
+    assert_eq!(code, Some(0), "{err}");
     let rows: Vec<&str> = text.lines().skip(1).collect();
     let steps = std::fs::read_to_string(&traj).unwrap().lines().count() - 1;
     assert_eq!(rows.len(), steps);
@@ -220,13 +225,8 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
     }
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "base_x,base_y\n1,2\n").unwrap();
-    let out = bin()
-        .args(["poses", "mobile_arm"])
-        .arg(&bad)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let (code, _, err) = poses(&bad);
+    assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("bad.csv") && err.contains("no column \"base_z\""),
         "{err}"
@@ -237,13 +237,8 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
     let mut row = vec!["0"; n];
     row[4] = "nan";
     std::fs::write(&bad, format!("{header}\n{}\n", row.join(","))).unwrap();
-    let out = bin()
-        .args(["poses", "mobile_arm"])
-        .arg(&bad)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let (code, _, err) = poses(&bad);
+    assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("row 1") && err.contains("not a finite number"),
         "{err}"

@@ -1033,11 +1033,9 @@ mod tests {
         .unwrap()
     }
 
-    /// On a two-wheeled base a step along the mean heading passes, one sideways is counted;
-    /// the arc's length (not the chord's) bounds the travel.
-    #[test]
-    fn a_unicycle_moving_sideways_is_caught_and_its_arc_bounds_the_travel() {
-        let g = TrueGeometry::from_urdf(
+    /// [`ARM`] on a base that turns (`base_yaw`, then `swing`).
+    fn on_a_turning_base() -> TrueGeometry {
+        TrueGeometry::from_urdf(
             ARM,
             Path::new("t.urdf"),
             "base",
@@ -1046,12 +1044,23 @@ mod tests {
             None,
         )
         .unwrap()
-        .with_unicycle();
-        let far = [GeometryObstacle::new(vec![
+    }
+
+    /// One obstacle far from everything.
+    fn far_away() -> [GeometryObstacle; 1] {
+        [GeometryObstacle::new(vec![
             Vector3::new(9.0, 9.0, 9.0),
             Vector3::new(9.5, 9.0, 9.0),
             Vector3::new(9.0, 9.5, 9.0),
-        ])];
+        ])]
+    }
+
+    /// On a two-wheeled base a step along the mean heading passes, one sideways is counted;
+    /// the arc's length (not the chord's) bounds the travel.
+    #[test]
+    fn a_unicycle_moving_sideways_is_caught_and_its_arc_bounds_the_travel() {
+        let g = on_a_turning_base().with_unicycle();
+        let far = far_away();
         let mut c = GeometryChecker::new(&g, &far, 0.25);
         c.check(0, false, &Vector3::zeros(), &[0.0, 0.0]);
         // an arc turning by 0.4 rad: the chord lies along the mean heading 0.2
@@ -1076,20 +1085,8 @@ mod tests {
     /// apart certified at 5 mm, where adding both elements' full travel would not certify it.
     #[test]
     fn a_pair_carried_together_by_the_base_keeps_its_distance_between_samples() {
-        let g = TrueGeometry::from_urdf(
-            ARM,
-            Path::new("t.urdf"),
-            "base",
-            &[],
-            &["base_yaw".to_string(), "swing".to_string()],
-            None,
-        )
-        .unwrap();
-        let far = [GeometryObstacle::new(vec![
-            Vector3::new(9.0, 9.0, 9.0),
-            Vector3::new(9.5, 9.0, 9.0),
-            Vector3::new(9.0, 9.5, 9.0),
-        ])];
+        let g = on_a_turning_base();
+        let far = far_away();
         // swing the hand down until it is 2 to 8 mm from the base box
         let mut c = GeometryChecker::new(&g, &far, 0.25);
         let swing = (0..4000)
