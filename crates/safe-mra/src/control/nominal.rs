@@ -110,19 +110,12 @@ fn unicycle_base<const D: usize>(q: &Config<D>, target: &Config<D>, gain: f64, o
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::{JointKind, Robot, Serial, SerialJoint, SerialPoint};
-    use nalgebra::{Matrix3, Vector3};
+    use crate::kinematics::{Robot, Serial, SerialJoint, SerialPoint};
+    use nalgebra::Vector3;
 
     /// A unicycle with an edge point ahead of its axle.
     fn unicycle() -> Robot<3> {
-        let yaw = SerialJoint {
-            name: "base_yaw".into(),
-            origin: Vector3::zeros(),
-            rotation: Matrix3::identity(),
-            axis: Vector3::z(),
-            kind: JointKind::Revolute,
-            limits: None,
-        };
+        let yaw = SerialJoint::base_yaw();
         let points = vec![
             SerialPoint {
                 frame: 0,

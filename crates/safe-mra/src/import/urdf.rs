@@ -29,7 +29,7 @@
 
 use crate::error::{Error, Result};
 use crate::kinematics::{BaseModel, JointKind, Serial, SerialJoint, SerialPoint};
-use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -469,14 +469,7 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     let mut names: Vec<String> = Vec::new();
     let mut velocity: Vec<f64> = Vec::new();
     if yaw {
-        joints.push(SerialJoint {
-            name: "base_yaw".into(),
-            origin: Vector3::zeros(),
-            rotation: Matrix3::identity(),
-            axis: Vector3::z(),
-            kind: JointKind::Revolute,
-            limits: None,
-        });
+        joints.push(SerialJoint::base_yaw());
         names.push("base_yaw".into());
         velocity.push(f64::INFINITY);
     }

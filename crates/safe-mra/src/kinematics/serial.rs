@@ -60,6 +60,22 @@ pub struct SerialJoint {
     pub limits: Option<[f64; 2]>,
 }
 
+impl SerialJoint {
+    /// The base's yaw: a revolute joint about z at the base's origin, no limits. The URDF
+    /// importer puts it in front of the chain of a turning base; a unicycle's heading is its
+    /// value ([`Serial::with_unicycle`]).
+    pub fn base_yaw() -> Self {
+        SerialJoint {
+            name: "base_yaw".into(),
+            origin: Vector3::zeros(),
+            rotation: Matrix3::identity(),
+            axis: Vector3::z(),
+            kind: JointKind::Revolute,
+            limits: None,
+        }
+    }
+}
+
 /// An edge point: a point fixed in the frame after joint `frame` (0 = the base frame).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SerialPoint {

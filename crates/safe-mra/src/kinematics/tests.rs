@@ -237,14 +237,7 @@ fn random_serial(rng: &mut ChaCha8Rng, n: usize) -> Serial {
 /// A random chain on a two-wheeled base: `base_yaw` in front, then `n` random joints.
 fn random_unicycle(rng: &mut ChaCha8Rng, n: usize) -> Serial {
     let arm = random_serial(rng, n);
-    let mut joints = vec![SerialJoint {
-        name: "base_yaw".into(),
-        origin: Vector3::zeros(),
-        rotation: Matrix3::identity(),
-        axis: Vector3::z(),
-        kind: JointKind::Revolute,
-        limits: None,
-    }];
+    let mut joints = vec![SerialJoint::base_yaw()];
     joints.extend(arm.joints().iter().cloned());
     let points: Vec<SerialPoint> = arm
         .points()
