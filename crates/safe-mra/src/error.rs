@@ -134,6 +134,9 @@ pub enum PlanError {
         /// Region indices.
         to: usize,
     },
+    /// The configuration-space route failed: a start or goal that is not free, no path
+    /// within the planner's budget, or a body whose sweep no region could hold.
+    Cspace(String),
     /// `auto` tried both kinds of safe sets.
     BothSafeSets {
         /// With ellipsoids.
@@ -163,6 +166,7 @@ impl fmt::Display for PlanError {
                 None => write!(f, "seed {} is not free: {why}", pt(point)),
             },
             PlanError::Inflation(m) => write!(f, "{m}"),
+            PlanError::Cspace(m) => write!(f, "configuration-space route: {m}"),
             PlanError::ArmDoesNotFit {
                 what,
                 point,

@@ -49,6 +49,23 @@ pub struct Outcome<const D: usize> {
 /// waypoints are configurations, which the controller then drives to forward, backward and
 /// turning ([`proportional`](crate::control::proportional)), the filter checking every step.
 pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
+    use crate::route::SetScope;
+    match p.route.scope {
+        SetScope::Whole => plan_whole(p),
+        SetScope::PerBody => plan_per_body(p),
+        SetScope::Auto => match plan_whole(p) {
+            Err(crate::error::Error::Plan(whole)) => {
+                let mut plan = plan_per_body(p)?;
+                plan.fallback = Some(whole);
+                Ok(plan)
+            }
+            other => other,
+        },
+    }
+}
+
+/// The paper's plan: the whole robot in one convex set at a time.
+fn plan_whole<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
     let keep = crate::route::KeepRows {
         self_pairs: p.self_collision.clone(),
         floor: p.floor.clone(),
@@ -63,6 +80,92 @@ pub fn plan_problem<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
         &p.route,
         &keep,
     )
+}
+
+/// A per-body plan (issue 20): a configuration-space path with the controller's bodies
+/// ([`crate::route::cspace`]), then each link's group of bodies gets a set of its own on every
+/// segment ([`crate::route::per_body`]). The plan's one region is the workspace box, named once
+/// per segment; the waypoints are the path's configurations after the start.
+pub fn plan_per_body<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
+    use crate::route::{cspace, per_body};
+    let robot = p.robot.holonomic_twin();
+    let mut check = cspace::BodyChecker::new(
+        &robot,
+        &p.bodies,
+        &p.verify_obstacles,
+        (p.scene.lower, p.scene.upper),
+        p.route.cspace.clearance,
+    )
+    .with_self_pairs(p.self_collision.as_ref())
+    .with_floor(p.floor.as_ref());
+    let path = cspace::plan_path(&mut check, &p.start, &p.goal, &p.route.cspace)?;
+    // a URDF robot's bodies of one link form a group (not those of one chain frame: links
+    // on fixed joints share a frame, and a gripper's palm and two fingers together wrap the
+    // object they hold); a paper model's bodies each alone
+    let frames: Option<Vec<usize>> = (!p.body_links.is_empty()).then(|| {
+        let mut names: Vec<&[String]> = Vec::new();
+        p.body_links
+            .iter()
+            .map(
+                |(_, links)| match names.iter().position(|n| *n == links.as_slice()) {
+                    Some(k) => k,
+                    None => {
+                        names.push(links);
+                        names.len() - 1
+                    }
+                },
+            )
+            .collect()
+    });
+    let (members, groups) = per_body::members(&p.bodies, frames.as_deref());
+    let (grown, regions_ms) = per_body::timed(|| {
+        per_body::grow_sets(
+            &p.scene,
+            &robot,
+            &members,
+            groups,
+            &path.waypoints,
+            &p.route.per_body,
+        )
+    });
+    let (waypoints, sets) = grown?;
+    let segments = sets.len();
+    let workspace = workspace_region(&p.scene)?;
+    Ok(Plan {
+        regions: vec![workspace],
+        edges: Vec::new(),
+        route: vec![0; segments],
+        waypoints: waypoints[1..].to_vec(),
+        safe_set: crate::route::SafeSetKind::Polytope,
+        fallback: None,
+        per_body: Some(per_body::PerBodyPlan {
+            waypoints,
+            members,
+            sets,
+            path_length: path.length,
+            path_ms: path.time_ms,
+            path_nodes: path.nodes,
+            regions_ms,
+        }),
+    })
+}
+
+/// The workspace box as a region: its polytope and its inscribed axis-aligned ellipsoid.
+fn workspace_region<const D: usize>(
+    scene: &crate::scene::Scene<D>,
+) -> Result<crate::regions::Region<D>> {
+    let center = (scene.lower + scene.upper) / 2.0;
+    let half = (scene.upper - scene.lower) / 2.0;
+    let l = crate::geometry::Matrix::<D>::from_diagonal(&half);
+    Ok(crate::regions::Region {
+        seed: vec![center],
+        polytope: crate::geometry::Polytope::from_box(&scene.lower, &scene.upper),
+        ellipsoid: crate::geometry::Ellipsoid::from_shape(&l, center)?,
+        shape: (l, center),
+        mvie_gap: 0.0,
+        iterations: 0,
+        time_ms: 0.0,
+    })
 }
 
 /// Feeds every simulated step to the independent verifier.
@@ -152,8 +255,26 @@ pub fn simulate_and_verify<const D: usize>(
     if let Some(f) = own_floor.as_mut() {
         providers.push(f);
     }
+    // per-body sets: each group's rows follow the route's segments; the nominal drives the
+    // path's straight segments (scaled into the input box as a whole), and the rows keep no
+    // barrier margin (the sets were grown with room beyond it where there was room)
+    let mut sim = p.sim;
+    let mut own_sets = match &plan.per_body {
+        Some(pb) => {
+            sim.nominal_in_box = true;
+            sim.barrier_margin = 0.0;
+            Some(crate::control::PerBodySets::new(
+                pb.members.clone(),
+                pb.sets.clone(),
+            )?)
+        }
+        None => None,
+    };
+    if let Some(s) = own_sets.as_mut() {
+        providers.push(s);
+    }
     let (trajectory, report) =
-        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &p.sim, &mut obs)?;
+        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &sim, &mut obs)?;
     let mut verdict = obs.verifier.verdict();
     verdict.geometry = obs.geometry.map(|g| g.verdict());
     Ok((trajectory, report, verdict))

@@ -208,11 +208,13 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             base: base(center(0), a0),
             angles: vec![a0],
             joints: Default::default(),
+            moveit: None,
         },
         goal: ConfigSpec {
             base: base(center(n - 1), a1),
             angles: vec![a1],
             joints: Default::default(),
+            moveit: None,
         },
         controller: crate::sim::SimSettings::default(),
         regions: RegionsSpec::default(),
@@ -240,6 +242,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
                 base: vec![x, rng.range(1.5, 4.5), 0.2],
                 angles: angles(rng),
                 joints: Default::default(),
+                moveit: None,
             };
             let q = Config::new(Vector::<3>::from_column_slice(&c.base), c.angles.clone());
             let mut pts = vec![Vector::<3>::zeros(); n_ep];

@@ -6,6 +6,7 @@ mod dense;
 mod filter;
 pub mod floor;
 mod nominal;
+pub mod per_body;
 pub mod provider;
 mod sampled;
 
@@ -13,5 +14,6 @@ pub use dense::DenseFilter;
 pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
 pub use floor::Floor;
 pub use nominal::proportional;
+pub use per_body::PerBodySets;
 pub use provider::{Capsule, ConstraintProvider, ProvidedRow, SelfCollision};
 pub use sampled::{StepGuard, StepOutcome};

@@ -54,6 +54,16 @@ pub trait ConstraintProvider<const D: usize> {
     /// model's acceleration bounds `accel` over `dt`) keeps every barrier of the provider
     /// `>= 0` for the whole step, not only at the samples. Fails closed on non-finite input.
     fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool;
+    /// Algorithm 1's switching test for a provider whose rows follow the route (per-body safe
+    /// sets): whether the edge points `points` satisfy the rows of route region `region`. The
+    /// simulation switches only when every provider admits the next region. Default: `true`
+    /// (rows that do not depend on the route).
+    fn admits(&self, _region: usize, _points: &[Vector<D>]) -> bool {
+        true
+    }
+    /// The simulation has entered route region `region` (the rows from now on are that
+    /// region's). Default: nothing.
+    fn enter(&mut self, _region: usize) {}
 }
 
 /// A capsule body between two edge points (a sphere when both are the same).
@@ -268,6 +278,41 @@ impl<const D: usize> SelfCollision<D> {
         };
         let ((cp, rp), (cq, rq)) = (ball(&self.bodies[i]), ball(&self.bodies[j]));
         (cp - cq).norm() - rp - rq - self.margin + self.allowance[k]
+    }
+
+    /// The smallest pair barrier at `points`, or `cap` if every pair's is at least that: a pair
+    /// whose bounding spheres are `cap` apart is passed on their distance alone. NaN stays NaN.
+    pub fn min_barrier_capped(&self, points: &[Vector<D>], cap: f64) -> f64 {
+        let mut h = cap;
+        for k in 0..self.pairs.len() {
+            if self.sphere_bound(k, points) >= h {
+                continue;
+            }
+            let b = self.pair_barrier(k, points).0;
+            if !(b >= h) {
+                h = b;
+            }
+        }
+        h
+    }
+
+    /// Whether every pair's barrier is `> 0` at `points` (a planner's validity test): a pair
+    /// whose bounding spheres are apart passes on a squared distance, the others by their
+    /// exact barrier; stops at the first that fails. NaN fails.
+    pub fn all_clear(&self, points: &[Vector<D>]) -> bool {
+        self.pairs.iter().enumerate().all(|(k, &(i, j))| {
+            let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
+            let cp = (points[bp.a] + points[bp.b]) * 0.5;
+            let cq = (points[bq.a] + points[bq.b]) * 0.5;
+            let reach = (points[bp.a] - points[bp.b]).norm() * 0.5
+                + (points[bq.a] - points[bq.b]).norm() * 0.5
+                + bp.radius
+                + bq.radius
+                + self.margin
+                - self.allowance[k];
+            (reach < 0.0 || (cp - cq).norm_squared() > reach * reach)
+                || self.pair_barrier(k, points).0 > 0.0
+        })
     }
 
     /// The barrier of every pair at `points` (the smallest), for checks and tests.

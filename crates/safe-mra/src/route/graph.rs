@@ -264,6 +264,7 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             route,
             waypoints,
             fallback: None,
+            per_body: None,
         })
     }
 }

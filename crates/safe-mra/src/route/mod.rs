@@ -15,9 +15,11 @@
 //! the plan then records why ([`Plan::fallback`]).
 
 mod arm_region;
+pub mod cspace;
 mod graph;
 mod grid;
 mod intersect;
+pub mod per_body;
 pub mod seeding;
 
 pub use arm_region::arm_region;
@@ -76,6 +78,12 @@ pub struct RouteSettings {
     pub sample_tries_per_region: usize,
     /// Seed of the last stage's sampler (runs are reproducible).
     pub sample_seed: u64,
+    /// Whole-robot sets (the paper's) or per-body sets (`[regions] safe_sets`).
+    pub scope: SetScope,
+    /// The configuration-space planner of per-body routes.
+    pub cspace: cspace::CspaceSettings,
+    /// The per-body regions along its path.
+    pub per_body: per_body::PerBodySettings,
 }
 
 /// The safe sets of the CBF (`[regions] safe_set` in scenario files: `"auto"`, `"ellipsoid"`,
@@ -124,6 +132,9 @@ impl Default for RouteSettings {
             random_templates: 4,
             sample_tries_per_region: 20,
             sample_seed: 0x005e_ed0f_5eed,
+            scope: SetScope::Whole,
+            cspace: cspace::CspaceSettings::default(),
+            per_body: per_body::PerBodySettings::default(),
         }
     }
 }
@@ -143,6 +154,24 @@ pub struct Plan<const D: usize> {
     pub safe_set: SafeSetKind,
     /// With `auto`: why the ellipsoids did not give a route, when polytopes were used.
     pub fallback: Option<PlanError>,
+    /// Per-body safe sets along a configuration-space path (`[regions] safe_sets =
+    /// "per_body"`): then `regions` holds the workspace box alone, `route` names it once per
+    /// segment, and every group of bodies keeps its own set on each segment
+    /// ([`per_body`]). `None`: the paper's one set for the whole robot.
+    pub per_body: Option<per_body::PerBodyPlan<D>>,
+}
+
+/// Whose safe set the CBF keeps the bodies in (`[regions] safe_sets`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SetScope {
+    /// The paper's: the whole robot in one convex set at a time (the default).
+    #[default]
+    Whole,
+    /// Each group of bodies (a link's) in a set of its own along a configuration-space path.
+    PerBody,
+    /// `whole`, and `per_body` when no whole-robot route exists.
+    Auto,
 }
 
 /// Builds regions, the graph, the route and its transition states for moving `robot` from

@@ -190,6 +190,10 @@ pub struct ObstacleSpec {
     /// this z (m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub height: Option<f64>,
+    /// A MoveIt planning scene (YAML, relative to the scenario file; 3D only): its collision
+    /// objects' boxes, cylinders and spheres as obstacles ([`moveit::read_scene`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moveit: Option<String>,
 }
 
 /// A rigid transform: `translation`, then roll-pitch-yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`,
@@ -208,7 +212,9 @@ pub struct TransformSpec {
 #[serde(deny_unknown_fields)]
 pub struct ConfigSpec {
     /// Edge point 1 (the base); for `mra` its z stays fixed. A `urdf` robot gives x, y, z of
-    /// `base_link`, and its yaw unless `base = "holonomic"` or `"fixed"`.
+    /// `base_link`, and its yaw unless `base = "holonomic"` or `"fixed"` (with `moveit`, the
+    /// default is the origin).
+    #[serde(default)]
     pub base: Vec<f64>,
     /// `theta_1 .. theta_{N_ep-1}` in radians (`rod`, `mra`, `chain`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -216,6 +222,12 @@ pub struct ConfigSpec {
     /// A `urdf` robot's joints by URDF name (the others start at 0, clamped into their limits).
     #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
     pub joints: std::collections::BTreeMap<String, f64>,
+    /// A MoveIt motion-plan request (YAML, relative to the scenario file; `urdf` robots): in
+    /// `[start]` its start joint state, in `[goal]` its goal joint constraints over the start
+    /// state. Joints on the chain only; values within [`moveit::LIMIT_SLACK`] outside a limit
+    /// are clamped. `joints` given beside it override it; `base` defaults to the origin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moveit: Option<String>,
 }
 
 /// `[regions]`; every key optional.
@@ -236,6 +248,13 @@ pub struct RegionsSpec {
     /// Cells of the seed-path grid along the longest driven axis (default: automatic, 120 for
     /// a planar base, refined while no path exists).
     pub grid_cells: Option<usize>,
+    /// Whose safe sets: `"whole"` (default: the paper's, the whole robot in one convex set at a
+    /// time), `"per_body"` (each link's bodies in a set of their own along a
+    /// configuration-space path; for reaching into shelves) or `"auto"` (`whole`, and
+    /// `per_body` where no whole-robot route exists).
+    pub safe_sets: Option<crate::route::SetScope>,
+    /// Seed of the configuration-space planner (per-body sets; runs are reproducible).
+    pub path_seed: Option<u64>,
 }
 
 /// The largest `[regions] max_regions`: region inflation and the graph's pairwise edge tests
@@ -485,6 +504,37 @@ pub fn scene_of<const D: usize>(
     let mut verify_obstacles = Vec::new();
     for (i, o) in obstacles.iter().enumerate() {
         let field = format!("obstacles[{i}]");
+        if let Some(file) = &o.moveit {
+            let alone = ObstacleSpec {
+                moveit: Some(file.clone()),
+                ..Default::default()
+            };
+            if format!("{o:?}") != format!("{alone:?}") {
+                return Err(Error::invalid(
+                    field,
+                    "a `moveit` planning scene takes no other key",
+                ));
+            }
+            if D != 3 {
+                return Err(Error::invalid(
+                    format!("{field}.moveit"),
+                    "a MoveIt planning scene needs a 3D workspace",
+                ));
+            }
+            let path = dir.map_or_else(|| file.into(), |d| d.join(file));
+            let objects = moveit::read_scene(&path)
+                .map_err(|e| Error::invalid(format!("{field}.moveit"), e))?;
+            for ob in objects {
+                let pts: Vec<Vector<D>> = ob
+                    .vertices
+                    .iter()
+                    .map(|v| Vector::<D>::from_fn(|k, _| v[k]))
+                    .collect();
+                scene.add_polytope(pts.clone(), &format!("{field} ({})", ob.name))?;
+                verify_obstacles.push(VerifyObstacle::new(pts));
+            }
+            continue;
+        }
         let sensor = o.cloud.is_some() || o.map.is_some();
         if !sensor && (o.voxel.is_some() || o.transform.is_some() || o.height.is_some()) {
             return Err(Error::invalid(
@@ -564,6 +614,12 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     let config = |c: &ConfigSpec, what: &str| -> Result<Config<D>> {
         let nj = robot.joint_count();
         let Some(base_kind) = built.base else {
+            if c.moveit.is_some() {
+                return Err(Error::invalid(
+                    format!("{what}.moveit"),
+                    "a MoveIt request names URDF joints: only a urdf robot takes one",
+                ));
+            }
             let base = vector::<D>(&c.base, &format!("{what}.base"))?;
             if !c.joints.is_empty() {
                 return Err(Error::invalid(
@@ -589,6 +645,19 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             crate::kinematics::BaseModel::HolonomicYaw | crate::kinematics::BaseModel::DiffDrive
         );
         let want = if yaw { D + 1 } else { D };
+        let given = moveit_joints(c, what, dir, &robot, &built.urdf_names)?;
+        let origin = vec![0.0; want];
+        let base_given = if c.base.is_empty() && c.moveit.is_some() {
+            &origin
+        } else {
+            &c.base
+        };
+        let c = &ConfigSpec {
+            base: base_given.clone(),
+            angles: c.angles.clone(),
+            joints: given,
+            moveit: None,
+        };
         if c.base.len() != want {
             return Err(Error::invalid(
                 format!("{what}.base"),
@@ -718,6 +787,12 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
     if let Some(k) = r.safe_set {
         route.safe_set = k;
     }
+    if let Some(k) = r.safe_sets {
+        route.scope = k;
+    }
+    if let Some(seed) = r.path_seed {
+        route.cspace.seed = seed;
+    }
     if let Some(c) = r.grid_cells {
         if !(4..=20_000).contains(&c) {
             return Err(Error::invalid(
@@ -741,7 +816,10 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
             Some(out)
         }
     };
-    let sim = file.controller;
+    let mut sim = file.controller;
+    if sim.goal_joint_tolerance.is_none() {
+        sim.goal_joint_tolerance = moveit_goal_tolerance(&file.goal, dir)?;
+    }
     let joint_names = built.joint_names;
     let base_names = if built.base.is_some() {
         ["base_x", "base_y", "base_z"][..D]
@@ -810,6 +888,77 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         sim,
         file,
     })
+}
+
+/// Goals given as MoveIt joint constraints are reached when every joint is within the
+/// constraint's tolerance, and at least this (rad or m): a controller that converges
+/// exponentially reaches a zero tolerance only in infinite time.
+pub const MIN_GOAL_JOINT_TOLERANCE: f64 = 1e-3;
+
+/// The joint values of `c` by URDF name: its `moveit` request's (the start state in `[start]`,
+/// the goal constraints over it in `[goal]`; joints off the chain are skipped, values within
+/// [`moveit::LIMIT_SLACK`] outside a limit clamped), then its `joints`.
+fn moveit_joints<const D: usize>(
+    c: &ConfigSpec,
+    what: &str,
+    dir: Option<&std::path::Path>,
+    robot: &Robot<D>,
+    names: &[String],
+) -> Result<std::collections::BTreeMap<String, f64>> {
+    let mut out = std::collections::BTreeMap::new();
+    if let Some(file) = &c.moveit {
+        let field = format!("{what}.moveit");
+        let path = dir.map_or_else(|| file.into(), |d| d.join(file));
+        let req = moveit::read_request(&path).map_err(|e| Error::invalid(&field, e))?;
+        let mut values = req.start.clone();
+        if what == "goal" {
+            if req.goal.is_empty() {
+                return Err(Error::invalid(
+                    field,
+                    "the request has no joint goal constraints",
+                ));
+            }
+            for (n, v, _, _) in &req.goal {
+                values.retain(|(g, _)| g != n);
+                values.push((n.clone(), *v));
+            }
+        }
+        for (n, v) in values {
+            let Some(j) = names.iter().position(|m| *m == n) else {
+                continue;
+            };
+            let [lo, hi] = robot.joint_limits(j);
+            if !(v >= lo - moveit::LIMIT_SLACK && v <= hi + moveit::LIMIT_SLACK) {
+                return Err(Error::invalid(
+                    format!("{field} ({})", path.display()),
+                    format!("joint {n} = {v} is outside its limits [{lo}, {hi}]"),
+                ));
+            }
+            out.insert(n, v.clamp(lo, hi));
+        }
+    }
+    out.extend(c.joints.iter().map(|(k, v)| (k.clone(), *v)));
+    Ok(out)
+}
+
+/// The tolerance of a goal given as MoveIt joint constraints: the tightest constraint's, at
+/// least [`MIN_GOAL_JOINT_TOLERANCE`] (`None` without a request).
+fn moveit_goal_tolerance(c: &ConfigSpec, dir: Option<&std::path::Path>) -> Result<Option<f64>> {
+    let Some(file) = &c.moveit else {
+        return Ok(None);
+    };
+    let path = dir.map_or_else(|| file.into(), |d| d.join(file));
+    let req = moveit::read_request(&path).map_err(|e| Error::invalid("goal.moveit", e))?;
+    let tightest = req
+        .goal
+        .iter()
+        .flat_map(|(_, _, below, above)| [*below, *above])
+        .fold(f64::INFINITY, f64::min);
+    Ok(Some(if tightest.is_nan() {
+        MIN_GOAL_JOINT_TOLERANCE
+    } else {
+        tightest.clamp(MIN_GOAL_JOINT_TOLERANCE, 1.0)
+    }))
 }
 
 /// Room (m) below the lowest body the base carries when the regions are grown down past the

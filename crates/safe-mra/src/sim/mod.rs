@@ -63,6 +63,18 @@ pub struct SimSettings {
     /// `H = h0` rather than on the boundary, where the step guard would have to stop it. Must be
     /// below the transition margin (`[regions] margin`, 0.02).
     pub barrier_margin: f64,
+    /// The goal is reached only when every joint is also within this of its goal value (rad,
+    /// or m for a prismatic joint): a goal given as joints (MoveIt's joint constraints) is met
+    /// joint by joint, not only by the edge points (a turn about the tool axis moves none of
+    /// them). `None`: the edge points alone, as the paper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_joint_tolerance: Option<f64>,
+    /// Scale the nominal input uniformly into the input box (instead of leaving the clipping
+    /// to the QP, which clips each component on its own and so bends a straight joint-space
+    /// path): set for a configuration-space route, whose per-body sets hold its straight
+    /// segments. Not a file key.
+    #[serde(skip)]
+    pub nominal_in_box: bool,
 }
 
 impl Default for SimSettings {
@@ -77,6 +89,8 @@ impl Default for SimSettings {
             max_base_speed: None,
             max_joint_rate: None,
             barrier_margin: 0.002,
+            goal_joint_tolerance: None,
+            nominal_in_box: false,
         }
     }
 }
@@ -114,6 +128,9 @@ impl SimSettings {
         }
         if let Some(v) = self.max_joint_rate {
             positive(v, "controller.max_joint_rate")?;
+        }
+        if let Some(v) = self.goal_joint_tolerance {
+            positive(v, "controller.goal_joint_tolerance")?;
         }
         if !(0.0..0.02).contains(&self.barrier_margin) {
             return Err(Error::invalid(
@@ -443,7 +460,12 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         let set = &sets[region];
         let last = region + 1 == nreg;
         let d_target = Route::distance(&pts, &route.targets[region]);
-        let stop = if last && d_target <= settings.goal_tolerance {
+        let at_goal = last
+            && d_target <= settings.goal_tolerance
+            && settings
+                .goal_joint_tolerance
+                .is_none_or(|tol| joints_within(robot, &q, &waypoints[region], tol));
+        let stop = if at_goal {
             Some(StopReason::ReachedGoal)
         } else if rep.steps >= MAX_TOTAL_STEPS {
             Some(StopReason::TotalStepBudget { steps: rep.steps })
@@ -508,8 +530,12 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
                 .iter()
                 .enumerate()
                 .all(|(i, p)| sets[region + 1].slack(p, robot.point_radius(i)) >= 0.0)
+            && providers.iter().all(|pr| pr.admits(region + 1, &pts))
         {
             region += 1;
+            for pr in providers.iter_mut() {
+                pr.enter(region);
+            }
             rep.regions_visited = region + 1;
             observer.on_region(region, nreg);
             aims.clear();
@@ -550,6 +576,9 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         // one control step: nominal, CBF-QP, step guard, integrate
         let goal_of_step = aims.last().unwrap_or(&waypoints[region]);
         proportional(robot, &q, goal_of_step, settings.gain, &mut nominal);
+        if settings.nominal_in_box {
+            scale_into_box(&mut nominal, &lo, &hi);
+        }
         let t0 = Instant::now();
         let mut out = filter.filter_with(robot, &q, set, providers, &nominal, &params);
         if matches!(&out, Ok(o) if o.status != FilterStatus::Optimal) && params.margin > 0.0 {
@@ -596,6 +625,40 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     rep.qp_median_us = times.median();
     rep.qp_max_us = times.max();
     Ok((traj, rep))
+}
+
+/// Every joint of `q` within `tol` of `goal`'s (an unbounded angle by its wrapped difference).
+fn joints_within<const D: usize, R: Kinematics<D>>(
+    robot: &R,
+    q: &Config<D>,
+    goal: &Config<D>,
+    tol: f64,
+) -> bool {
+    (0..q.joints.len()).all(|j| {
+        let d = goal.joints[j] - q.joints[j];
+        let d = if robot.joint_wraps(j) {
+            crate::kinematics::wrap_angle(d)
+        } else {
+            d
+        };
+        d.abs() <= tol
+    })
+}
+
+/// Scales `u` by one factor in `(0, 1]` so that it lies in the box `[lo, hi]` (a box around
+/// 0): its direction is kept.
+fn scale_into_box(u: &mut [f64], lo: &[f64], hi: &[f64]) {
+    let mut s: f64 = 1.0;
+    for ((v, l), h) in u.iter().zip(lo).zip(hi) {
+        if *v > *h && *h > 0.0 {
+            s = s.min(h / v);
+        } else if *v < *l && *l < 0.0 {
+            s = s.min(l / v);
+        }
+    }
+    if s < 1.0 {
+        u.iter_mut().for_each(|v| *v *= s);
+    }
 }
 
 /// Runs Algorithm 1 along a planned route, in the safe sets it was planned for (the regions'

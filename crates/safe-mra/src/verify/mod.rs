@@ -77,6 +77,14 @@ pub struct VerifyObstacle<const D: usize> {
 }
 
 impl<const D: usize> VerifyObstacle<D> {
+    /// Whether the capsule of radius `r` around segment `[p, q]` lies beyond one facet's plane
+    /// by more than `r` (a cheap proof that it is clear; `false` proves nothing).
+    pub fn beyond_a_facet(&self, p: &SVector<f64, D>, q: &SVector<f64, D>, r: f64) -> bool {
+        self.facets
+            .iter()
+            .any(|(a, b)| a.dot(p) - b > r && a.dot(q) - b > r)
+    }
+
     /// From raw vertices (at least D + 1, full-dimensional).
     pub fn new(vertices: Vec<SVector<f64, D>>) -> Self {
         let mut lo = vertices[0];

@@ -1,0 +1,682 @@
+//! A configuration-space route (issue 20): a collision-free path of configurations from start
+//! to goal, for any robot model (the paper's rod, MRA and chains, URDF robots, the base fixed
+//! or driving), checked with the controller's own bodies (each capsule and sphere with its own
+//! radius) against the scene's obstacles, the workspace, the floor and self-collision.
+//!
+//! # Algorithm
+//! 1. The straight segment from start to goal, if it is free.
+//! 2. Otherwise RRT-Connect (Kuffner and LaValle 2000): two trees, from the start and from the
+//!    goal, each extended in turn by at most [`CspaceSettings::step`] toward a seeded random
+//!    configuration, the other then greedily connected toward the new node.
+//! 3. Shortcutting: random pairs of path configurations joined by a straight segment where it
+//!    is free, the configurations between them dropped.
+//!
+//! Coordinates are the driven base axes and then the joints; an unbounded angle
+//! ([`Kinematics::joint_wraps`]) is interpolated the short way round. Distances weigh a
+//! radian and a metre alike.
+//!
+//! # Checking a segment
+//! A segment is free when every configuration checked on it is: the ends, then midpoints,
+//! bisected until no edge point moves more between two checked neighbours than their mean
+//! clearance (capped at [`CspaceSettings::resolution`]): coarse in the open, fine beside an
+//! obstacle ([`BodyChecker::segment_free`]). This is a planner's check, not a certificate: the guarantee comes after
+//! it, from the per-body safe sets grown around each body's sweep ([`super::per_body`]), the
+//! filter that keeps every body in its set, and the verifier's exact check of the motion.
+//!
+//! Runs are reproducible: the sampler is seeded ([`CspaceSettings::seed`]).
+
+use crate::error::{Error, PlanError, Result};
+use crate::geometry::Vector;
+use crate::kinematics::{Config, Kinematics, wrap_angle};
+use crate::rng::SplitMix;
+use crate::verify::{Body, VerifyObstacle, segment_clearance};
+use std::time::Instant;
+
+/// Settings of the configuration-space planner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CspaceSettings {
+    /// Seed of the sampler.
+    pub seed: u64,
+    /// Tree nodes at most (both trees together) before giving up.
+    pub max_nodes: usize,
+    /// Longest extension of a tree per sample (configuration-space distance).
+    pub step: f64,
+    /// Largest motion of an edge point between two checked configurations of a segment (m):
+    /// clearances are capped at it, so far from everything a segment is checked this finely.
+    pub resolution: f64,
+    /// Clearance every body keeps from obstacles on the path, beyond its radius (m).
+    pub clearance: f64,
+    /// Shortcut attempts.
+    pub shortcuts: usize,
+    /// Clearance (m) a start or goal is first moved out to before the trees grow (see
+    /// [`escape`]); 0: off.
+    pub escape_clearance: f64,
+    /// Steps of that move at most.
+    pub escape_steps: usize,
+}
+
+impl Default for CspaceSettings {
+    fn default() -> Self {
+        CspaceSettings {
+            seed: 0x5eed_c5ace,
+            max_nodes: 20_000,
+            step: 1.0,
+            resolution: 0.05,
+            clearance: 0.002,
+            shortcuts: 200,
+            escape_clearance: 0.05,
+            escape_steps: 200,
+        }
+    }
+}
+
+/// A planned configuration-space path.
+#[derive(Clone, Debug)]
+pub struct CspacePath<const D: usize> {
+    /// From the start to the goal.
+    pub waypoints: Vec<Config<D>>,
+    /// Its length (configuration-space distance).
+    pub length: f64,
+    /// Tree nodes the planner grew (0: the straight segment was free).
+    pub nodes: usize,
+    /// Wall time (ms).
+    pub time_ms: f64,
+}
+
+/// What a configuration must keep clear of: the scene's obstacles (as the verifier's hulls),
+/// the workspace box, and optionally the robot's self pairs and the floor.
+pub struct BodyChecker<'a, const D: usize, R: Kinematics<D>> {
+    robot: &'a R,
+    bodies: &'a [Body],
+    obstacles: &'a [VerifyObstacle<D>],
+    /// every obstacle's bounding box, the broad phase
+    boxes: Vec<(Vector<D>, Vector<D>)>,
+    lower: Vector<D>,
+    upper: Vector<D>,
+    self_pairs: Option<&'a crate::control::SelfCollision<D>>,
+    floor: Option<&'a crate::control::Floor<D>>,
+    clearance: f64,
+    /// largest edge-point motion between checked configurations of a segment (m)
+    resolution: f64,
+    pts: Vec<Vector<D>>,
+    /// configurations checked
+    pub checks: usize,
+}
+
+impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
+    /// A checker of `robot`'s `bodies` against `obstacles` inside the box `[lower, upper]`,
+    /// each body keeping `clearance` beyond its radius from the obstacles.
+    pub fn new(
+        robot: &'a R,
+        bodies: &'a [Body],
+        obstacles: &'a [VerifyObstacle<D>],
+        (lower, upper): (Vector<D>, Vector<D>),
+        clearance: f64,
+    ) -> Self {
+        let boxes = obstacles
+            .iter()
+            .map(|o| {
+                let v = o.vertices();
+                let lo = v
+                    .iter()
+                    .fold(Vector::<D>::repeat(f64::INFINITY), |a, p| a.inf(p));
+                let hi = v
+                    .iter()
+                    .fold(Vector::<D>::repeat(f64::NEG_INFINITY), |a, p| a.sup(p));
+                (lo, hi)
+            })
+            .collect();
+        BodyChecker {
+            robot,
+            bodies,
+            obstacles,
+            boxes,
+            lower,
+            upper,
+            self_pairs: None,
+            floor: None,
+            clearance,
+            resolution: CspaceSettings::default().resolution,
+            pts: vec![Vector::<D>::zeros(); robot.edge_points()],
+            checks: 0,
+        }
+    }
+
+    /// Also keeps the self pairs of `pairs` apart.
+    pub fn with_self_pairs(mut self, pairs: Option<&'a crate::control::SelfCollision<D>>) -> Self {
+        self.self_pairs = pairs;
+        self
+    }
+
+    /// Also keeps the points `floor` watches above it.
+    pub fn with_floor(mut self, floor: Option<&'a crate::control::Floor<D>>) -> Self {
+        self.floor = floor;
+        self
+    }
+
+    /// The edge points of the last configuration checked.
+    pub fn points(&self) -> &[Vector<D>] {
+        &self.pts
+    }
+
+    /// Whether `q` is free: its [`clearance`](Self::clearance) is positive.
+    pub fn free(&mut self, q: &Config<D>) -> bool {
+        self.clearance(q, 0.0) > 0.0
+    }
+
+    /// The clearance of `q`, capped at `cap` (m): the smallest of every body's clearance to
+    /// every obstacle beyond [`CspaceSettings::clearance`], to the workspace's faces, the floor's
+    /// barrier and the self pairs' barriers. Positive exactly when `q` is free; a joint outside
+    /// its limits or a non-finite value gives `-inf`. With `cap = 0` it stops at the first
+    /// contact (a yes/no test).
+    pub fn clearance(&mut self, q: &Config<D>, cap: f64) -> f64 {
+        self.checks += 1;
+        if !q.is_finite() {
+            return f64::NEG_INFINITY;
+        }
+        for j in 0..q.joints.len() {
+            let [lo, hi] = self.robot.joint_limits(j);
+            if !(q.joints[j] >= lo - 1e-12 && q.joints[j] <= hi + 1e-12) {
+                return f64::NEG_INFINITY;
+            }
+        }
+        self.robot.positions(q, &mut self.pts);
+        // with cap 0, a tiny positive level: every test below is then "clear of contact"
+        let mut c = cap.max(f64::MIN_POSITIVE);
+        for b in self.bodies {
+            let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
+            // the workspace box (below a floor, the scene's box reaches down to hold the
+            // bodies the base carries; the floor's own rows are checked after)
+            for k in 0..D {
+                let room = (p.0[k].min(p.1[k]) - r - self.lower[k])
+                    .min(self.upper[k] - p.0[k].max(p.1[k]) - r);
+                if !(room >= c) {
+                    c = room;
+                }
+            }
+            let reach = r + self.clearance + c;
+            let lo = p.0.inf(&p.1).add_scalar(-reach);
+            let hi = p.0.sup(&p.1).add_scalar(reach);
+            for (o, (olo, ohi)) in self.obstacles.iter().zip(&self.boxes) {
+                if (0..D).any(|k| hi[k] < olo[k] || lo[k] > ohi[k])
+                    || o.beyond_a_facet(&p.0, &p.1, r + self.clearance + c)
+                {
+                    continue;
+                }
+                let d = segment_clearance(&p.0, &p.1, r, o) - self.clearance;
+                if !(d >= c) {
+                    c = d;
+                }
+            }
+            if !(c > 0.0) {
+                return c;
+            }
+        }
+        if let Some(f) = self.floor {
+            c = c.min(f.min_barrier(&self.pts));
+            if !(c > 0.0) {
+                return c;
+            }
+        }
+        if let Some(sc) = self.self_pairs {
+            c = c.min(sc.min_barrier_capped(&self.pts, c));
+        }
+        c
+    }
+
+    /// `sum (tau - c)^2` over every body and obstacle closer than `tau` (`c` the body's
+    /// clearance): 0 exactly when every body is at least `tau` from every obstacle.
+    pub fn penalty(&mut self, q: &Config<D>, tau: f64) -> f64 {
+        self.robot.positions(q, &mut self.pts);
+        let mut sum = 0.0;
+        for b in self.bodies {
+            let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
+            let lo = p.0.inf(&p.1).add_scalar(-(r + tau));
+            let hi = p.0.sup(&p.1).add_scalar(r + tau);
+            for (o, (olo, ohi)) in self.obstacles.iter().zip(&self.boxes) {
+                if (0..D).any(|k| hi[k] < olo[k] || lo[k] > ohi[k])
+                    || o.beyond_a_facet(&p.0, &p.1, r + tau)
+                {
+                    continue;
+                }
+                let c = segment_clearance(&p.0, &p.1, r, o);
+                if c < tau {
+                    sum += (tau - c) * (tau - c);
+                }
+            }
+        }
+        sum
+    }
+
+    /// Whether the straight segment from `a` to `b` is free (see the module docs): an
+    /// interval whose ends have clearances `c_s`, `c_t` (capped at [`CspaceSettings::resolution`]) is passed
+    /// when no edge point moves more than `(c_s + c_t) / 2` between them (a point that must
+    /// travel that far from either end's clear ball cannot reach an obstacle; the chord stands
+    /// for the arc, a planner's approximation); otherwise it is halved. Far from everything
+    /// that is every `resolution` of motion, near an obstacle finer.
+    pub fn segment_free(&mut self, a: &Config<D>, b: &Config<D>) -> bool {
+        let ca = self.clearance(a, self.resolution);
+        if !(ca > 0.0) {
+            return false;
+        }
+        let pa = self.pts.clone();
+        let cb = self.clearance(b, self.resolution);
+        if !(cb > 0.0) {
+            return false;
+        }
+        let pb = self.pts.clone();
+        let mut stack = vec![(0.0, 1.0, ca, cb, pa, pb)];
+        let mut budget = 1usize << 14;
+        while let Some((s, t, cs, ct, ps, pt)) = stack.pop() {
+            let moved = ps
+                .iter()
+                .zip(&pt)
+                .map(|(x, y)| (x - y).norm())
+                .fold(0.0, f64::max);
+            if moved <= 0.5 * (cs + ct) {
+                continue;
+            }
+            budget -= 1;
+            if budget == 0 {
+                return false; // fail closed: a segment too fine to check
+            }
+            let m = 0.5 * (s + t);
+            let cm = self.clearance(&interpolate(self.robot, a, b, m), self.resolution);
+            if !(cm > 0.0) {
+                return false;
+            }
+            let pm = self.pts.clone();
+            stack.push((m, t, cm, ct, pm.clone(), pt));
+            stack.push((s, m, cs, cm, ps, pm));
+        }
+        true
+    }
+}
+
+/// The configuration at fraction `t` of the straight segment from `a` to `b` (an unbounded
+/// angle the short way round).
+pub fn interpolate<const D: usize>(
+    robot: &impl Kinematics<D>,
+    a: &Config<D>,
+    b: &Config<D>,
+    t: f64,
+) -> Config<D> {
+    let base = a.base + (b.base - a.base) * t;
+    let joints = (0..a.joints.len())
+        .map(|j| a.joints[j] + joint_delta(robot, j, a.joints[j], b.joints[j]) * t)
+        .collect();
+    Config::new(base, joints)
+}
+
+fn joint_delta<const D: usize>(robot: &impl Kinematics<D>, j: usize, a: f64, b: f64) -> f64 {
+    if robot.joint_wraps(j) {
+        wrap_angle(b - a)
+    } else {
+        b - a
+    }
+}
+
+/// The configuration-space distance from `a` to `b`.
+pub fn distance<const D: usize>(robot: &impl Kinematics<D>, a: &Config<D>, b: &Config<D>) -> f64 {
+    let base = (b.base - a.base).norm_squared();
+    let joints: f64 = (0..a.joints.len())
+        .map(|j| joint_delta(robot, j, a.joints[j], b.joints[j]).powi(2))
+        .sum();
+    (base + joints).sqrt()
+}
+
+/// A tree of configurations, each with its parent.
+struct Tree<const D: usize> {
+    nodes: Vec<Config<D>>,
+    parent: Vec<usize>,
+}
+
+impl<const D: usize> Tree<D> {
+    fn nearest(&self, robot: &impl Kinematics<D>, q: &Config<D>) -> usize {
+        let mut best = (0, f64::INFINITY);
+        for (i, n) in self.nodes.iter().enumerate() {
+            let d = distance(robot, n, q);
+            if d < best.1 {
+                best = (i, d);
+            }
+        }
+        best.0
+    }
+
+    /// The path from the root to node `i`.
+    fn path_to(&self, mut i: usize) -> Vec<Config<D>> {
+        let mut out = vec![self.nodes[i].clone()];
+        while i != 0 {
+            i = self.parent[i];
+            out.push(self.nodes[i].clone());
+        }
+        out.reverse();
+        out
+    }
+}
+
+/// Outcome of extending a tree toward a configuration.
+enum Extend {
+    Reached(usize),
+    Advanced(usize),
+    Trapped,
+}
+
+fn extend<const D: usize, R: Kinematics<D>>(
+    check: &mut BodyChecker<'_, D, R>,
+    tree: &mut Tree<D>,
+    target: &Config<D>,
+    step: f64,
+) -> Extend {
+    let robot = check.robot;
+    let near = tree.nearest(robot, target);
+    let d = distance(robot, &tree.nodes[near], target);
+    let (q, reached) = if d <= step {
+        (target.clone(), true)
+    } else {
+        (
+            interpolate(robot, &tree.nodes[near], target, step / d),
+            false,
+        )
+    };
+    if !check.segment_free(&tree.nodes[near], &q) {
+        return Extend::Trapped;
+    }
+    tree.nodes.push(q);
+    tree.parent.push(near);
+    let i = tree.nodes.len() - 1;
+    if reached {
+        Extend::Reached(i)
+    } else {
+        Extend::Advanced(i)
+    }
+}
+
+/// A random configuration: joints uniform in their limits (an unbounded angle in
+/// `(-pi, pi]`), driven base axes uniform in the box `[lower, upper]`, the others as `start`.
+fn sample<const D: usize>(
+    robot: &impl Kinematics<D>,
+    start: &Config<D>,
+    (lower, upper): (&Vector<D>, &Vector<D>),
+    rng: &mut SplitMix,
+) -> Config<D> {
+    let mut q = start.clone();
+    for &k in robot.base_axes() {
+        q.base[k] = rng.range(lower[k], upper[k]);
+    }
+    for j in 0..q.joints.len() {
+        let [lo, hi] = robot.joint_limits(j);
+        let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
+        q.joints[j] = if hi > lo { rng.range(lo, hi) } else { lo };
+    }
+    q
+}
+
+/// Moves `from` out of a tight spot (a gripper around an object, a forearm in a shelf): down
+/// the gradient (forward differences over the driven base axes and the joints) of
+/// [`BodyChecker::penalty`], in free steps of at most 0.02 (halved until one is free and lowers
+/// the penalty), until every body is `tau` from every obstacle or no step helps. Random trees
+/// grown from such a spot almost never get out (nearly every direction hits something); the
+/// clearance's gradient points the way out. Returns the configurations visited, `from` first.
+pub fn escape<const D: usize, R: Kinematics<D>>(
+    check: &mut BodyChecker<'_, D, R>,
+    from: &Config<D>,
+    tau: f64,
+    max_steps: usize,
+) -> Vec<Config<D>> {
+    const STEP: f64 = 0.02;
+    const H: f64 = 1e-4;
+    let robot = check.robot;
+    let axes: Vec<usize> = robot.base_axes().to_vec();
+    let n = axes.len() + from.joints.len();
+    let nudge = |q: &Config<D>, k: usize, by: f64| {
+        let mut out = q.clone();
+        if k < axes.len() {
+            out.base[axes[k]] += by;
+        } else {
+            let j = k - axes.len();
+            let [lo, hi] = robot.joint_limits(j);
+            out.joints[j] = (out.joints[j] + by).clamp(lo, hi);
+        }
+        out
+    };
+    let mut path = vec![from.clone()];
+    let mut q = from.clone();
+    let mut p = check.penalty(&q, tau);
+    let mut grad = vec![0.0; n];
+    for _ in 0..max_steps {
+        if !(p > 0.0) {
+            break;
+        }
+        for (k, g) in grad.iter_mut().enumerate() {
+            *g = (check.penalty(&nudge(&q, k, H), tau) - p) / H;
+        }
+        let norm = grad.iter().map(|g| g * g).sum::<f64>().sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            break;
+        }
+        let mut step = STEP;
+        let next = loop {
+            let mut cand = q.clone();
+            for (k, g) in grad.iter().enumerate() {
+                cand = nudge(&cand, k, -step * g / norm);
+            }
+            let pc = check.penalty(&cand, tau);
+            if pc < p && check.segment_free(&q, &cand) {
+                break Some((cand, pc));
+            }
+            step /= 2.0;
+            if step < 1e-4 {
+                break None;
+            }
+        };
+        let Some((cand, pc)) = next else { break };
+        q = cand;
+        p = pc;
+        path.push(q.clone());
+    }
+    path
+}
+
+/// Plans a free path from `start` to `goal` (see the module docs): errors when either is not
+/// free (naming which), or no path is found within [`CspaceSettings::max_nodes`].
+pub fn plan_path<const D: usize, R: Kinematics<D>>(
+    check: &mut BodyChecker<'_, D, R>,
+    start: &Config<D>,
+    goal: &Config<D>,
+    settings: &CspaceSettings,
+) -> Result<CspacePath<D>> {
+    let t0 = Instant::now();
+    if !(settings.resolution > 0.0 && settings.step > 0.0) {
+        return Err(Error::invalid(
+            "cspace",
+            "step and resolution must be positive",
+        ));
+    }
+    check.resolution = settings.resolution;
+    let robot = check.robot;
+    for (q, what) in [(start, "start"), (goal, "goal")] {
+        if !check.free(q) {
+            return Err(Error::Plan(PlanError::Cspace(format!(
+                "the {what} configuration is not free for the configuration-space planner \
+                 (a body within {} m of an obstacle, outside the workspace, below the floor or \
+                 touching another)",
+                settings.clearance
+            ))));
+        }
+    }
+    let (lower, upper) = (check.lower, check.upper);
+    let mut nodes = 0;
+    let mut path = if check.segment_free(start, goal) {
+        vec![start.clone(), goal.clone()]
+    } else {
+        // out of tight spots first; the trees join the escaped ends
+        let (head, mut tail) = if settings.escape_clearance > 0.0 {
+            (
+                escape(
+                    check,
+                    start,
+                    settings.escape_clearance,
+                    settings.escape_steps,
+                ),
+                escape(
+                    check,
+                    goal,
+                    settings.escape_clearance,
+                    settings.escape_steps,
+                ),
+            )
+        } else {
+            (vec![start.clone()], vec![goal.clone()])
+        };
+        tail.reverse();
+        let (start, goal) = (head.last().expect("start"), tail.first().expect("goal"));
+        let mut rng = SplitMix::new(settings.seed);
+        let mut a = Tree {
+            nodes: vec![start.clone()],
+            parent: vec![0],
+        };
+        let mut b = Tree {
+            nodes: vec![goal.clone()],
+            parent: vec![0],
+        };
+        let mut a_is_start = true;
+        let direct = check.segment_free(start, goal);
+        if direct {
+            a.nodes.push(goal.clone());
+            a.parent.push(0);
+        }
+        let found = loop {
+            if direct {
+                break Some((1, 0));
+            }
+            if a.nodes.len() + b.nodes.len() >= settings.max_nodes {
+                break None;
+            }
+            let target = sample(robot, start, (&lower, &upper), &mut rng);
+            if let Extend::Advanced(i) | Extend::Reached(i) =
+                extend(check, &mut a, &target, settings.step)
+            {
+                let q = a.nodes[i].clone();
+                let joined = loop {
+                    match extend(check, &mut b, &q, settings.step) {
+                        Extend::Reached(j) => break Some(j),
+                        Extend::Advanced(_) => continue,
+                        Extend::Trapped => break None,
+                    }
+                };
+                if let Some(j) = joined {
+                    break Some(if a_is_start { (i, j) } else { (j, i) });
+                }
+            }
+            std::mem::swap(&mut a, &mut b);
+            a_is_start = !a_is_start;
+        };
+        let (s_tree, g_tree) = if a_is_start { (&a, &b) } else { (&b, &a) };
+        nodes = a.nodes.len() + b.nodes.len();
+        let Some((i, j)) = found else {
+            return Err(Error::Plan(PlanError::Cspace(format!(
+                "no configuration-space path from start to goal within {} tree nodes \
+                 (RRT-Connect, seed {})",
+                settings.max_nodes, settings.seed
+            ))));
+        };
+        let mut p = head[..head.len() - 1].to_vec();
+        p.extend(s_tree.path_to(i));
+        let mut back = g_tree.path_to(j);
+        back.reverse();
+        // the connecting node is in both halves, the escaped goal in the tree and the tail
+        p.extend(back.into_iter().skip(1));
+        p.extend(tail.into_iter().skip(1));
+        shortcut(check, &mut p, settings);
+        p
+    };
+    path.dedup_by(|x, y| distance(robot, x, y) < 1e-12);
+    let length = path.windows(2).map(|w| distance(robot, &w[0], &w[1])).sum();
+    Ok(CspacePath {
+        waypoints: path,
+        length,
+        nodes,
+        time_ms: t0.elapsed().as_secs_f64() * 1e3,
+    })
+}
+
+/// Random shortcuts: configurations `i < j - 1` joined straight where that is free.
+fn shortcut<const D: usize, R: Kinematics<D>>(
+    check: &mut BodyChecker<'_, D, R>,
+    path: &mut Vec<Config<D>>,
+    settings: &CspaceSettings,
+) {
+    let mut rng = SplitMix::new(settings.seed ^ 0x5409_7c07);
+    for _ in 0..settings.shortcuts {
+        if path.len() < 3 {
+            break;
+        }
+        let i = rng.int(0, path.len() - 2);
+        let j = rng.int(i + 2, path.len());
+        let (a, b) = (path[i].clone(), path[j].clone());
+        if check.segment_free(&a, &b) {
+            path.drain(i + 1..j);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{Robot, Rod};
+    use nalgebra::Vector2;
+
+    /// A rod (a capsule of radius 0.1) through a wall with a gap: the path exists, every
+    /// configuration on it is free by an exact check at a fine resolution, and the straight
+    /// segment is not.
+    #[test]
+    fn rrt_connect_finds_a_free_path_through_a_gap_and_it_is_free_everywhere() {
+        let rod = Robot::rod(Rod::new(1.0).unwrap());
+        let bodies = Body::chain(2, 0.1);
+        let wall = |y0: f64, y1: f64| {
+            VerifyObstacle::from_box(Vector2::new(2.9, y0), Vector2::new(3.1, y1))
+        };
+        let obstacles = vec![wall(-5.0, -0.7), wall(0.7, 5.0)];
+        let bounds = (Vector2::new(-1.0, -5.0), Vector2::new(7.0, 5.0));
+        let mut check = BodyChecker::new(&rod, &bodies, &obstacles, bounds, 0.0);
+        let start = Config::new(Vector2::new(0.0, -2.0), vec![0.3]);
+        let goal = Config::new(Vector2::new(5.0, 2.0), vec![0.0]);
+        assert!(!check.segment_free(&start, &goal));
+        let path = plan_path(&mut check, &start, &goal, &CspaceSettings::default()).unwrap();
+        assert!(path.waypoints.len() >= 3);
+        assert_eq!(path.waypoints[0].base, start.base);
+        assert_eq!(path.waypoints.last().unwrap().base, goal.base);
+        let mut pts = vec![Vector2::zeros(); 2];
+        for w in path.waypoints.windows(2) {
+            for k in 0..=400 {
+                let q = interpolate(&rod, &w[0], &w[1], k as f64 / 400.0);
+                rod.positions(&q, &mut pts);
+                for o in &obstacles {
+                    let c = segment_clearance(&pts[0], &pts[1], 0.1, o);
+                    assert!(c > -0.01, "a body 1 cm into a wall at {q:?}: {c}");
+                }
+            }
+        }
+        // reproducible
+        let again = plan_path(&mut check, &start, &goal, &CspaceSettings::default()).unwrap();
+        assert_eq!(again.waypoints.len(), path.waypoints.len());
+        assert!((again.length - path.length).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_start_in_collision_is_refused() {
+        let rod = Robot::rod(Rod::new(1.0).unwrap());
+        let bodies = Body::chain(2, 0.1);
+        let obstacles = vec![VerifyObstacle::from_box(
+            Vector2::new(-0.5, -0.5),
+            Vector2::new(0.5, 0.5),
+        )];
+        let bounds = (Vector2::new(-5.0, -5.0), Vector2::new(5.0, 5.0));
+        let mut check = BodyChecker::new(&rod, &bodies, &obstacles, bounds, 0.0);
+        let start = Config::new(Vector2::new(0.0, 0.0), vec![0.0]);
+        let goal = Config::new(Vector2::new(3.0, 3.0), vec![0.0]);
+        let e = plan_path(&mut check, &start, &goal, &CspaceSettings::default()).unwrap_err();
+        assert!(e.to_string().contains("start"), "{e}");
+    }
+}

@@ -1,0 +1,329 @@
+//! Per-body safe sets along a configuration-space path (issue 20): for every segment of the
+//! path and every group of bodies that move together (a link's bodies; a paper model's capsule
+//! on its own), an obstacle-free polytope that holds the group over the whole segment.
+//!
+//! # Regions
+//! A group's region on segment `q_s -> q_{s+1}` is grown by IRIS ([`Inflator::inflate_bodies`])
+//! from a seed of balls: every edge point of the group, with its radius, at configurations
+//! spread along the segment so that no point moves more than [`PerBodySettings::sweep_step`]
+//! between two of them. The region keeps the seed's hull inside (the body's sweep), with no
+//! margin beyond the radii: every obstacle lies outside each face's plane, so a ball of its
+//! radius around a point inside the shrunk polytope is clear ([`crate::control::per_body`]).
+//! The seed's radii first get [`SEED_ROOM`] more, so that the path's configurations sit a
+//! little inside their sets (the filter keeps a margin from the boundary); where that does not
+//! fit, the exact radii.
+//!
+//! Every region is checked after it is grown: each seed ball must be inside it. Where a group's
+//! sweep does not fit one region (an obstacle inside the sweep's hull: a forearm swinging
+//! round a shelf's post), the segment is split at its middle configuration (free, as the whole
+//! path is) and both halves are grown again, down to [`PerBodySettings::max_splits`] levels;
+//! past that the plan fails naming the group.
+//!
+//! Consecutive segments share their waypoint, and each segment's sets hold every group at
+//! both of its waypoints: at waypoint `s + 1` every group is inside its sets of segments `s`
+//! and `s + 1`, so the switch there is Algorithm 1's (per body), and the straight segment
+//! from waypoint to waypoint is what the nominal controller drives.
+
+use super::cspace::{distance, interpolate};
+use crate::control::per_body::Member;
+use crate::error::{Error, PlanError, Result};
+use crate::geometry::{Polytope, Vector};
+use crate::kinematics::{Config, Kinematics};
+use crate::regions::{Inflator, IrisSettings};
+use crate::scene::Scene;
+use crate::verify::Body;
+use std::time::Instant;
+
+/// Room added to every seed ball's radius when it fits (m): the path's configurations then lie
+/// this deep inside their sets, beyond the filter's barrier margin.
+pub const SEED_ROOM: f64 = 0.003;
+
+/// Settings of the per-body regions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PerBodySettings {
+    /// Largest motion of an edge point between two seed configurations of a segment (m).
+    pub sweep_step: f64,
+    /// Seed configurations per segment at most (a longer sweep is split first).
+    pub max_samples: usize,
+    /// How many times a segment may be halved.
+    pub max_splits: usize,
+    /// Region inflation (its margin is ignored: the seeds carry the radii).
+    pub iris: IrisSettings,
+}
+
+impl Default for PerBodySettings {
+    fn default() -> Self {
+        PerBodySettings {
+            sweep_step: 0.03,
+            max_samples: 24,
+            max_splits: 8,
+            iris: IrisSettings {
+                max_iterations: 4,
+                growth_tol: 2e-2,
+                keep_growing: false,
+                margin: 0.0,
+                ..IrisSettings::default()
+            },
+        }
+    }
+}
+
+/// The groups of bodies that move together: bodies with the same `frame` (a URDF link's chain
+/// frame) form one group; `frame = None` puts every body in a group of its own. Returns the
+/// members (each edge point of a group with the widest radius of the group's bodies at it)
+/// and the number of groups.
+pub fn members(bodies: &[Body], frame: Option<&[usize]>) -> (Vec<Member>, usize) {
+    let mut group_of_frame: Vec<(usize, usize)> = Vec::new();
+    let mut out: Vec<Member> = Vec::new();
+    let mut groups = 0;
+    for (k, b) in bodies.iter().enumerate() {
+        let group = match frame {
+            Some(f) => match group_of_frame.iter().find(|(fr, _)| *fr == f[k]) {
+                Some(&(_, g)) => g,
+                None => {
+                    group_of_frame.push((f[k], groups));
+                    groups += 1;
+                    groups - 1
+                }
+            },
+            None => {
+                groups += 1;
+                groups - 1
+            }
+        };
+        for point in [b.a, b.b] {
+            match out
+                .iter_mut()
+                .find(|m| m.group == group && m.point == point)
+            {
+                Some(m) => m.radius = m.radius.max(b.radius),
+                None => out.push(Member {
+                    point,
+                    group,
+                    radius: b.radius,
+                }),
+            }
+        }
+    }
+    (out, groups)
+}
+
+/// The per-body plan: the path's configurations and each group's set on each segment.
+#[derive(Clone, Debug)]
+pub struct PerBodyPlan<const D: usize> {
+    /// From the start to the goal (the path, with the configurations the splits added).
+    pub waypoints: Vec<Config<D>>,
+    /// The groups' edge points and radii.
+    pub members: Vec<Member>,
+    /// `sets[s][g]`: group `g`'s set on segment `s` (waypoint `s` to `s + 1`).
+    pub sets: Vec<Vec<Polytope<D>>>,
+    /// The path's length (configuration-space distance).
+    pub path_length: f64,
+    /// Wall time of the path (ms).
+    pub path_ms: f64,
+    /// Tree nodes the path's planner grew.
+    pub path_nodes: usize,
+    /// Wall time of the regions (ms).
+    pub regions_ms: f64,
+}
+
+/// Grows every group's set on every segment of `path` (see the module docs).
+pub fn grow_sets<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    members: &[Member],
+    groups: usize,
+    path: &[Config<D>],
+    settings: &PerBodySettings,
+) -> Result<(Vec<Config<D>>, Vec<Vec<Polytope<D>>>)> {
+    if path.len() < 2 {
+        return Err(Error::invalid("path", "needs a start and a goal"));
+    }
+    let mut inflator = Inflator::<D>::new();
+    let mut waypoints = vec![path[0].clone()];
+    let mut sets = Vec::new();
+    // a stack of segments still to grow: (from, to, splits so far), the next on top
+    let mut todo: Vec<(Config<D>, Config<D>, usize)> = path
+        .windows(2)
+        .rev()
+        .map(|w| (w[0].clone(), w[1].clone(), 0))
+        .collect();
+    let mut scratch = Scratch::new(robot.edge_points());
+    while let Some((a, b, splits)) = todo.pop() {
+        match segment_sets(
+            scene,
+            robot,
+            members,
+            groups,
+            &a,
+            &b,
+            settings,
+            &mut inflator,
+            &mut scratch,
+        ) {
+            Ok(s) => {
+                sets.push(s);
+                waypoints.push(b);
+            }
+            Err(_) if splits < settings.max_splits && distance(robot, &a, &b) > 1e-9 => {
+                let m = interpolate(robot, &a, &b, 0.5);
+                todo.push((m.clone(), b, splits + 1));
+                todo.push((a, m, splits + 1));
+            }
+            Err(group) => {
+                return Err(Error::Plan(PlanError::Cspace(format!(
+                    "no obstacle-free region holds body group {group} over segment {} of the \
+                     path, even split {} times",
+                    sets.len(),
+                    settings.max_splits
+                ))));
+            }
+        }
+    }
+    Ok((waypoints, sets))
+}
+
+/// Per-segment buffers.
+struct Scratch<const D: usize> {
+    pts: Vec<Vector<D>>,
+    samples: Vec<Vec<Vector<D>>>,
+    seed: Vec<Vector<D>>,
+    radii: Vec<f64>,
+}
+
+impl<const D: usize> Scratch<D> {
+    fn new(n: usize) -> Self {
+        Scratch {
+            pts: vec![Vector::<D>::zeros(); n],
+            samples: Vec::new(),
+            seed: Vec::new(),
+            radii: Vec::new(),
+        }
+    }
+}
+
+/// Every group's set on the segment `a -> b`, or the first group none holds.
+#[allow(clippy::too_many_arguments)]
+fn segment_sets<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    members: &[Member],
+    groups: usize,
+    a: &Config<D>,
+    b: &Config<D>,
+    settings: &PerBodySettings,
+    inflator: &mut Inflator<D>,
+    sc: &mut Scratch<D>,
+) -> std::result::Result<Vec<Polytope<D>>, usize> {
+    // the edge points at the ends, then enough samples that none moves more than a step
+    let mut pa = vec![Vector::<D>::zeros(); sc.pts.len()];
+    robot.positions(a, &mut pa);
+    robot.positions(b, &mut sc.pts);
+    let moved = pa
+        .iter()
+        .zip(&sc.pts)
+        .map(|(x, y)| (x - y).norm())
+        .fold(0.0, f64::max);
+    let n = ((moved / settings.sweep_step).ceil() as usize).max(1);
+    if n + 1 > settings.max_samples {
+        return Err(0);
+    }
+    sc.samples.clear();
+    for k in 0..=n {
+        robot.positions(&interpolate(robot, a, b, k as f64 / n as f64), &mut sc.pts);
+        sc.samples.push(sc.pts.clone());
+    }
+    let mut out = Vec::with_capacity(groups);
+    for g in 0..groups {
+        let mut grown = None;
+        for room in [SEED_ROOM, 0.0] {
+            sc.seed.clear();
+            sc.radii.clear();
+            for sample in &sc.samples {
+                for m in members.iter().filter(|m| m.group == g) {
+                    sc.seed.push(sample[m.point]);
+                    sc.radii.push(m.radius + room);
+                }
+            }
+            let Ok(region) = inflator.inflate_bodies(scene, &sc.seed, &sc.radii, &settings.iris)
+            else {
+                continue;
+            };
+            let p = region.polytope;
+            let holds = sc.seed.iter().zip(&sc.radii).all(|(x, r)| {
+                (0..p.len()).all(|f| p.offsets[f] - p.normals[f].dot(x) >= *r - room)
+            });
+            if holds {
+                grown = Some(p);
+                break;
+            }
+        }
+        match grown {
+            Some(p) => out.push(p),
+            None => return Err(g),
+        }
+    }
+    Ok(out)
+}
+
+/// Times a closure (ms).
+pub fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t0 = Instant::now();
+    let v = f();
+    (v, t0.elapsed().as_secs_f64() * 1e3)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::PerBodySets;
+    use crate::kinematics::{Robot, Rod};
+    use nalgebra::Vector2;
+
+    /// A rod swinging past a post: every group set holds its points at every sample of its
+    /// segment (checked here at 200 samples, finer than the seeds), and no set reaches into
+    /// the post.
+    #[test]
+    fn sets_hold_the_sweep_and_stay_clear_of_the_post() {
+        let rod = Robot::rod(Rod::new(1.0).unwrap());
+        let mut scene = Scene::new(Vector2::new(-3.0, -3.0), Vector2::new(3.0, 3.0)).unwrap();
+        scene
+            .add_box(Vector2::new(0.8, 0.8), Vector2::new(1.0, 1.0), "post")
+            .unwrap();
+        let bodies = Body::chain(2, 0.05);
+        let (members, groups) = members(&bodies, None);
+        assert_eq!(groups, 1);
+        let path = vec![
+            Config::new(Vector2::new(0.0, 0.0), vec![0.0]),
+            Config::new(Vector2::new(0.0, 0.0), vec![2.5]),
+        ];
+        let (waypoints, sets) = grow_sets(
+            &scene,
+            &rod,
+            &members,
+            groups,
+            &path,
+            &PerBodySettings::default(),
+        )
+        .unwrap();
+        assert!(sets.len() >= 2, "the swing passes the post: split");
+        let provider = PerBodySets::new(members.clone(), sets.clone()).unwrap();
+        let mut pts = vec![Vector2::zeros(); 2];
+        for (s, w) in waypoints.windows(2).enumerate() {
+            for k in 0..=200 {
+                rod.positions(&interpolate(&rod, &w[0], &w[1], k as f64 / 200.0), &mut pts);
+                let h = provider.min_barrier_on(s, &pts);
+                assert!(h > -5e-3, "segment {s} sample {k}: {h}");
+            }
+            // the post lies beyond one face's plane: the set is clear of it
+            let p = &sets[s][0];
+            let corners = [[0.8, 0.8], [1.0, 0.8], [0.8, 1.0], [1.0, 1.0]].map(Vector2::from);
+            assert!(
+                (0..p.len()).any(|f| corners
+                    .iter()
+                    .all(|c| p.normals[f].dot(c) >= p.offsets[f] - 1e-12)),
+                "segment {s}'s set reaches into the post"
+            );
+        }
+    }
+}
