@@ -170,8 +170,9 @@ enum Command {
     },
     /// List the built-in scenarios.
     Scenarios,
-    /// A MotionBenchMaker problem folder under a robot's body model (`--check`: how many starts
-    /// and goals its bodies accept, per class, and why each refused one is refused).
+    /// Solve a MotionBenchMaker problem folder (per-body safe sets; per class: tried,
+    /// reached, verified, median times), or with `--check` count the starts and goals the
+    /// robot's bodies accept and say why each refused one is refused.
     Mbm {
         /// The folder of problem classes (`<class>/sceneNNNN.yaml` + `requestNNNN.yaml`).
         dir: PathBuf,
@@ -184,10 +185,14 @@ enum Command {
         /// At most this many problems per class.
         #[arg(long)]
         count: Option<usize>,
-        /// Check the starts and goals against the body model (planning is not built yet).
+        /// Only check the starts and goals against the body model (no planning).
         #[arg(long)]
         check: bool,
-        /// Write one JSON line per problem to OUT/mbm_check.jsonl.
+        /// Problems solved at once (default: the machine's cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Write one JSON line per problem to OUT/mbm_check.jsonl (`--check`) or
+        /// OUT/mbm.jsonl.
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -295,8 +300,18 @@ fn main() -> ExitCode {
             classes,
             count,
             check,
+            jobs,
             out,
-        }) => commands::mbm::run(&dir, &robot, classes, count, check, out),
+        }) => commands::mbm::run(commands::mbm::MbmArgs {
+            dir,
+            robot,
+            classes,
+            count,
+            check,
+            jobs: jobs
+                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+            out,
+        }),
     };
     match result {
         Ok(code) => code,

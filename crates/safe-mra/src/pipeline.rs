@@ -117,18 +117,17 @@ pub fn plan_per_body<const D: usize>(p: &Problem<D>) -> Result<Plan<D>> {
             )
             .collect()
     });
-    let (members, groups) = per_body::members(&p.bodies, frames.as_deref());
     let (grown, regions_ms) = per_body::timed(|| {
-        per_body::grow_sets(
+        per_body::grow_sets_splitting(
             &p.scene,
             &robot,
-            &members,
-            groups,
+            &p.bodies,
+            frames.as_deref(),
             &path.waypoints,
             &p.route.per_body,
         )
     });
-    let (waypoints, sets) = grown?;
+    let (members, (waypoints, sets)) = grown?;
     let segments = sets.len();
     let workspace = workspace_region(&p.scene)?;
     Ok(Plan {
@@ -255,14 +254,14 @@ pub fn simulate_and_verify<const D: usize>(
     if let Some(f) = own_floor.as_mut() {
         providers.push(f);
     }
-    // per-body sets: each group's rows follow the route's segments; the nominal drives the
-    // path's straight segments (scaled into the input box as a whole), and the rows keep no
-    // barrier margin (the sets were grown with room beyond it where there was room)
+    // per-body sets: each group's rows follow the route's segments, and the nominal drives
+    // the path's straight segments (scaled into the input box as a whole). The barrier margin
+    // stays: the sets were grown with more room than it where there was room, and without it
+    // a body pressed against its set's face sits at zero clearance
     let mut sim = p.sim;
     let mut own_sets = match &plan.per_body {
         Some(pb) => {
             sim.nominal_in_box = true;
-            sim.barrier_margin = 0.0;
             Some(crate::control::PerBodySets::new(
                 pb.members.clone(),
                 pb.sets.clone(),

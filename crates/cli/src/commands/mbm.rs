@@ -3,9 +3,14 @@
 //! starts and goals the controller's bodies accept (clear of every obstacle), per class, why
 //! each refused one is refused, and which ones start or end with two of the robot's fitted
 //! bodies overlapping (accepted as the scenario loader accepts them: that pair is kept from
-//! overlapping deeper). Planning these problems (a
-//! configuration-space route with per-body safe sets) is not built yet; without `--check` the
-//! command says so and exits 2.
+//! overlapping deeper).
+//!
+//! Without `--check` every problem is solved as a user would: a scenario with the robot, the
+//! scene (`[[obstacles]] moveit`), the request's start and goal (`[start] moveit`,
+//! `[goal] moveit`) and per-body safe sets (`[regions] safe_sets = "per_body"`) is planned,
+//! simulated and verified (the pipeline of `safe-mra run`), and the command prints, per class:
+//! tried, reached, verified, median planning and execution time, and `N passed, M failed` (a
+//! problem passes when it reaches its goal, every joint within tolerance, verified safe).
 
 use crate::io::{CliError, CliResult};
 use safe_mra::scenario::RobotSpec;
@@ -32,40 +37,48 @@ struct Row {
     goal: PoseCheck,
 }
 
-pub fn run(
-    dir: &Path,
-    robot_file: &Path,
-    classes: Option<Vec<String>>,
-    count: Option<usize>,
-    check: bool,
-    out: Option<PathBuf>,
-) -> CliResult<ExitCode> {
-    if !check {
-        return Err(CliError(
-            "planning MotionBenchMaker problems is not built yet; `--check` counts the starts \
-             and goals the robot's body model accepts"
-                .into(),
-        ));
+/// What `safe-mra mbm` was asked to do.
+pub struct MbmArgs {
+    /// The problem folder.
+    pub dir: PathBuf,
+    /// The robot's TOML.
+    pub robot: PathBuf,
+    /// Only these classes.
+    pub classes: Option<Vec<String>>,
+    /// At most this many problems per class.
+    pub count: Option<usize>,
+    /// Only check the starts and goals.
+    pub check: bool,
+    /// Worker threads (solving).
+    pub jobs: usize,
+    /// Where to write one JSON line per problem.
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(args: MbmArgs) -> CliResult<ExitCode> {
+    let problems = list_problems(&args.dir, args.classes.as_deref(), args.count)?;
+    if args.check {
+        check(&problems, &args.robot, args.out.as_deref())
+    } else {
+        super::mbm_solve::solve(&problems, &args.robot, args.jobs, args.out.as_deref())
     }
-    let text = safe_mra::input::read_text(robot_file, safe_mra::input::Kind::Scenario)
-        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
-    let spec: RobotFile = toml::from_str(&text)
-        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
-    let built = spec
-        .robot
-        .build_robot::<3>(robot_file.parent())
-        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
-    // every pair the SRDF (or adjacency) does not exempt: nothing is exempted for touching
-    let (pairs, _) = safe_mra::scenario::self_pairs(
-        &built.bodies,
-        &built.body_links,
-        built
-            .disabled_pairs
-            .as_deref()
-            .unwrap_or(&built.joined_links),
-        &built.robot,
-        &[],
-    );
+}
+
+/// One MotionBenchMaker problem: its class, number, scene and request files.
+pub struct ProblemFiles {
+    pub class: String,
+    pub id: String,
+    pub scene: PathBuf,
+    pub request: PathBuf,
+}
+
+/// The problems of `dir` (`<class>/sceneNNNN.yaml` with `requestNNNN.yaml`), classes and
+/// problems in name order.
+fn list_problems(
+    dir: &Path,
+    classes: Option<&[String]>,
+    count: Option<usize>,
+) -> CliResult<Vec<ProblemFiles>> {
     let mut class_dirs: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| CliError(format!("{}: {e}", dir.display())))?
         .flatten()
@@ -73,7 +86,7 @@ pub fn run(
         .filter(|p| p.is_dir())
         .collect();
     class_dirs.sort();
-    if let Some(c) = &classes {
+    if let Some(c) = classes {
         class_dirs.retain(|d| {
             d.file_name()
                 .and_then(|n| n.to_str())
@@ -86,7 +99,7 @@ pub fn run(
             dir.display()
         )));
     }
-    let mut rows = Vec::new();
+    let mut out = Vec::new();
     for cd in &class_dirs {
         let class = cd
             .file_name()
@@ -114,26 +127,57 @@ pub fn run(
                 .trim_end_matches(".yaml")
                 .to_string();
             let request = cd.join(format!("request{id}.yaml"));
-            let scene_obstacles = read_scene(&scene).map_err(CliError)?;
-            let true_obstacles: Vec<safe_mra::verify::geometry::GeometryObstacle> = scene_obstacles
-                .iter()
-                .map(|o| safe_mra::verify::geometry::GeometryObstacle::new(o.vertices.clone()))
-                .collect();
-            let obstacles: Vec<(String, VerifyObstacle<3>)> = scene_obstacles
-                .into_iter()
-                .map(|o| (o.name, VerifyObstacle::new(o.vertices)))
-                .collect();
-            let req = read_request(&request).map_err(CliError)?;
-            let mut goal_values = req.start.clone();
-            for (n, v, _, _) in &req.goal {
-                goal_values.retain(|(g, _)| g != n);
-                goal_values.push((n.clone(), *v));
-            }
-            let pose = |given: &[(String, f64)]| match configuration(
-                &built.robot,
-                &built.urdf_names,
-                given,
-            ) {
+            out.push(ProblemFiles {
+                class: class.clone(),
+                id,
+                scene,
+                request,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// `--check`: the starts and goals under the body model.
+fn check(problems: &[ProblemFiles], robot_file: &Path, out: Option<&Path>) -> CliResult<ExitCode> {
+    let text = safe_mra::input::read_text(robot_file, safe_mra::input::Kind::Scenario)
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    let spec: RobotFile = toml::from_str(&text)
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    let built = spec
+        .robot
+        .build_robot::<3>(robot_file.parent())
+        .map_err(|e| CliError(format!("--robot {}: {e}", robot_file.display())))?;
+    // every pair the SRDF (or adjacency) does not exempt: nothing is exempted for touching
+    let (pairs, _) = safe_mra::scenario::self_pairs(
+        &built.bodies,
+        &built.body_links,
+        built
+            .disabled_pairs
+            .as_deref()
+            .unwrap_or(&built.joined_links),
+        &built.robot,
+        &[],
+    );
+    let mut rows = Vec::new();
+    for pf in problems {
+        let scene_obstacles = read_scene(&pf.scene).map_err(CliError)?;
+        let true_obstacles: Vec<safe_mra::verify::geometry::GeometryObstacle> = scene_obstacles
+            .iter()
+            .map(|o| safe_mra::verify::geometry::GeometryObstacle::new(o.vertices.clone()))
+            .collect();
+        let obstacles: Vec<(String, VerifyObstacle<3>)> = scene_obstacles
+            .into_iter()
+            .map(|o| (o.name, VerifyObstacle::new(o.vertices)))
+            .collect();
+        let req = read_request(&pf.request).map_err(CliError)?;
+        let mut goal_values = req.start.clone();
+        for (n, v, _, _) in &req.goal {
+            goal_values.retain(|(g, _)| g != n);
+            goal_values.push((n.clone(), *v));
+        }
+        let pose =
+            |given: &[(String, f64)]| match configuration(&built.robot, &built.urdf_names, given) {
                 Ok(q) => {
                     let mut p = check_pose(&built.robot, &built.bodies, &pairs, &obstacles, &q);
                     // beside a refusal, what the links' true geometry says
@@ -153,15 +197,14 @@ pub fn run(
                     true_clearance: None,
                 },
             };
-            rows.push(Row {
-                class: class.clone(),
-                problem: id,
-                start: pose(&req.start),
-                goal: pose(&goal_values),
-            });
-        }
+        rows.push(Row {
+            class: pf.class.clone(),
+            problem: pf.id.clone(),
+            start: pose(&req.start),
+            goal: pose(&goal_values),
+        });
     }
-    report(&rows, &built.body_links, out.as_deref())
+    report(&rows, &built.body_links, out)
 }
 
 fn report(rows: &[Row], links: &[(usize, Vec<String>)], out: Option<&Path>) -> CliResult<ExitCode> {

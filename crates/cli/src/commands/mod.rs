@@ -3,6 +3,7 @@ pub mod bench;
 pub mod bodies;
 pub mod filter;
 pub mod mbm;
+pub mod mbm_solve;
 pub mod poses;
 pub mod regions;
 pub mod run;

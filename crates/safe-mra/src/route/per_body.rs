@@ -9,9 +9,10 @@
 //! between two of them. The region keeps the seed's hull inside (the body's sweep), with no
 //! margin beyond the radii: every obstacle lies outside each face's plane, so a ball of its
 //! radius around a point inside the shrunk polytope is clear ([`crate::control::per_body`]).
-//! The seed's radii first get [`SEED_ROOM`] more, so that the path's configurations sit a
-//! little inside their sets (the filter keeps a margin from the boundary); where that does not
-//! fit, the exact radii.
+//! The seed's radii get [`SEED_ROOM`] more, so that the path's configurations sit a little
+//! inside their sets (the filter keeps a margin from the boundary, and a body's arc between two
+//! seeds bulges a little beyond their hull); where that does not fit, the segment is split, and
+//! only a segment split [`PerBodySettings::tight_after`] times takes the exact radii.
 //!
 //! Every region is checked after it is grown: each seed ball must be inside it. Where a group's
 //! sweep does not fit one region (an obstacle inside the sweep's hull: a forearm swinging
@@ -47,6 +48,10 @@ pub struct PerBodySettings {
     pub max_samples: usize,
     /// How many times a segment may be halved.
     pub max_splits: usize,
+    /// A segment split this many times may get sets that hold its seeds without
+    /// [`SEED_ROOM`] (before, it is split again instead: where the sets are that tight, the
+    /// body's arc between two seeds may bulge out of them and stop the robot).
+    pub tight_after: usize,
     /// Region inflation (its margin is ignored: the seeds carry the radii).
     pub iris: IrisSettings,
 }
@@ -57,6 +62,7 @@ impl Default for PerBodySettings {
             sweep_step: 0.03,
             max_samples: 24,
             max_splits: 8,
+            tight_after: 4,
             iris: IrisSettings {
                 max_iterations: 4,
                 growth_tol: 2e-2,
@@ -73,6 +79,13 @@ impl Default for PerBodySettings {
 /// members (each edge point of a group with the widest radius of the group's bodies at it)
 /// and the number of groups.
 pub fn members(bodies: &[Body], frame: Option<&[usize]>) -> (Vec<Member>, usize) {
+    let (m, of_body) = members_by_body(bodies, frame);
+    (m, of_body.iter().map(|g| g + 1).max().unwrap_or(0))
+}
+
+/// [`members`], with each body's group in place of the count.
+fn members_by_body(bodies: &[Body], frame: Option<&[usize]>) -> (Vec<Member>, Vec<usize>) {
+    let mut of_body = Vec::with_capacity(bodies.len());
     let mut group_of_frame: Vec<(usize, usize)> = Vec::new();
     let mut out: Vec<Member> = Vec::new();
     let mut groups = 0;
@@ -91,6 +104,7 @@ pub fn members(bodies: &[Body], frame: Option<&[usize]>) -> (Vec<Member>, usize)
                 groups - 1
             }
         };
+        of_body.push(group);
         for point in [b.a, b.b] {
             match out
                 .iter_mut()
@@ -105,7 +119,7 @@ pub fn members(bodies: &[Body], frame: Option<&[usize]>) -> (Vec<Member>, usize)
             }
         }
     }
-    (out, groups)
+    (out, of_body)
 }
 
 /// The per-body plan: the path's configurations and each group's set on each segment.
@@ -127,6 +141,9 @@ pub struct PerBodyPlan<const D: usize> {
     pub regions_ms: f64,
 }
 
+/// Waypoints and `sets[segment][group]`.
+type Grown<const D: usize> = (Vec<Config<D>>, Vec<Vec<Polytope<D>>>);
+
 /// Grows every group's set on every segment of `path` (see the module docs).
 pub fn grow_sets<const D: usize, R: Kinematics<D>>(
     scene: &Scene<D>,
@@ -135,9 +152,91 @@ pub fn grow_sets<const D: usize, R: Kinematics<D>>(
     groups: usize,
     path: &[Config<D>],
     settings: &PerBodySettings,
-) -> Result<(Vec<Config<D>>, Vec<Vec<Polytope<D>>>)> {
+) -> Result<Grown<D>> {
+    grow(
+        scene,
+        robot,
+        members,
+        groups,
+        &vec![false; groups],
+        path,
+        settings,
+    )
+    .map_err(|e| e.into_error(settings))
+}
+
+/// Group `group` has no set on segment `segment`.
+struct NoRegion {
+    group: usize,
+    segment: usize,
+    /// the group has more than one body and was given up on early, to be split
+    split: bool,
+}
+
+impl NoRegion {
+    fn into_error(self, settings: &PerBodySettings) -> Error {
+        Error::Plan(PlanError::Cspace(format!(
+            "no obstacle-free region holds body group {} over segment {} of the path, even \
+             split {} times",
+            self.group, self.segment, settings.max_splits
+        )))
+    }
+}
+
+/// [`grow_sets`], and where a group of several bodies cannot be held by one set (a link's
+/// bodies whose hull wraps round an obstacle: a palm over an object's top), the group is split
+/// into its bodies, each then a group of its own, and the sets are grown again. `keys` as
+/// [`members`]'s `frame` (`None`: every body alone). Returns the members with the sets.
+pub fn grow_sets_splitting<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    bodies: &[Body],
+    keys: Option<&[usize]>,
+    path: &[Config<D>],
+    settings: &PerBodySettings,
+) -> Result<(Vec<Member>, Grown<D>)> {
+    let mut keys: Vec<usize> = keys.map_or_else(|| (0..bodies.len()).collect(), <[usize]>::to_vec);
+    if keys.len() != bodies.len() {
+        return Err(Error::invalid("per-body groups", "one key per body"));
+    }
+    loop {
+        let (members, of_body) = members_by_body(bodies, Some(&keys));
+        let groups = of_body.iter().map(|g| g + 1).max().unwrap_or(0);
+        let splittable: Vec<bool> = (0..groups)
+            .map(|g| of_body.iter().filter(|&&b| b == g).count() > 1)
+            .collect();
+        match grow(scene, robot, &members, groups, &splittable, path, settings) {
+            Ok(grown) => return Ok((members, grown)),
+            Err(e) if e.split => {
+                let fresh = keys.iter().max().map_or(0, |k| k + 1);
+                let mut n = 0;
+                for (k, g) in of_body.iter().enumerate() {
+                    if *g == e.group {
+                        keys[k] = fresh + n;
+                        n += 1;
+                    }
+                }
+            }
+            Err(e) => return Err(e.into_error(settings)),
+        }
+    }
+}
+
+fn grow<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    members: &[Member],
+    groups: usize,
+    splittable: &[bool],
+    path: &[Config<D>],
+    settings: &PerBodySettings,
+) -> std::result::Result<Grown<D>, NoRegion> {
     if path.len() < 2 {
-        return Err(Error::invalid("path", "needs a start and a goal"));
+        return Err(NoRegion {
+            group: 0,
+            segment: 0,
+            split: false,
+        });
     }
     let mut inflator = Inflator::<D>::new();
     let mut waypoints = vec![path[0].clone()];
@@ -158,6 +257,11 @@ pub fn grow_sets<const D: usize, R: Kinematics<D>>(
             &a,
             &b,
             settings,
+            if splits >= settings.tight_after {
+                &[SEED_ROOM, 0.0]
+            } else {
+                &[SEED_ROOM]
+            },
             &mut inflator,
             &mut scratch,
         ) {
@@ -165,18 +269,25 @@ pub fn grow_sets<const D: usize, R: Kinematics<D>>(
                 sets.push(s);
                 waypoints.push(b);
             }
+            // a group of several bodies that fits no set even on a short piece: split it
+            Err(group) if splits >= settings.tight_after && splittable[group] => {
+                return Err(NoRegion {
+                    group,
+                    segment: sets.len(),
+                    split: true,
+                });
+            }
             Err(_) if splits < settings.max_splits && distance(robot, &a, &b) > 1e-9 => {
                 let m = interpolate(robot, &a, &b, 0.5);
                 todo.push((m.clone(), b, splits + 1));
                 todo.push((a, m, splits + 1));
             }
             Err(group) => {
-                return Err(Error::Plan(PlanError::Cspace(format!(
-                    "no obstacle-free region holds body group {group} over segment {} of the \
-                     path, even split {} times",
-                    sets.len(),
-                    settings.max_splits
-                ))));
+                return Err(NoRegion {
+                    group,
+                    segment: sets.len(),
+                    split: false,
+                });
             }
         }
     }
@@ -212,6 +323,7 @@ fn segment_sets<const D: usize, R: Kinematics<D>>(
     a: &Config<D>,
     b: &Config<D>,
     settings: &PerBodySettings,
+    rooms: &[f64],
     inflator: &mut Inflator<D>,
     sc: &mut Scratch<D>,
 ) -> std::result::Result<Vec<Polytope<D>>, usize> {
@@ -236,7 +348,7 @@ fn segment_sets<const D: usize, R: Kinematics<D>>(
     let mut out = Vec::with_capacity(groups);
     for g in 0..groups {
         let mut grown = None;
-        for room in [SEED_ROOM, 0.0] {
+        for &room in rooms {
             sc.seed.clear();
             sc.radii.clear();
             for sample in &sc.samples {

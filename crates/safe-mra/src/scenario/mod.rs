@@ -208,7 +208,7 @@ pub struct TransformSpec {
 }
 
 /// `[start]` / `[goal]`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConfigSpec {
     /// Edge point 1 (the base); for `mra` its z stays fixed. A `urdf` robot gives x, y, z of
