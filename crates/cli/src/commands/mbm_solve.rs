@@ -1,33 +1,19 @@
 //! `safe-mra mbm DIR --robot ROBOT.toml`: every MotionBenchMaker problem solved as a user
 //! would, through a scenario of its own (see [`super::mbm`]).
 //!
-//! # The scenario of a problem
-//! - `[robot]`: the robot file's table (its paths relative to the robot file);
-//! - `[[obstacles]] moveit`: the scene; `[start] moveit`, `[goal] moveit`: the request;
-//! - `[workspace]`: the box around the scene's obstacles and the robot's reach ([`REACH`]
-//!   around the base), [`PAD`] larger on every side; its lower face is the floor
-//!   (z = 0, or below the lowest obstacle if one reaches lower);
-//! - `[regions] safe_sets = "per_body"`; `[controller] gain` [`GAIN`].
+//! Each problem's scenario is [`benchmark_scenario`]'s; the robot's paths are relative to the
+//! robot file.
 
 use super::mbm::ProblemFiles;
 use crate::io::{CliError, CliResult};
-use safe_mra::scenario::{
-    ConfigSpec, ObstacleSpec, RegionsSpec, RobotSpec, ScenarioFile, WorkspaceSpec,
-};
+use safe_mra::scenario::moveit::benchmark_scenario;
+use safe_mra::scenario::{RobotSpec, ScenarioFile};
 use serde::Deserialize;
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// The robot's reach around its base (m) the workspace holds besides the obstacles.
-const REACH: [f64; 3] = [1.5, 1.5, 2.0];
-/// Room around everything (m).
-const PAD: f64 = 0.3;
-/// The nominal controller's gain (1/s): the benchmark's motions are long in joint space, and
-/// the rate limits bound the speed anyway.
-const GAIN: f64 = 4.0;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -47,6 +33,9 @@ struct Outcome {
     run_s: f64,
     steps: usize,
     path_length: Option<f64>,
+    /// path and region wall times (ms)
+    path_ms: Option<f64>,
+    regions_ms: Option<f64>,
     min_clearance: Option<f64>,
 }
 
@@ -110,6 +99,8 @@ fn solve_one(
         run_s: f64::NAN,
         steps: 0,
         path_length: None,
+        path_ms: None,
+        regions_ms: None,
         min_clearance: None,
     };
     let file = scenario_of(pf, robot);
@@ -140,6 +131,8 @@ fn solve_one(
     };
     o.plan_s = t0.elapsed().as_secs_f64();
     o.path_length = plan.per_body.as_ref().map(|pb| pb.path_length);
+    o.path_ms = plan.per_body.as_ref().map(|pb| pb.path_ms);
+    o.regions_ms = plan.per_body.as_ref().map(|pb| pb.regions_ms);
     let t1 = std::time::Instant::now();
     match safe_mra::pipeline::simulate_and_verify(&problem, &plan, &mut |_, _| {}) {
         Ok((_, report, verdict)) => {
@@ -158,66 +151,15 @@ fn solve_one(
     o
 }
 
-/// The workspace box, scene and request of one problem as a scenario.
+/// The scenario of one problem ([`benchmark_scenario`]), its files by absolute path.
 fn scenario_of(pf: &ProblemFiles, robot: &RobotSpec) -> Result<ScenarioFile, String> {
-    let abs = |p: &Path| {
-        std::fs::canonicalize(p)
-            .map(|p| p.to_string_lossy().to_string())
-            .map_err(|e| format!("{}: {e}", p.display()))
-    };
-    let (scene, request) = (abs(&pf.scene)?, abs(&pf.request)?);
-    let obstacles = safe_mra::scenario::moveit::read_scene(&pf.scene)?;
-    let mut lo = [-REACH[0], -REACH[1], 0.0];
-    let mut hi = REACH;
-    for v in obstacles.iter().flat_map(|o| &o.vertices) {
-        for k in 0..3 {
-            lo[k] = lo[k].min(v[k]);
-            hi[k] = hi[k].max(v[k]);
-        }
-    }
-    let pad = |v: [f64; 3], by: f64| {
-        let mut out = v.to_vec();
-        for (k, x) in out.iter_mut().enumerate() {
-            // the floor stays where it is unless an obstacle reaches below it
-            if !(k == 2 && by < 0.0 && *x >= 0.0) {
-                *x += by;
-            }
-        }
-        out
-    };
-    let mut lower = pad(lo, -PAD);
-    if lower[2] > 0.0 {
-        lower[2] = 0.0;
-    }
-    Ok(ScenarioFile {
-        name: format!("{}_{}", pf.class, pf.id),
-        workspace: WorkspaceSpec {
-            min: lower,
-            max: pad(hi, PAD),
-            floor: None,
-        },
-        obstacles: vec![ObstacleSpec {
-            moveit: Some(scene),
-            ..Default::default()
-        }],
-        robot: robot.clone(),
-        start: ConfigSpec {
-            moveit: Some(request.clone()),
-            ..Default::default()
-        },
-        goal: ConfigSpec {
-            moveit: Some(request),
-            ..Default::default()
-        },
-        controller: safe_mra::sim::SimSettings {
-            gain: GAIN,
-            ..Default::default()
-        },
-        regions: RegionsSpec {
-            safe_sets: Some(safe_mra::route::SetScope::PerBody),
-            ..Default::default()
-        },
-    })
+    let abs = |p: &Path| std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()));
+    benchmark_scenario(
+        &format!("{}_{}", pf.class, pf.id),
+        &abs(&pf.scene)?,
+        &abs(&pf.request)?,
+        robot,
+    )
 }
 
 /// Writes `f` to `dir/scenarios/<name>.toml` with the robot's relative paths resolved against
@@ -318,7 +260,7 @@ fn write_jsonl(dir: &Path, results: &[Outcome]) -> CliResult<()> {
             "planned": r.plan.is_ok(), "error": r.plan.as_ref().err(),
             "reached_goal": r.reached, "verified_safe": r.verified,
             "plan_time_s": fin(r.plan_s), "run_time_s": fin(r.run_s), "steps": r.steps,
-            "path_length": r.path_length, "min_true_clearance_continuous": r.min_clearance,
+            "path_length": r.path_length, "path_ms": r.path_ms, "regions_ms": r.regions_ms, "min_true_clearance_continuous": r.min_clearance,
         });
         writeln!(f, "{line}").map_err(|e| CliError(format!("{}: {e}", path.display())))?;
     }

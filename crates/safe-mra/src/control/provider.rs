@@ -282,10 +282,24 @@ impl<const D: usize> SelfCollision<D> {
 
     /// The smallest pair barrier at `points`, or `cap` if every pair's is at least that: a pair
     /// whose bounding spheres are `cap` apart is passed on their distance alone. NaN stays NaN.
-    pub fn min_barrier_capped(&self, points: &[Vector<D>], cap: f64) -> f64 {
+    /// `balls` is scratch (every body's bounding ball, computed once here).
+    pub fn min_barrier_capped(
+        &self,
+        points: &[Vector<D>],
+        cap: f64,
+        balls: &mut Vec<(Vector<D>, f64)>,
+    ) -> f64 {
+        balls.clear();
+        balls.extend(self.bodies.iter().map(|b| {
+            let (x, y) = (&points[b.a], &points[b.b]);
+            ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
+        }));
         let mut h = cap;
-        for k in 0..self.pairs.len() {
-            if self.sphere_bound(k, points) >= h {
+        for (k, &(i, j)) in self.pairs.iter().enumerate() {
+            // the balls' gap is a lower bound on the barrier: at least `h`, the pair cannot
+            // lower it (compared squared, without a square root)
+            let need = balls[i].1 + balls[j].1 + self.margin - self.allowance[k] + h;
+            if need <= 0.0 || (balls[i].0 - balls[j].0).norm_squared() >= need * need {
                 continue;
             }
             let b = self.pair_barrier(k, points).0;

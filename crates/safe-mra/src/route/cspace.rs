@@ -62,7 +62,7 @@ impl Default for CspaceSettings {
             max_nodes: 20_000,
             step: 1.0,
             resolution: 0.05,
-            clearance: 0.002,
+            clearance: 0.0,
             shortcuts: 200,
             escape_clearance: 0.05,
             escape_steps: 200,
@@ -99,6 +99,10 @@ pub struct BodyChecker<'a, const D: usize, R: Kinematics<D>> {
     /// largest edge-point motion between checked configurations of a segment (m)
     resolution: f64,
     pts: Vec<Vector<D>>,
+    /// the self pairs' bounding balls (scratch)
+    balls: Vec<(Vector<D>, f64)>,
+    /// per flat coordinate (base, then joints): an unbounded angle
+    wraps: Vec<bool>,
     /// configurations checked
     pub checks: usize,
 }
@@ -138,6 +142,8 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
             clearance,
             resolution: CspaceSettings::default().resolution,
             pts: vec![Vector::<D>::zeros(); robot.edge_points()],
+            balls: Vec::new(),
+            wraps: Vec::new(),
             checks: 0,
         }
     }
@@ -219,7 +225,7 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
             }
         }
         if let Some(sc) = self.self_pairs {
-            c = c.min(sc.min_barrier_capped(&self.pts, c));
+            c = c.min(sc.min_barrier_capped(&self.pts, c, &mut self.balls));
         }
         c
     }
@@ -329,15 +335,44 @@ pub fn distance<const D: usize>(robot: &impl Kinematics<D>, a: &Config<D>, b: &C
 struct Tree<const D: usize> {
     nodes: Vec<Config<D>>,
     parent: Vec<usize>,
+    /// every node's coordinates (the base's, then the joints'), flat, for the nearest search
+    flat: Vec<f64>,
 }
 
 impl<const D: usize> Tree<D> {
-    fn nearest(&self, robot: &impl Kinematics<D>, q: &Config<D>) -> usize {
+    fn new(root: Config<D>) -> Self {
+        let mut t = Tree {
+            nodes: Vec::new(),
+            parent: Vec::new(),
+            flat: Vec::new(),
+        };
+        t.push(root, 0);
+        t
+    }
+
+    fn push(&mut self, q: Config<D>, parent: usize) {
+        self.flat.extend(q.base.iter().chain(&q.joints));
+        self.nodes.push(q);
+        self.parent.push(parent);
+    }
+
+    /// The node nearest `q` ([`distance`], squared, over the flat coordinates; `wraps[k]`:
+    /// coordinate `k` is an unbounded angle).
+    fn nearest(&self, q: &Config<D>, wraps: &[bool]) -> usize {
+        let n = D + q.joints.len();
         let mut best = (0, f64::INFINITY);
-        for (i, n) in self.nodes.iter().enumerate() {
-            let d = distance(robot, n, q);
-            if d < best.1 {
-                best = (i, d);
+        for (i, node) in self.flat.chunks_exact(n).enumerate() {
+            let mut d2 = 0.0;
+            for (k, &x) in node.iter().enumerate() {
+                let v = if k < D { q.base[k] } else { q.joints[k - D] };
+                let d = if wraps[k] { wrap_angle(v - x) } else { v - x };
+                d2 += d * d;
+                if d2 >= best.1 {
+                    break;
+                }
+            }
+            if d2 < best.1 {
+                best = (i, d2);
             }
         }
         best.0
@@ -369,7 +404,7 @@ fn extend<const D: usize, R: Kinematics<D>>(
     step: f64,
 ) -> Extend {
     let robot = check.robot;
-    let near = tree.nearest(robot, target);
+    let near = tree.nearest(target, &check.wraps);
     let d = distance(robot, &tree.nodes[near], target);
     let (q, reached) = if d <= step {
         (target.clone(), true)
@@ -382,8 +417,7 @@ fn extend<const D: usize, R: Kinematics<D>>(
     if !check.segment_free(&tree.nodes[near], &q) {
         return Extend::Trapped;
     }
-    tree.nodes.push(q);
-    tree.parent.push(near);
+    tree.push(q, near);
     let i = tree.nodes.len() - 1;
     if reached {
         Extend::Reached(i)
@@ -532,19 +566,16 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
         tail.reverse();
         let (start, goal) = (head.last().expect("start"), tail.first().expect("goal"));
         let mut rng = SplitMix::new(settings.seed);
-        let mut a = Tree {
-            nodes: vec![start.clone()],
-            parent: vec![0],
-        };
-        let mut b = Tree {
-            nodes: vec![goal.clone()],
-            parent: vec![0],
-        };
+        check.wraps = (0..D)
+            .map(|_| false)
+            .chain((0..start.joints.len()).map(|j| robot.joint_wraps(j)))
+            .collect();
+        let mut a = Tree::new(start.clone());
+        let mut b = Tree::new(goal.clone());
         let mut a_is_start = true;
         let direct = check.segment_free(start, goal);
         if direct {
-            a.nodes.push(goal.clone());
-            a.parent.push(0);
+            a.push(goal.clone(), 0);
         }
         let found = loop {
             if direct {

@@ -281,6 +281,78 @@ pub fn read_request(path: &Path) -> Result<Request, String> {
     Ok(Request { start, goal })
 }
 
+/// The robot's reach around its base (m) the workspace of [`benchmark_scenario`] holds
+/// besides the obstacles.
+pub const BENCHMARK_REACH: [f64; 3] = [1.5, 1.5, 2.0];
+/// Room around everything in that workspace (m).
+pub const BENCHMARK_PAD: f64 = 0.3;
+/// The nominal controller's gain there (1/s): the benchmark's motions are long in joint
+/// space, and the joints' rate limits bound the speed anyway.
+pub const BENCHMARK_GAIN: f64 = 4.0;
+
+/// The scenario of a MotionBenchMaker problem (`safe-mra mbm`): `robot` (its paths as the
+/// caller resolves them), the planning scene `scene` as `[[obstacles]] moveit`, the request's
+/// start and goal as `[start] moveit` and `[goal] moveit`, per-body safe sets
+/// (`[regions] safe_sets = "per_body"`), `[controller] gain` [`BENCHMARK_GAIN`], and as
+/// workspace the box around the scene's obstacles and [`BENCHMARK_REACH`] around the base,
+/// [`BENCHMARK_PAD`] larger on every side; its lower face is the floor (z = 0, or below the
+/// lowest obstacle if one reaches lower).
+pub fn benchmark_scenario(
+    name: &str,
+    scene: &Path,
+    request: &Path,
+    robot: &crate::scenario::RobotSpec,
+) -> Result<crate::scenario::ScenarioFile, String> {
+    use crate::scenario::{ConfigSpec, ObstacleSpec, RegionsSpec, ScenarioFile, WorkspaceSpec};
+    let obstacles = read_scene(scene)?;
+    let mut lo = [-BENCHMARK_REACH[0], -BENCHMARK_REACH[1], 0.0];
+    let mut hi = BENCHMARK_REACH;
+    for v in obstacles.iter().flat_map(|o| &o.vertices) {
+        for k in 0..3 {
+            lo[k] = lo[k].min(v[k]);
+            hi[k] = hi[k].max(v[k]);
+        }
+    }
+    let mut min: Vec<f64> = lo.iter().map(|v| v - BENCHMARK_PAD).collect();
+    // the floor stays at z = 0 unless an obstacle reaches below it
+    min[2] = if lo[2] < 0.0 {
+        lo[2] - BENCHMARK_PAD
+    } else {
+        0.0
+    };
+    let max: Vec<f64> = hi.iter().map(|v| v + BENCHMARK_PAD).collect();
+    let path = |p: &Path| p.to_string_lossy().to_string();
+    Ok(ScenarioFile {
+        name: name.to_string(),
+        workspace: WorkspaceSpec {
+            min,
+            max,
+            floor: None,
+        },
+        obstacles: vec![ObstacleSpec {
+            moveit: Some(path(scene)),
+            ..Default::default()
+        }],
+        robot: robot.clone(),
+        start: ConfigSpec {
+            moveit: Some(path(request)),
+            ..Default::default()
+        },
+        goal: ConfigSpec {
+            moveit: Some(path(request)),
+            ..Default::default()
+        },
+        controller: crate::sim::SimSettings {
+            gain: BENCHMARK_GAIN,
+            ..Default::default()
+        },
+        regions: RegionsSpec {
+            safe_sets: Some(crate::route::SetScope::PerBody),
+            ..Default::default()
+        },
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
