@@ -65,6 +65,23 @@ pub struct Qp {
     pub infeasible: usize,
 }
 
+/// `summary.json`'s `per_body`: the configuration-space route and the per-body sets.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PerBodySummary {
+    /// Segments of the path (each with a set per group).
+    pub segments: usize,
+    /// Groups of bodies with sets of their own (a link's bodies, or one body).
+    pub groups: usize,
+    /// The path's length (configuration-space distance: radians and metres alike).
+    pub path_length: f64,
+    /// Wall time of the path (RRT-Connect, shortcutting) in ms.
+    pub path_ms: f64,
+    /// Tree nodes the planner grew (0: the straight segment was free).
+    pub path_nodes: usize,
+    /// Wall time of the per-body sets in ms.
+    pub regions_ms: f64,
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Summary {
@@ -72,8 +89,13 @@ pub struct Summary {
     pub scenario: String,
     /// `ellipsoid` or `polytope`.
     pub safe_set: String,
-    /// With `auto`: why the ellipsoid plan failed, when polytopes were used.
+    /// With `auto`: why the ellipsoid plan failed, when polytopes were used (or, with
+    /// `safe_sets = "auto"`, why the whole-robot plan failed, when per-body sets were used).
     pub fallback_reason: Option<String>,
+    /// `whole` (the paper's: the whole robot in one set at a time) or `per_body`.
+    pub safe_sets: String,
+    /// Per-body plans: the configuration-space route and its sets (`null` otherwise).
+    pub per_body: Option<PerBodySummary>,
     /// Whether every edge point reached the goal.
     pub reached_goal: bool,
     /// Control steps.
@@ -228,6 +250,20 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         scenario: display_name(&p.name),
         safe_set: o.plan.safe_set.name().into(),
         fallback_reason: o.plan.fallback.as_ref().map(|e| e.to_string()),
+        safe_sets: if o.plan.per_body.is_some() {
+            "per_body"
+        } else {
+            "whole"
+        }
+        .into(),
+        per_body: o.plan.per_body.as_ref().map(|pb| PerBodySummary {
+            segments: pb.sets.len(),
+            groups: pb.members.iter().map(|m| m.group + 1).max().unwrap_or(0),
+            path_length: pb.path_length,
+            path_ms: pb.path_ms,
+            path_nodes: pb.path_nodes,
+            regions_ms: pb.regions_ms,
+        }),
         reached_goal: o.report.reached_goal(),
         steps: o.report.steps,
         sim_time_s: o.report.sim_time_s,

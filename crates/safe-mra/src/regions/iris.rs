@@ -17,7 +17,11 @@
 //! until the ellipsoid's volume grows by less than `growth_tol` (relative). The region returned
 //! pairs the last polytope with its own MVIE.
 //!
-//! The seed's center (the point, or the segment's midpoint) is kept inside the ellipsoid: the
+//! The seed is always kept inside the polytope (every separating plane keeps it on the inner
+//! side, as FIRI does). IRIS on its own ([`IrisSettings::default`]) returns the largest
+//! iterate: its ellipsoid may grow away from a seed beside a wall into the free space beyond.
+//! Route planning ([`IrisSettings::for_route`], `seed_in_ellipsoid`) also keeps the seed's
+//! center (the point, or the segment's midpoint) inside the ellipsoid: the
 //! region returned is the largest iterate whose MVIE holds it (with `keep_growing` off, a later
 //! one that loses it ends the growth). Iterates before the first that holds it do not stop the growth: their planes still
 //! keep the seed inside the polytope, and a later, larger iterate usually holds it (stopping
@@ -45,6 +49,12 @@ pub struct IrisSettings {
     /// `false` stops at the first that loses it (route planning: regions stay centred on their
     /// seeds, which consecutive regions' overlap around the arm relies on).
     pub keep_growing: bool,
+    /// Whether the ellipsoid must hold the seed's centre (`true`: route planning, whose
+    /// consecutive regions overlap around the arm only if each stays centred on its seed).
+    /// `false` (IRIS on its own): only the polytope must hold the seed, as in FIRI (Wang et
+    /// al. 2023): the separating planes always keep it inside, and the ellipsoid grows into the
+    /// largest free space the polytope gives, even where the seed sits beside a wall.
+    pub seed_in_ellipsoid: bool,
     /// At most this many hyperplane/MVIE iterations (0 counts as 1).
     pub max_iterations: usize,
     /// Clearance kept from obstacles and workspace faces (the link radius).
@@ -67,6 +77,7 @@ impl Default for IrisSettings {
             growth_tol: 1e-3,
             max_iterations: 100,
             keep_growing: true,
+            seed_in_ellipsoid: false,
             margin: 0.0,
             mvie: MvieSettings::default(),
             bounds: None,
@@ -84,9 +95,18 @@ impl IrisSettings {
             growth_tol: 2e-2,
             max_iterations: 12,
             keep_growing: false,
+            seed_in_ellipsoid: true,
             ..Self::default()
         }
     }
+}
+
+/// Whether every seed point's ball (radius `radii[i]`, none: 0) is inside `poly`.
+fn seed_in<const D: usize>(poly: &Polytope<D>, seed: &[Vector<D>], radii: &[f64]) -> bool {
+    seed.iter().enumerate().all(|(i, s)| {
+        let r = radii.get(i).copied().unwrap_or(0.0);
+        (0..poly.len()).all(|f| poly.normals[f].dot(s) + r <= poly.offsets[f] + 1e-12)
+    })
 }
 
 /// One obstacle-free region: a polytope and its maximum-volume inscribed ellipsoid.
@@ -238,7 +258,13 @@ impl<const D: usize> Inflator<D> {
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
             let sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
             let logdet = sol.log_det;
-            let holds_seed = sol.ellipsoid()?.contains(&center);
+            // the polytope holds the seed by construction (every plane keeps its balls on the
+            // inner side); the ellipsoid too, where asked
+            let holds_seed = if settings.seed_in_ellipsoid {
+                sol.ellipsoid()?.contains(&center)
+            } else {
+                seed_in(&poly, seed, radii)
+            };
             l = sol.l;
             d = sol.d;
             if first_poly.is_none() {
@@ -271,7 +297,12 @@ impl<const D: usize> Inflator<D> {
         if sol.gap > settings.mvie.gap_tol {
             sol = refine(&poly, &sol, &settings.mvie)?;
         }
-        if !sol.ellipsoid()?.contains(&center) {
+        let held = if settings.seed_in_ellipsoid {
+            sol.ellipsoid()?.contains(&center)
+        } else {
+            seed_in(&poly, seed, radii)
+        };
+        if !held {
             (poly, sol) = self.seed_guard(&poly, seed, radii, &center, settings)?;
         }
         Ok(Region {
@@ -372,6 +403,7 @@ impl<const D: usize> Inflator<D> {
                 }
             }
             if !ok {
+                let tangent = a;
                 a = self.max_margin_plane(seed, &ob.vertices).ok_or_else(|| {
                     Error::Plan(PlanError::SeedNotFree {
                         index: None,
@@ -388,6 +420,35 @@ impl<const D: usize> Inflator<D> {
                     }
                     .into());
                 }
+                // IRIS on its own: turn the tangent plane (which cut the seed) toward the
+                // max-margin plane only as far as keeping the seed needs (bisection on the
+                // blend; the max-margin end keeps it), so the plane stays as far from the
+                // ellipsoid as the seed allows, as FIRI's seed-constrained planes do
+                if !settings.seed_in_ellipsoid && tangent.norm() > 0.0 {
+                    let blend = |t: f64| {
+                        let v = tangent * (1.0 - t) + a * t;
+                        let n = v.norm();
+                        (n > 1e-12).then(|| v / n)
+                    };
+                    let keeps = |t: f64| {
+                        blend(t).is_some_and(|v| {
+                            seed_inside(&v, support_offset(&v, &ob.vertices, margin), 0.0)
+                        })
+                    };
+                    let (mut lo, mut hi) = (0.0, 1.0);
+                    for _ in 0..40 {
+                        let mid = 0.5 * (lo + hi);
+                        if keeps(mid) {
+                            hi = mid;
+                        } else {
+                            lo = mid;
+                        }
+                    }
+                    if let Some(v) = blend(hi).filter(|_| keeps(hi)) {
+                        a = v;
+                    }
+                }
+                let b = support_offset(&a, &ob.vertices, margin);
                 poly.push(a, b);
             }
         }

@@ -67,6 +67,10 @@ impl Default for PerBodySettings {
                 max_iterations: 4,
                 growth_tol: 2e-2,
                 keep_growing: false,
+                // regions centred on their seeds (the sets then hug the body's sweep): on the
+                // benchmark slice (data/mbm/fetch/slice) 20 of 21 problems pass with the
+                // ellipsoid held, 16 letting it grow away (more deadlocks at set switches)
+                seed_in_ellipsoid: true,
                 margin: 0.0,
                 ..IrisSettings::default()
             },

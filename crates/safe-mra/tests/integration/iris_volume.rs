@@ -1,9 +1,10 @@
 //! Region size against a reference IRIS: Drake's `Iris` (default options) on the same random 3D
 //! box fields and seeds (tests/data/iris_reference.json, made by tools/iris_reference.py). Our
 //! ellipsoid's volume must be at least 0.9 of Drake's for 95 % of the seeds and never below 0.5,
-//! with every seed inside its ellipsoid. Drake does not keep the seed in its ellipsoid (on these
-//! fields 79 of 256 of its ellipsoids grow away from the seed, into another part of the free
-//! space); those seeds are reported, not compared, since that volume is another region's.
+//! every seed counted, with every seed inside its polytope. Drake does not keep the seed in
+//! its region (on these fields 79 of 256 of its ellipsoids grow away from the seed); ours keeps
+//! it in the polytope and lets the ellipsoid grow (`IrisSettings::seed_in_ellipsoid` off, the
+//! default of IRIS on its own), so those seeds are compared too (reported apart).
 
 use safe_mra::geometry::Vector;
 use safe_mra::regions::{Inflator, IrisSettings};
@@ -43,24 +44,23 @@ fn ellipsoids_are_as_large_as_drakes_iris() {
             let p = Vector::<3>::from(*seed);
             let region = inflator.inflate(&scene, &[p], &settings).unwrap();
             assert!(
-                region.ellipsoid.contains(&p),
-                "field {f} seed {s}: seed outside"
+                region.polytope.contains(&p, 0.0),
+                "field {f} seed {s}: seed outside the polytope"
             );
             let ratio = region.ellipsoid.volume() / drake;
-            if field.drake_holds_seed[s] {
-                ratios.push((ratio, f, s));
-            } else {
+            ratios.push((ratio, f, s));
+            if !field.drake_holds_seed[s] {
                 escaped.push(ratio);
             }
         }
     }
-    // where Drake's ellipsoid left the seed (it does not keep it), its volume is that of
-    // another region: reported, not compared
+    // where Drake's ellipsoid left the seed, reported apart (and counted above)
     escaped.sort_by(f64::total_cmp);
     eprintln!(
-        "{} seeds where Drake's ellipsoid does not hold the seed: our volume / its, median {:.3}",
+        "{} seeds where Drake's ellipsoid does not hold the seed: our volume / its, median {:.3}, {} below 0.9",
         escaped.len(),
-        escaped.get(escaped.len() / 2).copied().unwrap_or(f64::NAN)
+        escaped.get(escaped.len() / 2).copied().unwrap_or(f64::NAN),
+        escaped.iter().filter(|r| **r < 0.9).count()
     );
     assert!(
         ratios.len() >= 100,

@@ -170,8 +170,8 @@ fn check_regions(scene: &Scene<3>, points: &[[f64; 3]], seeds: &[Vector<3>], wha
     for (i, s) in seeds.iter().enumerate() {
         let r = inflator.inflate(scene, &[*s], &settings).unwrap();
         assert!(
-            r.ellipsoid.contains(s),
-            "{what}: seed {i} not in its ellipsoid"
+            r.polytope.contains(s, 1e-12),
+            "{what}: seed {i} not in its polytope"
         );
         let (l, d) = &r.shape;
         for (a, b) in r.polytope.normals.iter().zip(&r.polytope.offsets) {

@@ -117,10 +117,11 @@ pub fn oracle_verdict(
     }
 }
 
-/// The region meets no obstacle of `s`, its ellipsoid lies in its polytope, and the seed's
-/// centre is in the ellipsoid and every seed point in the polytope. `what` names it.
+/// IRIS on its own: the region meets no obstacle of `s`, its ellipsoid lies in its polytope,
+/// and every seed point is in the polytope (the ellipsoid may grow away from a seed beside a
+/// wall: `IrisSettings::seed_in_ellipsoid` is off). `what` names it.
 pub fn check_region<const D: usize>(s: &Scene<D>, r: &Region<D>, what: &str) {
-    check_safe_region(s, r, what);
+    check_free_region(s, r, what);
     for p in &r.seed {
         assert!(
             r.polytope.contains(p, 1e-12),
@@ -129,11 +130,21 @@ pub fn check_region<const D: usize>(s: &Scene<D>, r: &Region<D>, what: &str) {
     }
 }
 
-/// What a region must be for the CBF's guarantee: no obstacle meets its polytope, its
+/// What a route's region must be for the CBF's guarantee: no obstacle meets its polytope, its
 /// ellipsoid lies in the polytope, and it holds its seed's centre. (The route planner caps
 /// intermediate regions at the arm's working height while their body seeds are lifted above
 /// the mast, so a seed's end may lie beyond the cap: `route/seeding.rs`.)
 pub fn check_safe_region<const D: usize>(s: &Scene<D>, r: &Region<D>, what: &str) {
+    check_free_region(s, r, what);
+    let c = r.seed.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / r.seed.len() as f64;
+    assert!(
+        r.ellipsoid.contains(&c),
+        "{what}: seed center not in ellipsoid"
+    );
+}
+
+/// No obstacle meets the region's polytope, and its ellipsoid lies in the polytope.
+fn check_free_region<const D: usize>(s: &Scene<D>, r: &Region<D>, what: &str) {
     for (i, o) in s.obstacles.iter().enumerate() {
         assert!(
             !intersects(&r.polytope, &o.polytope, 1e-7),
@@ -147,9 +158,4 @@ pub fn check_safe_region<const D: usize>(s: &Scene<D>, r: &Region<D>, what: &str
             "{what}: ellipsoid pokes out"
         );
     }
-    let c = r.seed.iter().fold(SVector::<f64, D>::zeros(), |s, p| s + p) / r.seed.len() as f64;
-    assert!(
-        r.ellipsoid.contains(&c),
-        "{what}: seed center not in ellipsoid"
-    );
 }
