@@ -135,8 +135,11 @@ fn solve_one(
     o.regions_ms = plan.per_body.as_ref().map(|pb| pb.regions_ms);
     let t1 = std::time::Instant::now();
     match safe_mra::pipeline::simulate_and_verify(&problem, &plan, &mut |_, _| {}) {
-        Ok((_, report, verdict)) => {
+        Ok((trajectory, report, verdict)) => {
             o.run_s = t1.elapsed().as_secs_f64();
+            if let Some(dir) = out {
+                save_joints(dir, &problem, &trajectory);
+            }
             o.reached = report.reached_goal();
             o.verified = verdict.is_safe();
             o.steps = report.steps;
@@ -180,6 +183,29 @@ fn save_scenario(dir: &Path, f: &ScenarioFile, robot_dir: &Path) {
     {
         let _ = std::fs::write(dir.join(format!("{}.toml", f.name)), text);
     }
+}
+
+/// Writes the recorded configurations to `dir/trajectories/<name>.csv` (`step` and one column
+/// per joint, URDF names), for an independent replay (`tools/mbm_replay.py`; best effort).
+fn save_joints(dir: &Path, p: &safe_mra::scenario::Problem<3>, t: &safe_mra::sim::Trajectory<3>) {
+    let dir = dir.join("trajectories");
+    if std::fs::create_dir_all(&dir).is_err() {
+        return;
+    }
+    let mut text = String::from("step");
+    for n in &p.joint_names {
+        text.push(',');
+        text.push_str(n.strip_prefix("q_").unwrap_or(n));
+    }
+    text.push('\n');
+    for s in 0..t.len() {
+        text.push_str(&(s * t.stride()).to_string());
+        for v in t.joints_at(s) {
+            text.push_str(&format!(",{v:.17e}"));
+        }
+        text.push('\n');
+    }
+    let _ = std::fs::write(dir.join(format!("{}.csv", p.name)), text);
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
