@@ -7,6 +7,8 @@
 - The two-wheel runs (TIAGo, Stretch, Fetch) replayed through coal with the real (non-convex) meshes:
   no part meets an obstacle, no part the base does not carry meets the floor, no pair that may
   not touch meets, at the recorded steps.
+- A MotionBenchMaker Fetch problem solved with per-body safe sets (`safe-mra mbm`), replayed
+  through coal against the scene's own primitives at and between the recorded steps.
 
 Needs the command line (`SAFE_MRA_BIN`), pinocchio and the robot files (`SAFE_MRA_ROBOTS`, from
 `tools/fetch_robots.sh`); skipped without them, unless `SAFE_MRA_REQUIRE_ROBOTS` is set.
@@ -273,3 +275,32 @@ def test_two_wheel_runs_replay_clear_through_coal(name):
     print(f"{name}: {checked} steps, {npairs} pairs, {hits}")
     assert checked > 100
     assert hits == {"obstacle": 0, "floor": 0, "self": 0}
+
+
+def test_a_motionbenchmaker_run_replays_clear_through_coal():
+    """`safe-mra mbm` solving a MotionBenchMaker Fetch problem with per-body safe sets (issue
+    20), replayed by tools/mbm_replay.py through pinocchio + coal against the scene's own
+    primitives (the cylinder exact, not the polytope safe-mra keeps): no configuration, recorded
+    or between two recorded ones, meets the table, the can or the robot itself."""
+    need("pinocchio (PyPI pin)", pin is not None)
+    need("the command line (SAFE_MRA_BIN)", CLI is not None)
+    import sys
+
+    sys.path.insert(0, str(ROOT / "tools"))
+    import mbm_replay
+    from mbm_coal import FETCH, Checker
+
+    slice_dir = ROOT / "data" / "mbm" / "fetch" / "slice"
+    with tempfile.TemporaryDirectory() as out:
+        run = subprocess.run(
+            [CLI, "mbm", str(slice_dir), "--robot", str(ROOT / "examples/robots/fetch_spheres.toml"),
+             "--classes", "table_pick", "--count", "1", "--jobs", "1", "--out", out],
+            capture_output=True, text=True,
+        )
+        assert run.returncode == 0, run.stdout + run.stderr
+        checker = Checker(os.path.join(FETCH, "fetch_spherized.urdf"), os.path.join(FETCH, "fetch.srdf"))
+        row = {"class": "table_pick_fetch", "problem": "0001"}
+        checked, collisions, dmin = mbm_replay.replay(checker, str(slice_dir), out, row, 2, 25)
+        assert checked > 1000
+        assert collisions == 0
+        assert dmin > 0.0
