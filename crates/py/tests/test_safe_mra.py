@@ -162,9 +162,10 @@ def test_regions_are_exact():
         binv = np.linalg.inv(r.matrix)
         reach = r.A @ r.center + np.sqrt(np.einsum("ij,jk,ik->i", r.A, binv, r.A))
         assert np.all(reach <= r.b + 1e-9)
-        # the seed is inside; no obstacle meets the polytope (an LP over convex combinations)
-        d = seed - r.center
-        assert d @ r.matrix @ d <= 1.0 + 1e-9
+        # the seed is inside the polytope (IRIS on its own lets the ellipsoid grow away from a
+        # seed beside a wall, as FIRI does); no obstacle meets the polytope (an LP over convex
+        # combinations)
+        assert np.all(r.A @ seed <= r.b + 1e-9)
         for o in obstacles:
             # a point of the obstacle (w >= 0, sum w = 1) at least 1e-6 inside every face;
             # planes touch obstacles at a vertex by construction, so "inside" needs a margin,
@@ -207,8 +208,7 @@ def test_regions_from_a_cloud_hold_no_point():
     regions = safe_mra.regions_from_cloud(cloud, 0.1, seeds, lower, upper, radius=0.05)
     assert len(regions) == len(seeds)
     for r, s in zip(regions, seeds):
-        d = s - r.center
-        assert d @ r.matrix @ d <= 1.0 + 1e-9
+        assert np.all(r.A @ s <= r.b + 1e-9), "a seed outside its polytope"
         # every cloud point is outside the polytope by at least the margin: some face has it beyond
         slack = cloud @ r.A.T - r.b  # (N, faces)
         assert np.all(slack.max(axis=1) >= 0.05 - 1e-9), "a region holds a cloud point"

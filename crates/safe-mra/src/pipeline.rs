@@ -255,17 +255,17 @@ pub fn simulate_and_verify<const D: usize>(
         providers.push(f);
     }
     // per-body sets: each group's rows follow the route's segments, and the nominal drives
-    // the path's straight segments (scaled into the input box as a whole). The barrier margin
-    // stays: the sets were grown with more room than it where there was room, and without it
-    // a body pressed against its set's face sits at zero clearance
+    // the path's straight segments (scaled into the input box as a whole). The rows keep a
+    // quarter of the barrier margin (PerBodySets::margin, where the measurements are): without
+    // one a body pressed against its set's face creeps to zero clearance, where the verifier
+    // cannot certify the motion between samples
     let mut sim = p.sim;
     let mut own_sets = match &plan.per_body {
         Some(pb) => {
             sim.nominal_in_box = true;
-            Some(crate::control::PerBodySets::new(
-                pb.members.clone(),
-                pb.sets.clone(),
-            )?)
+            let mut sets = crate::control::PerBodySets::new(pb.members.clone(), pb.sets.clone())?;
+            sets.margin = sim.barrier_margin / 4.0;
+            Some(sets)
         }
         None => None,
     };

@@ -56,6 +56,17 @@ pub struct PerBodySets<const D: usize> {
     segment: usize,
     /// Faces farther than this from a point (beyond its radius) get no row this step (m).
     pub activation: f64,
+    /// The barrier margin `h0` of these rows (m): a row reports `h - h0`, so a point settles
+    /// `h0` inside its set rather than on the face, where the step guard would have to stop it
+    /// and the verifier could not certify the motion between samples (a point already less
+    /// than `h0` inside is pushed back out; where it cannot be, the QP is infeasible and the
+    /// filter stops). Measured on MotionBenchMaker's Panda: reporting `h - min(h0, h)` instead
+    /// (no push back) let points creep onto the face through the rows' curvature over
+    /// thousands of steps, and one run in 700 could not be certified; pushing back from the
+    /// full barrier margin (2 mm) stopped a Fetch in a bookshelf whose sets hold it tighter, so
+    /// the pipeline sets a quarter of it. The certificate between samples uses `h` itself.
+    /// Default 0.
+    pub margin: f64,
     /// Most faces of any polytope: the stride of the stable keys `member * stride + face`.
     stride: usize,
     rows: Vec<ProvidedRow<D>>,
@@ -103,6 +114,7 @@ impl<const D: usize> PerBodySets<D> {
             sets,
             segment: 0,
             activation: 0.3,
+            margin: 0.0,
             stride,
             rows: Vec::with_capacity(keys),
             slot: vec![usize::MAX; keys],
@@ -169,7 +181,7 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
                 }
                 let key = k * self.stride + f;
                 self.slot[key] = self.rows.len();
-                let mut row = ProvidedRow::new(key, h);
+                let mut row = ProvidedRow::new(key, h - self.margin);
                 row.add(m.point, -p.normals[f]);
                 self.rows.push(row);
             }
