@@ -37,6 +37,13 @@ struct Outcome {
     path_ms: Option<f64>,
     regions_ms: Option<f64>,
     min_clearance: Option<f64>,
+    /// the verifier's reasons, when it did not certify the run
+    why: Option<String>,
+    /// the verifier found contact at a sample (not only an uncertified bound between them)
+    contact: bool,
+    /// the start or goal itself has two of the robot's bodies overlapping (VAMP counts such a
+    /// problem invalid), and the only contact the verifier found is the robot's with itself
+    given_self_contact: bool,
 }
 
 pub fn solve(
@@ -102,6 +109,9 @@ fn solve_one(
         path_ms: None,
         regions_ms: None,
         min_clearance: None,
+        why: None,
+        contact: false,
+        given_self_contact: false,
     };
     let file = scenario_of(pf, robot);
     if let (Some(dir), Ok(f)) = (out, &file) {
@@ -148,6 +158,26 @@ fn solve_one(
                 .as_ref()
                 .map(|g| g.min_clearance_continuous)
                 .filter(|c| c.is_finite());
+            let g = verdict.geometry.as_ref();
+            let obstacle_contact =
+                verdict.colliding_steps > 0 || g.is_some_and(|g| g.colliding_steps > 0);
+            let self_contact = g.is_some_and(|g| g.self_collision_steps > 0);
+            o.contact = obstacle_contact || self_contact;
+            o.given_self_contact = self_contact
+                && !obstacle_contact
+                && problem.warnings.iter().any(|w| w.contains("overlap"));
+            if !o.verified {
+                let run = safe_mra::pipeline::Outcome {
+                    plan,
+                    trajectory,
+                    report,
+                    verdict,
+                    plan_time_s: o.plan_s,
+                    sim_time_s: o.run_s,
+                };
+                let summary = safe_mra::report::summary_of(&problem, &run, o.plan_s + o.run_s);
+                o.why = summary.failure().map(|w| w.replace('\n', "; "));
+            }
         }
         Err(e) => o.plan = Err(format!("simulation: {e}")),
     }
@@ -242,12 +272,15 @@ fn report(results: &[Outcome]) -> ExitCode {
         );
     }
     for r in results {
+        let why = r.why.as_deref().unwrap_or("");
         match &r.plan {
             Err(e) => println!("failed: {} {}: {e}", r.class, r.id),
-            Ok(()) if !r.verified => println!(
-                "UNSAFE: {} {}: the verifier found a collision",
+            Ok(()) if r.given_self_contact => println!(
+                "self-contact given: {} {}: the start or goal itself has two of the robot's bodies overlapping; {why}",
                 r.class, r.id
             ),
+            Ok(()) if r.contact => println!("UNSAFE: {} {}: {why}", r.class, r.id),
+            Ok(()) if !r.verified => println!("not certified: {} {}: {why}", r.class, r.id),
             Ok(()) if !r.reached => println!(
                 "failed: {} {}: did not reach the goal in {} steps",
                 r.class, r.id, r.steps
@@ -255,13 +288,15 @@ fn report(results: &[Outcome]) -> ExitCode {
             Ok(()) => {}
         }
     }
-    let unsafe_runs = results
-        .iter()
-        .filter(|r| r.plan.is_ok() && !r.verified)
-        .count();
+    let count =
+        |f: &dyn Fn(&Outcome) -> bool| results.iter().filter(|r| r.plan.is_ok() && f(r)).count();
+    let unsafe_runs = count(&|r| r.contact && !r.given_self_contact);
+    let uncertified = count(&|r| !r.verified && !r.contact);
+    let given = count(&|r| r.given_self_contact);
     let passed = results.iter().filter(|r| r.reached && r.verified).count();
     println!(
-        "median planning {:.1} ms, median whole run {:.2} s; {unsafe_runs} unsafe",
+        "median planning {:.1} ms, median whole run {:.2} s; {uncertified} not certified, \
+         {given} with self-contact given at the start or goal; {unsafe_runs} unsafe",
         1e3 * median(results.iter().map(|r| r.plan_s).collect()),
         median(results.iter().map(|r| r.plan_s + r.run_s).collect()),
     );
@@ -286,7 +321,9 @@ fn write_jsonl(dir: &Path, results: &[Outcome]) -> CliResult<()> {
             "planned": r.plan.is_ok(), "error": r.plan.as_ref().err(),
             "reached_goal": r.reached, "verified_safe": r.verified,
             "plan_time_s": fin(r.plan_s), "run_time_s": fin(r.run_s), "steps": r.steps,
-            "path_length": r.path_length, "path_ms": r.path_ms, "regions_ms": r.regions_ms, "min_true_clearance_continuous": r.min_clearance,
+            "path_length": r.path_length, "path_ms": r.path_ms, "regions_ms": r.regions_ms,
+            "min_true_clearance_continuous": r.min_clearance, "verifier": r.why,
+            "contact": r.contact, "self_contact_given": r.given_self_contact,
         });
         writeln!(f, "{line}").map_err(|e| CliError(format!("{}: {e}", path.display())))?;
     }
