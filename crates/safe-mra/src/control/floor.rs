@@ -17,7 +17,7 @@
 //! `min_t h(t) >= min(h(0), h(dt)) - A dt^2 / 8`. The guard certifies a step when that is
 //! `>= 0` for every point.
 
-use super::provider::{ConstraintProvider, ProvidedRow, Term};
+use super::provider::{ConstraintProvider, KeptRows, ProvidedRow};
 use crate::geometry::Vector;
 
 /// The floor's rows (see the module docs).
@@ -29,9 +29,7 @@ pub struct Floor<const D: usize> {
     level: f64,
     /// Points higher than this above their clearance get no row this step (m).
     pub activation: f64,
-    rows: Vec<ProvidedRow<D>>,
-    /// per watched point: its row this step (`usize::MAX`: none)
-    slot: Vec<usize>,
+    kept: KeptRows<D>,
 }
 
 impl<const D: usize> Floor<D> {
@@ -42,8 +40,7 @@ impl<const D: usize> Floor<D> {
             points,
             level,
             activation: 0.3,
-            rows: Vec::with_capacity(n),
-            slot: vec![usize::MAX; n],
+            kept: KeptRows::new(n),
         }
     }
 
@@ -82,8 +79,7 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
     }
 
     fn update(&mut self, points: &[Vector<D>]) -> bool {
-        self.rows.clear();
-        self.slot.fill(usize::MAX);
+        self.kept.clear();
         let mut up = Vector::<D>::zeros();
         up[D - 1] = 1.0;
         for k in 0..self.points.len() {
@@ -94,30 +90,15 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
             if h > self.activation {
                 continue;
             }
-            self.slot[k] = self.rows.len();
             let mut row = ProvidedRow::new(k, h);
             row.add(self.points[k].0, up);
-            self.rows.push(row);
+            self.kept.push(row);
         }
         true
     }
 
-    fn rows(&self) -> usize {
-        self.rows.len()
-    }
-
-    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
-        let r = &self.rows[k];
-        (r.key, r.h, r.terms())
-    }
-
-    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
-        let r = self.rows.get(*self.slot.get(key)?)?;
-        Some((r.h, r.terms()))
-    }
-
-    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
-        Some(&self.rows)
+    fn kept(&self) -> &KeptRows<D> {
+        &self.kept
     }
 
     fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {

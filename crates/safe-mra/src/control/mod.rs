@@ -15,5 +15,5 @@ pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, Saf
 pub use floor::Floor;
 pub use nominal::proportional;
 pub use per_body::PerBodySets;
-pub use provider::{Capsule, ConstraintProvider, ProvidedRow, SelfCollision};
+pub use provider::{Capsule, ConstraintProvider, KeptRows, ProvidedRow, SelfCollision};
 pub use sampled::{StepGuard, StepOutcome};

@@ -32,7 +32,7 @@
 //! row is linear in `x` with a unit normal, so `min_t h(t) >= min(h(0), h(dt)) - A dt^2 / 8`
 //! ([`certify`](ConstraintProvider::certify) checks it for every face, active or not).
 
-use super::provider::{ConstraintProvider, ProvidedRow, Term};
+use super::provider::{ConstraintProvider, KeptRows, ProvidedRow};
 use crate::geometry::{Polytope, Vector};
 
 /// One edge point of a group: which point, its group and the radius it keeps inside.
@@ -69,9 +69,7 @@ pub struct PerBodySets<const D: usize> {
     pub margin: f64,
     /// Most faces of any polytope: the stride of the stable keys `member * stride + face`.
     stride: usize,
-    rows: Vec<ProvidedRow<D>>,
-    /// per key: its row this step (`usize::MAX`: none)
-    slot: Vec<usize>,
+    kept: KeptRows<D>,
 }
 
 impl<const D: usize> PerBodySets<D> {
@@ -116,8 +114,7 @@ impl<const D: usize> PerBodySets<D> {
             activation: 0.3,
             margin: 0.0,
             stride,
-            rows: Vec::with_capacity(keys),
-            slot: vec![usize::MAX; keys],
+            kept: KeptRows::new(keys),
         })
     }
 
@@ -163,10 +160,7 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
     }
 
     fn update(&mut self, points: &[Vector<D>]) -> bool {
-        for r in &self.rows {
-            self.slot[r.key] = usize::MAX;
-        }
-        self.rows.clear();
+        self.kept.clear();
         let sets = &self.sets[self.segment];
         for (k, m) in self.members.iter().enumerate() {
             let p = &sets[m.group];
@@ -179,32 +173,16 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
                 if h > self.activation {
                     continue;
                 }
-                let key = k * self.stride + f;
-                self.slot[key] = self.rows.len();
-                let mut row = ProvidedRow::new(key, h - self.margin);
+                let mut row = ProvidedRow::new(k * self.stride + f, h - self.margin);
                 row.add(m.point, -p.normals[f]);
-                self.rows.push(row);
+                self.kept.push(row);
             }
         }
         true
     }
 
-    fn rows(&self) -> usize {
-        self.rows.len()
-    }
-
-    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
-        let r = &self.rows[k];
-        (r.key, r.h, r.terms())
-    }
-
-    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
-        let r = self.rows.get(*self.slot.get(key)?)?;
-        Some((r.h, r.terms()))
-    }
-
-    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
-        Some(&self.rows)
+    fn kept(&self) -> &KeptRows<D> {
+        &self.kept
     }
 
     fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
@@ -229,10 +207,7 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
 
     fn enter(&mut self, region: usize) {
         if region < self.sets.len() && region != self.segment {
-            for r in &self.rows {
-                self.slot[r.key] = usize::MAX;
-            }
-            self.rows.clear();
+            self.kept.clear();
             self.segment = region;
         }
     }

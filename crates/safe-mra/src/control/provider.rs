@@ -36,19 +36,27 @@ pub trait ConstraintProvider<const D: usize> {
     /// (those within an activation distance). Returns `false` when a barrier or gradient is
     /// not finite or undefined: the filter then stops (fails closed). Does not allocate.
     fn update(&mut self, points: &[Vector<D>]) -> bool;
+    /// The rows kept by the last [`update`](Self::update).
+    fn kept(&self) -> &KeptRows<D>;
     /// Rows kept by the last [`update`](Self::update).
-    fn rows(&self) -> usize;
+    fn rows(&self) -> usize {
+        self.kept().len()
+    }
     /// Row `k` (`k < rows()`): its stable key (the same barrier has the same key at every
     /// step, so the filter's warm start can carry it), its barrier value `h` (`>= 0` is safe)
     /// and its derivative's terms.
-    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]);
+    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
+        let r = &self.kept().rows[k];
+        (r.key, r.h, r.terms())
+    }
     /// The row with stable key `key`, if the last update kept it.
-    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])>;
-    /// The kept rows as one slice, for a provider that stores them as [`ProvidedRow`]s: the
-    /// filter's search for the most violated row then calls the provider once per pass, not
-    /// once per row. `None` (the default): the filter goes through [`row`](Self::row).
+    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
+        self.kept().by_key(key)
+    }
+    /// The kept rows as one slice: the filter's search for the most violated row then calls
+    /// the provider once per pass, not once per row.
     fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
-        None
+        Some(&self.kept().rows)
     }
     /// Whether the held step from `before` to `after` (edge points at both samples, with the
     /// model's acceleration bounds `accel` over `dt`) keeps every barrier of the provider
@@ -64,6 +72,56 @@ pub trait ConstraintProvider<const D: usize> {
     /// The simulation has entered route region `region` (the rows from now on are that
     /// region's). Default: nothing.
     fn enter(&mut self, _region: usize) {}
+}
+
+/// The rows a provider keeps for one step, each findable by its stable key (keys are
+/// `0..keys`). Allocated once; [`clear`](Self::clear) and [`push`](Self::push) do not allocate
+/// while at most `keys` rows are kept.
+#[derive(Clone, Debug)]
+pub struct KeptRows<const D: usize> {
+    rows: Vec<ProvidedRow<D>>,
+    /// per key: its row this step (`usize::MAX`: none)
+    slot: Vec<usize>,
+}
+
+impl<const D: usize> KeptRows<D> {
+    /// Room for rows with keys `0..keys`.
+    pub fn new(keys: usize) -> Self {
+        KeptRows {
+            rows: Vec::with_capacity(keys),
+            slot: vec![usize::MAX; keys],
+        }
+    }
+
+    /// No row kept.
+    pub fn clear(&mut self) {
+        for r in &self.rows {
+            self.slot[r.key] = usize::MAX;
+        }
+        self.rows.clear();
+    }
+
+    /// Keeps `row` (its key must be below `keys`).
+    pub fn push(&mut self, row: ProvidedRow<D>) {
+        self.slot[row.key] = self.rows.len();
+        self.rows.push(row);
+    }
+
+    /// Rows kept.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// No row kept.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The kept row of key `key`: its `h` and terms.
+    pub fn by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
+        let r = self.rows.get(*self.slot.get(key)?)?;
+        Some((r.h, r.terms()))
+    }
 }
 
 /// A capsule body between two edge points (a sphere when both are the same).
@@ -154,9 +212,7 @@ pub struct SelfCollision<const D: usize> {
     pub activation: f64,
     /// Kept between the bodies beyond their radii (m, default 0).
     pub margin: f64,
-    rows: Vec<ProvidedRow<D>>,
-    /// per pair: its row this step (`usize::MAX`: none)
-    slot: Vec<usize>,
+    kept: KeptRows<D>,
     /// per pair: how far its bodies may overlap (m, `>= 0`; see [`with_allowance`](Self::with_allowance))
     allowance: Vec<f64>,
     /// per body: its bounding sphere at the last update (centre, radius), computed once for
@@ -218,8 +274,7 @@ impl<const D: usize> SelfCollision<D> {
             pairs,
             activation: 0.1,
             margin: 0.0,
-            rows: Vec::with_capacity(n),
-            slot: vec![usize::MAX; n],
+            kept: KeptRows::new(n),
             allowance: vec![0.0; n],
             balls,
         }
@@ -354,8 +409,7 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
     }
 
     fn update(&mut self, points: &[Vector<D>]) -> bool {
-        self.rows.clear();
-        self.slot.fill(usize::MAX);
+        self.kept.clear();
         // every body's bounding sphere once, then each pair's far test without a square root
         for (ball, b) in self.balls.iter_mut().zip(&self.bodies) {
             let (x, y) = (&points[b.a], &points[b.b]);
@@ -392,28 +446,13 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
             row.add(bp.b, n * s);
             row.add(bq.a, -n * (1.0 - t));
             row.add(bq.b, -n * t);
-            self.slot[k] = self.rows.len();
-            self.rows.push(row);
+            self.kept.push(row);
         }
         true
     }
 
-    fn rows(&self) -> usize {
-        self.rows.len()
-    }
-
-    fn row(&self, k: usize) -> (usize, f64, &[Term<D>]) {
-        let r = &self.rows[k];
-        (r.key, r.h, r.terms())
-    }
-
-    fn row_slice(&self) -> Option<&[ProvidedRow<D>]> {
-        Some(&self.rows)
-    }
-
-    fn row_by_key(&self, key: usize) -> Option<(f64, &[Term<D>])> {
-        let r = self.rows.get(*self.slot.get(key)?)?;
-        Some((r.h, &r.terms[..r.len]))
+    fn kept(&self) -> &KeptRows<D> {
+        &self.kept
     }
 
     fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
