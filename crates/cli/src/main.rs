@@ -209,6 +209,14 @@ enum Command {
         /// The poses: a CSV with trajectory.csv's configuration columns.
         poses: PathBuf,
     },
+    /// The verifier on a recorded motion (a CSV with trajectory.csv's columns t, the
+    /// configuration's and u_0 ..): every sample and the motion between them; exit 1 if unsafe.
+    Verify {
+        /// Scenario file or built-in name.
+        scenario: String,
+        /// The recorded motion.
+        motion: PathBuf,
+    },
 }
 
 fn parse_safe_set(s: &str) -> Result<safe_mra::route::SafeSetKind, String> {
@@ -294,6 +302,7 @@ fn main() -> ExitCode {
         Some(Command::Scenarios) => commands::scenarios::run(),
         Some(Command::Bodies { scenario }) => commands::bodies::run(&scenario),
         Some(Command::Poses { scenario, poses }) => commands::poses::run(&scenario, &poses),
+        Some(Command::Verify { scenario, motion }) => commands::verify::run(&scenario, &motion),
         Some(Command::Mbm {
             dir,
             robot,

@@ -25,6 +25,7 @@ pub mod geometry;
 pub mod import;
 pub mod input;
 pub mod kinematics;
+pub mod online;
 pub mod pipeline;
 pub mod regions;
 pub mod report;

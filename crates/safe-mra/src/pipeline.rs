@@ -182,6 +182,35 @@ struct Checking<'a, 'p, const D: usize> {
     progress: &'p mut dyn FnMut(usize, usize),
 }
 
+impl<'a, 'p, const D: usize> Checking<'a, 'p, D> {
+    /// The verifier of `p`'s obstacles and bodies, its true geometry and own FK.
+    fn new(p: &'a Problem<D>, progress: &'p mut dyn FnMut(usize, usize)) -> Self {
+        let n = p.robot.edge_points();
+        Checking {
+            verifier: Verifier::new(&p.verify_obstacles, bodies(p)),
+            geometry: p
+                .geometry
+                .as_ref()
+                .map(|(g, obstacles)| GeometryChecker::new(g, obstacles, GEOMETRY_CUTOFF)),
+            own: PaperFk::of(&p.file.robot)
+                .map(|fk| (fk, Vec::with_capacity(n), Vec::with_capacity(n))),
+            problem: p,
+            accel: vec![0.0; n],
+            eps: vec![0.0; n],
+            limits: (0..p.robot.joint_count())
+                .map(|j| p.robot.joint_limits(j))
+                .collect(),
+            progress,
+        }
+    }
+
+    fn verdict(self) -> Verdict {
+        let mut verdict = self.verifier.verdict();
+        verdict.geometry = self.geometry.map(|g| g.verdict());
+        verdict
+    }
+}
+
 impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
     fn on_region(&mut self, k: usize, n: usize) {
         (self.progress)(k, n);
@@ -226,57 +255,130 @@ pub fn simulate_and_verify<const D: usize>(
     plan: &Plan<D>,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(Trajectory<D>, SimReport, Verdict)> {
-    let n = p.robot.edge_points();
-    let mut obs = Checking {
-        verifier: Verifier::new(&p.verify_obstacles, bodies(p)),
-        geometry: p
-            .geometry
-            .as_ref()
-            .map(|(g, obstacles)| GeometryChecker::new(g, obstacles, GEOMETRY_CUTOFF)),
-        own: PaperFk::of(&p.file.robot)
-            .map(|fk| (fk, Vec::with_capacity(n), Vec::with_capacity(n))),
-        problem: p,
-        accel: vec![0.0; n],
-        eps: vec![0.0; n],
-        limits: (0..p.robot.joint_count())
-            .map(|j| p.robot.joint_limits(j))
-            .collect(),
-        progress,
-    };
-    // the controller's self-collision rows (URDF robots), a copy of the problem's per run
-    let mut own_pairs = p.self_collision.clone();
-    let mut own_floor = p.floor.clone();
-    let mut providers: Vec<&mut dyn crate::control::ConstraintProvider<D>> = Vec::new();
-    if let Some(sc) = own_pairs.as_mut() {
-        providers.push(sc);
-    }
-    // the floor the base stands on (rows for every point it does not carry)
-    if let Some(f) = own_floor.as_mut() {
-        providers.push(f);
-    }
-    // per-body sets: each group's rows follow the route's segments, and the nominal drives
-    // the path's straight segments (scaled into the input box as a whole). The rows keep a
-    // quarter of the barrier margin (PerBodySets::margin, where the measurements are): without
-    // one a body pressed against its set's face creeps to zero clearance, where the verifier
-    // cannot certify the motion between samples
+    let mut obs = Checking::new(p, progress);
+    let mut rows = run_rows(p, plan)?;
+    let mut providers = rows.providers();
+    // per-body sets: the nominal drives the path's straight segments, scaled into the input
+    // box as a whole
     let mut sim = p.sim;
-    let mut own_sets = match &plan.per_body {
+    sim.nominal_in_box |= plan.per_body.is_some();
+    let (trajectory, report) =
+        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &sim, &mut obs)?;
+    Ok((trajectory, report, obs.verdict()))
+}
+
+/// One sample of a recorded motion (a real robot's, or a simulator's driven by the ROS 2
+/// node): its time, configuration, and the input held from it to the next sample.
+#[derive(Clone, Debug)]
+pub struct Sample<const D: usize> {
+    /// Time (s), increasing from sample to sample.
+    pub t: f64,
+    /// The configuration.
+    pub q: crate::kinematics::Config<D>,
+    /// The input `u = (base inputs, joint rates)` held until the next sample.
+    pub u: Vec<f64>,
+}
+
+/// Verifies a recorded motion of `p`'s robot as a simulated run is verified
+/// ([`simulate_and_verify`]): every sample's bodies and joint limits, and the motion between
+/// consecutive samples with the model's acceleration bound of the input held over it
+/// (`|x''| <= A`: within `A dt^2 / 8` of the chord). A motion that did not follow the held
+/// input (a real robot's lag) is checked along its chords all the same; the bound then is the
+/// model's, not the hardware's. Times that do not increase, wrong lengths and non-finite values
+/// are errors naming the sample.
+pub fn verify_motion<const D: usize>(p: &Problem<D>, samples: &[Sample<D>]) -> Result<Verdict> {
+    let (nj, m) = (p.robot.joint_count(), p.robot.inputs());
+    for (k, s) in samples.iter().enumerate() {
+        let what = format!("sample {k}");
+        crate::error::check_len(&format!("{what}.joints"), s.q.joints.len(), nj)?;
+        crate::error::check_len(&format!("{what}.u"), s.u.len(), m)?;
+        if !(s.q.is_finite() && s.t.is_finite() && s.u.iter().all(|v| v.is_finite())) {
+            return Err(crate::error::Error::invalid(what, "must be finite"));
+        }
+        if k > 0 && !(s.t > samples[k - 1].t) {
+            return Err(crate::error::Error::invalid(
+                what,
+                format!("time {} does not follow {}", s.t, samples[k - 1].t),
+            ));
+        }
+    }
+    let mut progress = |_: usize, _: usize| {};
+    let mut obs = Checking::new(p, &mut progress);
+    let n = p.robot.edge_points();
+    let (mut before, mut after) = (vec![Vector::<D>::zeros(); n], vec![Vector::<D>::zeros(); n]);
+    for (k, s) in samples.iter().enumerate() {
+        let prev = &samples[k.saturating_sub(1)];
+        p.robot.positions(&prev.q, &mut before);
+        p.robot.positions(&s.q, &mut after);
+        obs.on_step(&StepView {
+            step: k,
+            t: s.t,
+            region: 0,
+            before: &prev.q,
+            after: &s.q,
+            points_before: &before,
+            points_after: &after,
+            u: &prev.u,
+            dt: s.t - prev.t,
+        });
+    }
+    Ok(obs.verdict())
+}
+
+/// The rows a run adds to every control step beyond its safe set, each a copy of the
+/// problem's own (a provider keeps per-step state): the self-collision pairs and the floor of a
+/// URDF robot, and a per-body plan's sets.
+#[derive(Clone, Debug)]
+pub struct RunRows<const D: usize> {
+    /// The self-collision rows ([`Problem::self_collision`]).
+    pub self_pairs: Option<crate::control::SelfCollision<D>>,
+    /// The floor the base stands on ([`Problem::floor`]).
+    pub floor: Option<crate::control::Floor<D>>,
+    /// Each group's set on every segment of a per-body plan.
+    pub per_body: Option<crate::control::PerBodySets<D>>,
+}
+
+/// Most providers a run has ([`RunRows`]).
+pub const MAX_PROVIDERS: usize = 3;
+
+impl<const D: usize> RunRows<D> {
+    /// The providers as the filter and the step guard take them (on the stack: no
+    /// allocation, so a control loop may call this every step).
+    pub fn providers(
+        &mut self,
+    ) -> arrayvec::ArrayVec<&mut dyn crate::control::ConstraintProvider<D>, MAX_PROVIDERS> {
+        let mut out = arrayvec::ArrayVec::new();
+        if let Some(sc) = self.self_pairs.as_mut() {
+            out.push(sc as &mut dyn crate::control::ConstraintProvider<D>);
+        }
+        if let Some(f) = self.floor.as_mut() {
+            out.push(f as &mut dyn crate::control::ConstraintProvider<D>);
+        }
+        if let Some(s) = self.per_body.as_mut() {
+            out.push(s as &mut dyn crate::control::ConstraintProvider<D>);
+        }
+        out
+    }
+}
+
+/// The rows of a run of `plan` for `p` ([`RunRows`]). A per-body plan's rows keep a quarter of
+/// the barrier margin ([`PerBodySets::margin`](crate::control::PerBodySets::margin), where the
+/// measurements are): without one a body pressed against its set's face creeps to zero
+/// clearance, where the verifier cannot certify the motion between samples.
+pub fn run_rows<const D: usize>(p: &Problem<D>, plan: &Plan<D>) -> Result<RunRows<D>> {
+    let per_body = match &plan.per_body {
         Some(pb) => {
-            sim.nominal_in_box = true;
             let mut sets = crate::control::PerBodySets::new(pb.members.clone(), pb.sets.clone())?;
-            sets.margin = sim.barrier_margin / 4.0;
+            sets.margin = p.sim.barrier_margin / 4.0;
             Some(sets)
         }
         None => None,
     };
-    if let Some(s) = own_sets.as_mut() {
-        providers.push(s);
-    }
-    let (trajectory, report) =
-        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &sim, &mut obs)?;
-    let mut verdict = obs.verifier.verdict();
-    verdict.geometry = obs.geometry.map(|g| g.verdict());
-    Ok((trajectory, report, verdict))
+    Ok(RunRows {
+        self_pairs: p.self_collision.clone(),
+        floor: p.floor.clone(),
+        per_body,
+    })
 }
 
 /// Plans, simulates and verifies `p`; `progress(k, n)` is called on entering route region `k`.

@@ -9,3 +9,5 @@ pub mod regions;
 pub mod run;
 pub mod scan;
 pub mod scenarios;
+pub mod table;
+pub mod verify;

@@ -19,9 +19,6 @@ use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-/// Most rows read (a trajectory of a long run is about this size).
-const MAX_ROWS: usize = 1_000_000;
-
 pub fn run(scenario: &str, poses: &Path) -> CliResult<ExitCode> {
     let Scenario::D3(p) = load(Some(scenario), None)? else {
         return Err(CliError(format!(
@@ -33,78 +30,19 @@ pub fn run(scenario: &str, poses: &Path) -> CliResult<ExitCode> {
             "{scenario}: poses are checked for a URDF robot (its true collision geometry)"
         )));
     };
-    let text = safe_mra::input::read_text(poses, safe_mra::input::Kind::Table)
-        .map_err(|e| CliError(format!("{}: {e}", poses.display())))?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines
-        .next()
-        .ok_or_else(|| CliError(format!("{}: empty (no header)", poses.display())))?
-        .split(',')
-        .map(str::trim)
-        .collect();
-    let column = |name: &str| {
-        header.iter().position(|h| *h == name).ok_or_else(|| {
-            CliError(format!(
-                "{}: no column {name:?} (the columns of trajectory.csv: {})",
-                poses.display(),
-                safe_mra::report::config_columns(&p).join(", ")
-            ))
-        })
-    };
-    let base_cols: Vec<usize> = p
-        .base_names
-        .iter()
-        .map(|n| column(n))
-        .collect::<CliResult<_>>()?;
-    let joint_cols: Vec<usize> = p
-        .joint_names
-        .iter()
-        .map(|n| column(n))
-        .collect::<CliResult<_>>()?;
+    let columns = safe_mra::report::config_columns(&p);
+    let rows = super::table::read_columns(poses, &columns, &columns.join(", "))?;
+    let nb = p.base_names.len();
     let mut check = GeometryChecker::new(geometry, obstacles, f64::INFINITY);
-    let mut q = vec![0.0; joint_cols.len()];
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     let _ = writeln!(out, "row,clearance,self_clearance,self_pair");
-    for (r, line) in lines.enumerate() {
-        if r >= MAX_ROWS {
-            return Err(CliError(format!(
-                "{}: more than {MAX_ROWS} rows",
-                poses.display()
-            )));
-        }
-        if line.trim().is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let value = |c: usize| -> CliResult<f64> {
-            let f = fields.get(c).ok_or_else(|| {
-                CliError(format!(
-                    "{}: row {}: no value for column {:?}",
-                    poses.display(),
-                    r + 1,
-                    header[c]
-                ))
-            })?;
-            f.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    CliError(format!(
-                        "{}: row {}, column {:?}: {f:?} is not a finite number",
-                        poses.display(),
-                        r + 1,
-                        header[c]
-                    ))
-                })
-        };
+    for (r, row) in rows.iter().enumerate() {
         let mut base = safe_mra::geometry::Vector::<3>::zeros();
-        for (k, &c) in base_cols.iter().enumerate() {
-            base[k] = value(c)?;
+        for k in 0..nb.min(3) {
+            base[k] = row[k];
         }
-        for (j, &c) in joint_cols.iter().enumerate() {
-            q[j] = value(c)?;
-        }
-        check.check(r, false, &base, &q);
+        let q = &row[nb..];
+        check.check(r, false, &base, q);
         let (clearance, self_clearance, pair) = check.sample();
         let pair = pair
             .map(|(a, b)| {

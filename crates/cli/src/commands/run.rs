@@ -5,7 +5,7 @@ use safe_mra::figures;
 use safe_mra::pipeline::{Outcome, execute};
 use safe_mra::regions::saved::read_regions;
 use safe_mra::report::{Summary, dir_name, regions_json, summary_of, trajectory_csv};
-use safe_mra::scenario::{BUILTINS, Problem, Scenario, builtin, mra3d_with, parse, parse_file};
+use safe_mra::scenario::{Problem, Scenario, mra3d_with, parse};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -22,27 +22,11 @@ pub fn load(scenario: Option<&str>, n_ep: Option<usize>) -> CliResult<Scenario> 
         }
         return Ok(mra3d_with(n)?);
     }
-    if let Some(s) = builtin(name) {
-        return s.map_err(|e| CliError(format!("built-in {name}: {e}")));
-    }
-    if !Path::new(name).exists() && !name.contains(['/', '.']) {
-        let names: Vec<&str> = BUILTINS.iter().map(|b| b.0).collect();
-        return Err(CliError(format!(
-            "{name}: no such file and no such built-in scenario (built-ins: {})",
-            names.join(", ")
-        )));
-    }
     if name == "-" {
         let text = read_input(name, safe_mra::input::Kind::Scenario)?;
         return parse(&text).map_err(|e| CliError(format!("<stdin>: {e}")));
     }
-    parse_file(Path::new(name)).map_err(|e| match e {
-        // the file's own errors already name it
-        safe_mra::Error::Invalid { ref field, .. } if field.starts_with(name) => {
-            CliError(e.to_string())
-        }
-        e => CliError(format!("{name}: {e}")),
-    })
+    safe_mra::scenario::load(name).map_err(|e| CliError(e.to_string()))
 }
 
 /// Plans, simulates and verifies `p`, with a progress bar on stderr when `progress`.

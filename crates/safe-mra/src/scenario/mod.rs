@@ -347,6 +347,30 @@ pub fn parse_file(path: &std::path::Path) -> Result<Scenario> {
     from_file_in(toml_file(&text)?, dir.or(Some(std::path::Path::new("."))))
 }
 
+/// A built-in scenario by name ([`builtin`]), else a scenario file ([`parse_file`]). Errors
+/// name the file (or list the built-ins when `name` is neither).
+pub fn load(name: &str) -> Result<Scenario> {
+    if let Some(s) = builtin(name) {
+        return s.map_err(|e| e.within(&format!("built-in {name}")));
+    }
+    let path = std::path::Path::new(name);
+    if !path.exists() && !name.contains(['/', '.']) {
+        let names: Vec<&str> = BUILTINS.iter().map(|b| b.0).collect();
+        return Err(Error::invalid(
+            name,
+            format!(
+                "no such file and no such built-in scenario (built-ins: {})",
+                names.join(", ")
+            ),
+        ));
+    }
+    parse_file(path).map_err(|e| match e {
+        // the file's own errors already name it
+        Error::Invalid { ref field, .. } if field.starts_with(name) => e,
+        e => e.within(name),
+    })
+}
+
 fn toml_file(text: &str) -> Result<ScenarioFile> {
     toml::from_str(text).map_err(|e| {
         let msg = e.message().to_string();

@@ -381,25 +381,11 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     let n = robot.edge_points();
     let m = robot.inputs();
     let nj = robot.joint_count();
-    let n1 = m - nj;
     let mut filter = SafetyFilter::new(robot);
     let mut guard = StepGuard::new(robot);
     let mut detour_solver = TransitionSolver::new(robot);
     let unicycle = robot.base_drive() == crate::kinematics::BaseDrive::Unicycle;
-    // the input box: the settings' speeds, and the robot's own joint rate limits
-    let (mut lo, mut hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
-    for j in 0..m {
-        let lim = if j < n1 {
-            settings.max_base_speed.unwrap_or(f64::INFINITY)
-        } else {
-            settings
-                .max_joint_rate
-                .unwrap_or(f64::INFINITY)
-                .min(robot.joint_rate_limit(j - n1))
-        };
-        lo[j] = -lim;
-        hi[j] = lim;
-    }
+    let (lo, hi) = input_box(robot, settings);
     let limits = lo.iter().any(|v| v.is_finite());
     let params = FilterParams {
         alpha: settings.alpha,
@@ -627,6 +613,30 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     Ok((traj, rep))
 }
 
+/// The input box `[lo, hi]` of every control step: the settings' base speed and joint rate,
+/// and the robot's own joint rate limits (`+-inf` where none applies).
+pub fn input_box<const D: usize>(
+    robot: &impl Kinematics<D>,
+    settings: &SimSettings,
+) -> (Vec<f64>, Vec<f64>) {
+    let m = robot.inputs();
+    let n1 = m - robot.joint_count();
+    let (mut lo, mut hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
+    for j in 0..m {
+        let lim = if j < n1 {
+            settings.max_base_speed.unwrap_or(f64::INFINITY)
+        } else {
+            settings
+                .max_joint_rate
+                .unwrap_or(f64::INFINITY)
+                .min(robot.joint_rate_limit(j - n1))
+        };
+        lo[j] = -lim;
+        hi[j] = lim;
+    }
+    (lo, hi)
+}
+
 /// Every joint of `q` within `tol` of `goal`'s (an unbounded angle by its wrapped difference).
 fn joints_within<const D: usize, R: Kinematics<D>>(
     robot: &R,
@@ -647,7 +657,7 @@ fn joints_within<const D: usize, R: Kinematics<D>>(
 
 /// Scales `u` by one factor in `(0, 1]` so that it lies in the box `[lo, hi]` (a box around
 /// 0): its direction is kept.
-fn scale_into_box(u: &mut [f64], lo: &[f64], hi: &[f64]) {
+pub fn scale_into_box(u: &mut [f64], lo: &[f64], hi: &[f64]) {
     let mut s: f64 = 1.0;
     for ((v, l), h) in u.iter().zip(lo).zip(hi) {
         if *v > *h && *h > 0.0 {

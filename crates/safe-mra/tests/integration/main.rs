@@ -10,6 +10,7 @@ mod input_limits;
 mod iris_volume;
 mod loader_no_panic;
 mod mvie;
+mod online;
 mod per_body;
 mod regions;
 mod reliability;
