@@ -8,6 +8,7 @@
 //! ```
 
 mod bridge;
+mod cloud;
 mod markers;
 mod msg;
 mod node;
@@ -38,6 +39,9 @@ struct Args {
     /// Drive the scenario's own route instead of listening to the nominal topics.
     #[arg(long)]
     follow_route: bool,
+    /// A cloud's voxel on /points (m): every point an occupied cube of this side.
+    #[arg(long, default_value_t = 0.05)]
+    voxel: f64,
 }
 
 fn main() -> ExitCode {
@@ -75,6 +79,7 @@ fn run() -> Result<(), String> {
         nominal_timeout: args.nominal_timeout,
         follow_route: args.follow_route,
         domain,
+        voxel: args.voxel,
         ros,
     };
     opt.validate()?;

@@ -14,7 +14,8 @@ message!(
     Twist,
     Float64MultiArray,
     DiagnosticStatus,
-    MarkerArray
+    MarkerArray,
+    PointCloud2
 );
 
 /// builtin_interfaces/Time.
@@ -337,4 +338,40 @@ pub struct Marker {
 pub struct MarkerArray {
     /// The markers.
     pub markers: Vec<Marker>,
+}
+
+/// sensor_msgs/PointField.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PointField {
+    /// The field's name (`x`, `y`, `z`, ...).
+    pub name: String,
+    /// Its byte offset in a point.
+    pub offset: u32,
+    /// Its type: 7 FLOAT32, 8 FLOAT64 (1-6 integers).
+    pub datatype: u8,
+    /// Elements in the field.
+    pub count: u32,
+}
+
+/// sensor_msgs/PointCloud2.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PointCloud2 {
+    /// Stamp and the points' frame.
+    pub header: Header,
+    /// Rows (1 for an unordered cloud).
+    pub height: u32,
+    /// Points per row.
+    pub width: u32,
+    /// The fields of a point.
+    pub fields: Vec<PointField>,
+    /// Byte order of the data.
+    pub is_bigendian: bool,
+    /// Bytes per point.
+    pub point_step: u32,
+    /// Bytes per row.
+    pub row_step: u32,
+    /// The points.
+    pub data: Vec<u8>,
+    /// No invalid (NaN) points.
+    pub is_dense: bool,
 }

@@ -10,6 +10,7 @@
 //! | in | `/odom` (moving bases) | nav_msgs/Odometry |
 //! | in | `/safe_mra/nominal/cmd_vel` | geometry_msgs/Twist |
 //! | in | `/safe_mra/nominal/joint_velocities` | std_msgs/Float64MultiArray |
+//! | in | `/points` (optional) | sensor_msgs/PointCloud2, in the world frame |
 //! | out | `/cmd_vel` (moving bases) | geometry_msgs/Twist |
 //! | out | `/joint_velocity_controller/commands` | std_msgs/Float64MultiArray |
 //! | out | `/safe_mra/status` | diagnostic_msgs/DiagnosticStatus |
@@ -25,12 +26,20 @@
 //! synchronization with the robot is assumed), when a message lacks a joint or holds a
 //! non-finite value, and whenever the filter refuses a step ([`safe_mra::online::Refusal`]).
 //! A nominal older than `nominal_timeout` counts as zero (the planner went quiet: stop).
+//! A cloud on `/points` whose voxels may meet a safe set of the route stops the robot (level
+//! ERROR, "regrowing") while the route is regrown in the background from where the robot is,
+//! around the scenario's obstacles and the cloud's ([`Problem::with_boxes`]); the new route
+//! replaces the old when it is ready. A cloud whose voxels meet none of the sets changes
+//! nothing (the sets are still obstacle-free); a cloud in another frame than `--frame` stops
+//! the robot until one in the right frame comes (the node does not read tf).
+//!
 //! Each command is certified for three periods: the two the watchdog waits and one for the
 //! state's age and the transport.
 
 use crate::bridge::Layout;
 use crate::msg::{
-    DiagnosticStatus, Float64MultiArray, JointState, KeyValue, MarkerArray, Odometry, Twist,
+    DiagnosticStatus, Float64MultiArray, JointState, KeyValue, MarkerArray, Odometry, PointCloud2,
+    Twist,
 };
 use crate::remap::RosArgs;
 use ros2_client::dds::rustdds::mio1::{Events, Interest, Poll, Token};
@@ -39,9 +48,11 @@ use ros2_client::{
     Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
     QosProfile, Subscription,
 };
+use safe_mra::geometry::Vector;
 use safe_mra::kinematics::Config;
 use safe_mra::online::OnlineFilter;
 use safe_mra::scenario::Problem;
+use std::sync::mpsc::Receiver;
 use std::time::{Duration, Instant};
 
 /// The topics, before remapping.
@@ -62,6 +73,8 @@ pub mod topics {
     pub const STATUS: &str = "/safe_mra/status";
     /// The safe sets out.
     pub const REGIONS: &str = "/safe_mra/regions";
+    /// A point cloud in (obstacles; the route regrown around them).
+    pub const POINTS: &str = "/points";
 }
 
 /// How the node runs.
@@ -81,6 +94,8 @@ pub struct Options {
     pub follow_route: bool,
     /// DDS domain (ROS_DOMAIN_ID).
     pub domain: u16,
+    /// A cloud's voxel (m): every point an occupied cube of this side.
+    pub voxel: f64,
     /// Remappings, node name and namespace.
     pub ros: RosArgs,
 }
@@ -99,6 +114,9 @@ impl Options {
                 "--nominal-timeout must be > 0 s, got {}",
                 self.nominal_timeout
             ));
+        }
+        if !(self.voxel > 0.0 && self.voxel.is_finite()) {
+            return Err(format!("--voxel must be > 0 m, got {}", self.voxel));
         }
         if self.duration.is_some_and(|d| !(d > 0.0 && d.is_finite())) {
             return Err(format!("--duration must be > 0 s, got {:?}", self.duration));
@@ -139,6 +157,10 @@ pub struct RunSummary {
     pub latency_us: [f64; 3],
     /// The filter step alone (µs): median, 99th percentile, largest.
     pub step_us: [f64; 3],
+    /// Routes regrown around a cloud.
+    pub regrowths: usize,
+    /// The time each took, from the cloud to the new route in force (ms).
+    pub regrow_ms: Vec<f64>,
 }
 
 fn percentiles(v: &mut [f64]) -> [f64; 3] {
@@ -158,6 +180,7 @@ struct Ports {
     odom: Subscription<Odometry>,
     nominal_twist: Subscription<Twist>,
     nominal_joints: Subscription<Float64MultiArray>,
+    points: Subscription<PointCloud2>,
     cmd_vel: Publisher<Twist>,
     joint_commands: Publisher<Float64MultiArray>,
     status: Publisher<DiagnosticStatus>,
@@ -204,6 +227,8 @@ fn open(node: &mut Node, ros_args: &RosArgs) -> Result<Ports, NodeError> {
     let nominal_joints = node
         .create_subscription(&t, None)
         .map_err(ros(NOMINAL_JOINTS))?;
+    let t = topic(node, POINTS, "sensor_msgs", "PointCloud2", &listen)?;
+    let points = node.create_subscription(&t, None).map_err(ros(POINTS))?;
     let t = topic(node, CMD_VEL, "geometry_msgs", "Twist", &talk)?;
     let cmd_vel = node.create_publisher(&t, None).map_err(ros(CMD_VEL))?;
     let t = topic(node, JOINT_COMMANDS, "std_msgs", "Float64MultiArray", &talk)?;
@@ -219,6 +244,7 @@ fn open(node: &mut Node, ros_args: &RosArgs) -> Result<Ports, NodeError> {
         odom,
         nominal_twist,
         nominal_joints,
+        points,
         cmd_vel,
         joint_commands,
         status,
@@ -287,9 +313,163 @@ struct Loop<'a, const D: usize> {
     latency: Vec<f64>,
     step_time: Vec<f64>,
     shown_region: usize,
+    /// The scenario as loaded: what a route is regrown from.
+    base: Problem<D>,
+    started: Instant,
+    hold: f64,
+    /// The newest cloud's boxes, and whether a route is being regrown around them.
+    boxes: Vec<(Vector<D>, Vector<D>)>,
+    regrowing: Option<(Instant, Receiver<Regrown<D>>)>,
+    /// A cloud that came while a route was being regrown: regrown around next.
+    pending: bool,
+    /// Why the robot is held still (a route being regrown, a cloud that cannot be placed).
+    blocked: Option<String>,
+    /// To the cloud worker, and its boxes back.
+    clouds: std::sync::mpsc::Sender<PointCloud2>,
+    boxes_in: Receiver<CloudBoxes<D>>,
 }
 
+/// The cloud worker: reads each cloud's points and voxelizes them into boxes within
+/// `[lo, hi]`, the newest first (older ones waiting are dropped).
+fn cloud_worker<const D: usize>(
+    voxel: f64,
+    lo: Vector<D>,
+    hi: Vector<D>,
+) -> (
+    std::sync::mpsc::Sender<PointCloud2>,
+    Receiver<CloudBoxes<D>>,
+) {
+    let (tx, rx) = std::sync::mpsc::channel::<PointCloud2>();
+    let (btx, brx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        while let Ok(mut msg) = rx.recv() {
+            while let Ok(newer) = rx.try_recv() {
+                msg = newer;
+            }
+            let boxes = crate::cloud::points(&msg).and_then(|p| {
+                safe_mra::scenario::live_cloud_boxes(&p, voxel, &lo, &hi).map_err(|e| e.to_string())
+            });
+            if btx.send(boxes).is_err() {
+                break;
+            }
+        }
+    });
+    (tx, brx)
+}
+
+/// A cloud's boxes (lower and upper corners), or why it cannot be used.
+type CloudBoxes<const D: usize> = Result<Vec<(Vector<D>, Vector<D>)>, String>;
+
+/// A regrown route: the problem with the cloud's obstacles and its plan, or why not.
+type Regrown<const D: usize> = Result<(Problem<D>, safe_mra::route::Plan<D>), String>;
+
 impl<const D: usize> Loop<'_, D> {
+    /// A cloud arrived: checked for its frame here, read and voxelized by the cloud worker
+    /// (off the control loop: a large cloud must not delay a joint state's command).
+    fn on_cloud(&mut self, msg: PointCloud2) {
+        if !msg.header.frame_id.is_empty() && msg.header.frame_id != self.opt.frame {
+            self.blocked = Some(format!(
+                "a cloud in frame {:?}, not {:?}: its obstacles cannot be placed (the node does not read tf)",
+                msg.header.frame_id, self.opt.frame
+            ));
+            return;
+        }
+        let _ = self.clouds.send(msg);
+    }
+
+    /// The cloud worker's boxes: a new route around them when they may meet a set of the route
+    /// in force.
+    fn poll_clouds(&mut self, now: Instant) {
+        let mut newest = None;
+        while let Ok(b) = self.boxes_in.try_recv() {
+            newest = Some(b);
+        }
+        let boxes = match newest {
+            None => return,
+            Some(Err(e)) => {
+                self.blocked = Some(format!("a cloud that cannot be used: {e}"));
+                return;
+            }
+            Some(Ok(b)) => b,
+        };
+        if self
+            .blocked
+            .as_deref()
+            .is_some_and(|b| b.starts_with("a cloud"))
+        {
+            self.blocked = None;
+        }
+        let same = boxes == self.boxes;
+        self.boxes = boxes;
+        if same && self.regrowing.is_none() {
+            return;
+        }
+        let touches = self
+            .boxes
+            .iter()
+            .any(|(lo, hi)| self.filter.sets().iter().any(|s| s.may_touch_box(lo, hi)));
+        if !touches {
+            return;
+        }
+        if self.regrowing.is_some() {
+            self.pending = true;
+            return;
+        }
+        self.regrow(now);
+    }
+
+    /// Regrows the route around the newest boxes from where the robot is, in the background;
+    /// the robot is held still meanwhile.
+    fn regrow(&mut self, now: Instant) {
+        self.blocked = Some("regrowing the route around a cloud".to_string());
+        let (tx, rx) = std::sync::mpsc::channel();
+        let base = self.base.clone();
+        let boxes = self.boxes.clone();
+        let start = self.q.clone();
+        std::thread::spawn(move || {
+            let out = base
+                .with_boxes(&boxes, start)
+                .and_then(|p| safe_mra::pipeline::plan_problem(&p).map(|plan| (p, plan)))
+                .map_err(|e| e.to_string());
+            let _ = tx.send(out);
+        });
+        self.regrowing = Some((now, rx));
+    }
+
+    /// A regrown route, when one is ready, replaces the one in force.
+    fn poll_regrowth(&mut self, now: Instant) {
+        let Some((since, rx)) = &self.regrowing else {
+            return;
+        };
+        let since = *since;
+        let got = match rx.try_recv() {
+            Ok(g) => g,
+            Err(std::sync::mpsc::TryRecvError::Empty) => return,
+            Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                Err("the planner stopped without an answer".to_string())
+            }
+        };
+        self.regrowing = None;
+        match got.and_then(|(p, plan)| {
+            OnlineFilter::new(&p, &plan, self.hold).map_err(|e| e.to_string())
+        }) {
+            Ok(f) => {
+                self.filter = f;
+                self.blocked = None;
+                self.summary.regrowths += 1;
+                self.summary
+                    .regrow_ms
+                    .push(now.saturating_duration_since(since).as_secs_f64() * 1e3);
+                self.publish_regions();
+            }
+            Err(e) => self.blocked = Some(format!("no route around the cloud: {e}")),
+        }
+        if self.pending {
+            self.pending = false;
+            self.regrow(now);
+        }
+    }
+
     fn publish_commands(&mut self, u_zero: bool, yaw: f64) {
         let twist = if u_zero {
             self.joints_out.clear();
@@ -363,6 +543,14 @@ impl<const D: usize> Loop<'_, D> {
         let Some(js) = self.joint_states.msg.as_ref() else {
             return;
         };
+        if let Some(why) = self.blocked.clone() {
+            // the measured state still goes in, so a route is regrown from where the robot is
+            let odom = self.odom.msg.as_ref().filter(|_| self.layout.has_base());
+            let _ = self.layout.config(js, odom, &mut self.q);
+            self.summary.refused += 1;
+            self.stop(why, "");
+            return;
+        }
         let odom = self.odom.msg.as_ref().filter(|_| self.layout.has_base());
         if let Err(e) = self.layout.config(js, odom, &mut self.q) {
             self.summary.refused += 1;
@@ -384,6 +572,9 @@ impl<const D: usize> Loop<'_, D> {
             self.stop(e.to_string(), "");
             return;
         }
+        // a scenario's moving obstacles move in the node's time, from its start
+        self.filter
+            .set_time(woke.saturating_duration_since(self.started).as_secs_f64());
         let t0 = Instant::now();
         let rep = self.filter.step(&self.q, &self.nominal);
         let step_us = t0.elapsed().as_secs_f64() * 1e6;
@@ -446,8 +637,9 @@ pub fn run<const D: usize>(
 ) -> Result<RunSummary, NodeError> {
     opt.validate().map_err(NodeError)?;
     let period = Duration::from_secs_f64(1.0 / opt.rate);
-    let filter = OnlineFilter::new(p, plan, 3.0 * period.as_secs_f64())
-        .map_err(|e| NodeError(format!("the filter: {e}")))?;
+    let hold = 3.0 * period.as_secs_f64();
+    let filter =
+        OnlineFilter::new(p, plan, hold).map_err(|e| NodeError(format!("the filter: {e}")))?;
     let context = Context::with_options(ContextOptions::new().domain_id(opt.domain))
         .map_err(ros("DDS participant"))?;
     let node_name = NodeName::new(&opt.ros.namespace, &opt.ros.node).map_err(ros("node name"))?;
@@ -470,8 +662,11 @@ pub fn run<const D: usize>(
         .map_err(ros("poll"))?;
     reg.register(&mut ports.nominal_joints, Token(3), Interest::READABLE)
         .map_err(ros("poll"))?;
+    reg.register(&mut ports.points, Token(4), Interest::READABLE)
+        .map_err(ros("poll"))?;
     let layout = Layout::new(&p.robot, &p.joint_names, &p.start);
     let m = layout.inputs();
+    let (clouds, boxes_in) = cloud_worker(opt.voxel, p.scene.lower, p.scene.upper);
     let mut lp = Loop {
         filter,
         layout,
@@ -497,6 +692,15 @@ pub fn run<const D: usize>(
         latency: Vec::new(),
         step_time: Vec::new(),
         shown_region: usize::MAX,
+        base: p.clone(),
+        started: Instant::now(),
+        hold,
+        boxes: Vec::new(),
+        regrowing: None,
+        pending: false,
+        blocked: None,
+        clouds,
+        boxes_in,
     };
     lp.publish_regions();
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
@@ -548,6 +752,15 @@ pub fn run<const D: usize>(
             }
             tick = woke + period;
         }
+        // clouds after the joint state's command: a large one must not delay it
+        let mut cloud = Latest::new();
+        if cloud.drain(&lp.ports.points, woke)
+            && let Some(c) = cloud.msg.take()
+        {
+            lp.on_cloud(c);
+        }
+        lp.poll_clouds(woke);
+        lp.poll_regrowth(woke);
         if woke >= regions_at {
             lp.publish_regions();
             regions_at = woke + Duration::from_secs(1);

@@ -66,6 +66,7 @@ class Robot:
         self.odom_w = w("/odom", rt.Odometry)
         self.nom_twist_w = w("/safe_mra/nominal/cmd_vel", rt.Twist)
         self.nom_joints_w = w("/safe_mra/nominal/joint_velocities", rt.Float64MultiArray)
+        self.points_w = w("/points", rt.PointCloud2)
         self.cmd_r = r("/cmd_vel", rt.Twist)
         self.joint_cmd_r = r("/joint_velocity_controller/commands", rt.Float64MultiArray)
         self.status_r = r("/safe_mra/status", rt.DiagnosticStatus)
@@ -88,6 +89,17 @@ class Robot:
         odom.pose.pose.position = rt.Point(x=self.base[0], y=self.base[1], z=self.base[2])
         odom.pose.pose.orientation = yaw_quaternion(self.yaw)
         self.odom_w.write(odom)
+
+    def publish_cloud(self, t, points):
+        """A sensor's cloud (world frame): x, y, z as little-endian FLOAT32, 16-byte points."""
+        import struct
+        data = b"".join(struct.pack("<fffxxxx", *p) for p in points)
+        fields = [rt.PointField(name=n, offset=4 * k, datatype=7, count=1)
+                  for k, n in enumerate("xyz")]
+        self.points_w.write(rt.PointCloud2(
+            header=rt.Header(stamp=stamp(t), frame_id="odom"), height=1, width=len(points),
+            fields=fields, is_bigendian=False, point_step=16, row_step=16 * len(points),
+            data=list(data), is_dense=True))
 
     def publish_nominal(self, twist, rates):
         self.nom_twist_w.write(twist)

@@ -181,3 +181,24 @@ class Marker(IdlStruct, typename=_n("visualization_msgs", "Marker")):
 @dataclass
 class MarkerArray(IdlStruct, typename=_n("visualization_msgs", "MarkerArray")):
     markers: sequence[Marker] = field(default_factory=list)
+
+
+@dataclass
+class PointField(IdlStruct, typename=_n("sensor_msgs", "PointField")):
+    name: str = ""
+    offset: uint32 = 0
+    datatype: uint8 = 0
+    count: uint32 = 0
+
+
+@dataclass
+class PointCloud2(IdlStruct, typename=_n("sensor_msgs", "PointCloud2")):
+    header: Header = field(default_factory=Header)
+    height: uint32 = 0
+    width: uint32 = 0
+    fields: sequence[PointField] = field(default_factory=list)
+    is_bigendian: bool = False
+    point_step: uint32 = 0
+    row_step: uint32 = 0
+    data: sequence[uint8] = field(default_factory=list)
+    is_dense: bool = False

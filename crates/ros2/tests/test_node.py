@@ -12,6 +12,7 @@ import csv
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -30,6 +31,30 @@ SECONDS = 20.0
 # the robot's nominal, in its own frame: at the wall below the doorway (y in [2.2, 3.8])
 NOMINAL_V = (0.6, -0.35)
 NOMINAL_RATES = {"shoulder_pan_joint": 0.2, "elbow_joint": -0.1}
+# a box a sensor sees from t = 2 s on, across that course (the scenario does not know it)
+CLOUD_BOX = ((3.3, 1.4, -0.6), (3.5, 2.6, 1.2))
+CLOUD_FROM = 2.0
+
+
+def cloud_points(step=0.05):
+    (x0, y0, z0), (x1, y1, z1) = CLOUD_BOX
+    axis = lambda a, b: [a + k * step for k in range(int(round((b - a) / step)) + 1)]
+    return [(x, y, z) for x in axis(x0, x1) for y in axis(y0, y1) for z in axis(z0, z1)]
+
+
+def scenario_with_the_box(tmp):
+    """mobile_arm with the cloud's box as a known obstacle: what the motion is verified in."""
+    here = os.path.join(ROOT, "crates", "safe-mra", "scenarios")
+    with open(os.path.join(here, "mobile_arm.toml")) as f:
+        text = f.read()
+    text = text.replace('file = "mobile_arm.urdf"',
+                        f'file = "{os.path.join(here, "mobile_arm.urdf")}"')
+    (lo, hi) = CLOUD_BOX
+    text = text.replace("[robot]", f"[[obstacles]]\nmin = {list(lo)}\nmax = {list(hi)}\n\n[robot]")
+    path = os.path.join(tmp, "mobile_arm_box.toml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
 
 
 def loopback_only():
@@ -82,6 +107,7 @@ def session(tmp_path_factory):
             robot.publish_nominal(nominal, rates)
             robot.publish_state(0.0)
         rows, latency, missed = [], [], 0
+        cloud = cloud_points()
         steps = int(SECONDS * RATE)
         t0 = time.perf_counter()
         for k in range(steps):
@@ -97,6 +123,9 @@ def session(tmp_path_factory):
                 missed += 1
             else:
                 latency.append(lat)
+            # the sensor's cloud, twice a second, between the robot's states
+            if t >= CLOUD_FROM and k % int(RATE / 2) == 0:
+                robot.publish_cloud(t, cloud)
             vx, vy, wz = robot.world_velocity()
             rows.append([t, *robot.base, robot.yaw, *robot.q, vx, vy, wz, *robot.rates])
             robot.integrate(vx, vy, wz, PERIOD)
@@ -120,7 +149,8 @@ def session(tmp_path_factory):
         w.writerow(["t", "base_x", "base_y", "base_z", "base_yaw", *joint_cols]
                    + [f"u_{j}" for j in range(m)])
         w.writerows(rows)
-    verify = subprocess.run([CLI, "verify", "mobile_arm", motion], capture_output=True, text=True)
+    verify = subprocess.run([CLI, "verify", scenario_with_the_box(tmp), motion],
+                            capture_output=True, text=True)
     return dict(robot=robot, rows=rows, latency=latency, missed=missed, summary=summary,
                 verify=verify, last_state=last_state, names=names, start=start)
 
@@ -151,7 +181,7 @@ def test_the_closed_loop_is_verified_safe_and_the_collision_course_stopped(sessi
     # the filtered robot moved along it, and stopped short of the wall
     first, last = session["rows"][0], session["rows"][-1]
     assert last[1] - first[1] > 1.0, "the base hardly moved: the test would prove nothing"
-    assert last[1] < 4.4, f"the base went through the wall: x = {last[1]}"
+    assert last[1] < CLOUD_BOX[0][0], f"the base went into the cloud's box: x = {last[1]}"
     print(f"\nfinal base ({last[1]:.3f}, {last[2]:.3f}); verifier: {verdict}")
 
 
@@ -173,6 +203,16 @@ def test_every_state_is_answered_within_a_millisecond_at_the_99th_percentile(ses
     assert s["latency_us"][1] <= 1000.0
 
 
+def test_a_cloud_across_the_course_regrows_the_route_and_the_robot_keeps_clear(session):
+    s = session["summary"]
+    assert s["regrowths"] >= 1, s
+    got = session["robot"].got
+    held = [m for _, m in got.status if m.level == 2 and "regrowing" in m.message]
+    assert held, "the robot was not held while the route was regrown"
+    print(f"\nroute regrown {s['regrowths']} time(s) around the cloud: {s['regrow_ms']} ms")
+    # the verifier knows the box (scenario_with_the_box): see the closed-loop test
+
+
 def test_stale_inputs_give_zero_velocities_within_two_periods(session):
     last = session["last_state"]
     got = session["robot"].got
@@ -183,11 +223,14 @@ def test_stale_inputs_give_zero_velocities_within_two_periods(session):
     delay = max(zero_twist[0], zero_joints[0]) - last
     print(f"\nzero velocities {delay * 1e3:.2f} ms after the last state (2 periods: "
           f"{2 * PERIOD * 1e3:.0f} ms)")
-    # two periods, and the transport and the robot's polling (1 ms)
-    assert delay <= 2 * PERIOD + 1e-3
     stale = [m for t, m in got.status if t > last and m.level == 2 and "stale" in m.message]
     assert stale, "the status never said the inputs were stale"
     assert "joint_states" in stale[0].message
+    # the node zeroes them the moment the last state is two periods old (its own clock) ...
+    age_ms = float(re.search(r"joint_states \(([0-9.]+) ms old\)", stale[0].message).group(1))
+    assert 2 * PERIOD * 1e3 < age_ms <= 2 * PERIOD * 1e3 + 1.0, stale[0].message
+    # ... and the robot has them within the two periods and both ways' transport (3 ms)
+    assert delay <= 2 * PERIOD + 3e-3
 
 
 def test_every_message_decodes_in_an_independent_reader(session):

@@ -73,6 +73,27 @@ impl<const D: usize> SafeSet<D> for RouteSet<D> {
     }
 }
 
+impl<const D: usize> RouteSet<D> {
+    /// Whether the box `[lo, hi]` may meet the set: `false` only when it certainly does not (a
+    /// polytope: every corner of the box beyond one face; an ellipsoid: their bounding boxes
+    /// apart). A set this says `false` of for every new obstacle is still obstacle-free.
+    pub fn may_touch_box(&self, lo: &Vector<D>, hi: &Vector<D>) -> bool {
+        match self {
+            RouteSet::Polytope(p) => !p.normals.iter().zip(&p.offsets).any(|(a, b)| {
+                // the box's corner least beyond the face: the smallest a . v over the box
+                let least: f64 = (0..D)
+                    .map(|k| a[k] * if a[k] > 0.0 { lo[k] } else { hi[k] })
+                    .sum();
+                least > *b
+            }),
+            RouteSet::Ellipsoid(e) => {
+                let (elo, ehi) = e.bounding_box();
+                (0..D).all(|k| lo[k] <= ehi[k] && elo[k] <= hi[k])
+            }
+        }
+    }
+}
+
 /// Why a step's command is zero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Refusal {
@@ -194,6 +215,13 @@ impl<const D: usize> OnlineFilter<D> {
             u: vec![0.0; m],
             robot,
         })
+    }
+
+    /// The scenario time of the coming steps (s): where its moving obstacles are.
+    pub fn set_time(&mut self, t: f64) {
+        for pr in self.rows.providers().iter_mut() {
+            pr.at_time(t);
+        }
     }
 
     /// The robot.

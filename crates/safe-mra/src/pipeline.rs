@@ -176,6 +176,8 @@ struct Checking<'a, 'p, const D: usize> {
     /// configuration, not from the simulator's edge points), with its two pose buffers
     own: Option<(PaperFk, Vec<Vector<D>>, Vec<Vector<D>>)>,
     problem: &'a Problem<D>,
+    /// moving obstacles, checked at each step's time
+    moving: Option<crate::verify::moving::MovingCheck<'a, D>>,
     accel: Vec<f64>,
     eps: Vec<f64>,
     limits: Vec<[f64; 2]>,
@@ -195,6 +197,13 @@ impl<'a, 'p, const D: usize> Checking<'a, 'p, D> {
             own: PaperFk::of(&p.file.robot)
                 .map(|fk| (fk, Vec::with_capacity(n), Vec::with_capacity(n))),
             problem: p,
+            moving: (!p.moving.is_empty()).then(|| {
+                crate::verify::moving::MovingCheck::new(
+                    &p.moving,
+                    p.bodies.iter().map(|b| (b.a, b.b, b.radius)).collect(),
+                    p.sim.max_base_speed.unwrap_or(f64::INFINITY),
+                )
+            }),
             accel: vec![0.0; n],
             eps: vec![0.0; n],
             limits: (0..p.robot.joint_count())
@@ -207,6 +216,7 @@ impl<'a, 'p, const D: usize> Checking<'a, 'p, D> {
     fn verdict(self) -> Verdict {
         let mut verdict = self.verifier.verdict();
         verdict.geometry = self.geometry.map(|g| g.verdict());
+        verdict.moving = self.moving.map(|m| m.verdict());
         verdict
     }
 }
@@ -240,6 +250,11 @@ impl<const D: usize> Observer<D> for Checking<'_, '_, D> {
                 *e = a * s.dt * s.dt / 8.0;
             }
             self.verifier.check_motion(before, after, &self.eps);
+        } else {
+            self.eps.iter_mut().for_each(|e| *e = 0.0);
+        }
+        if let Some(m) = self.moving.as_mut() {
+            m.check(s.t, s.dt, before, after, &self.eps);
         }
     }
 }
@@ -336,10 +351,12 @@ pub struct RunRows<const D: usize> {
     pub floor: Option<crate::control::Floor<D>>,
     /// Each group's set on every segment of a per-body plan.
     pub per_body: Option<crate::control::PerBodySets<D>>,
+    /// The moving obstacles' time-varying rows ([`Problem::moving`]).
+    pub moving: Option<crate::control::MovingObstacles<D>>,
 }
 
 /// Most providers a run has ([`RunRows`]).
-pub const MAX_PROVIDERS: usize = 3;
+pub const MAX_PROVIDERS: usize = 4;
 
 impl<const D: usize> RunRows<D> {
     /// The providers as the filter and the step guard take them (on the stack: no
@@ -356,6 +373,9 @@ impl<const D: usize> RunRows<D> {
         }
         if let Some(s) = self.per_body.as_mut() {
             out.push(s as &mut dyn crate::control::ConstraintProvider<D>);
+        }
+        if let Some(m) = self.moving.as_mut() {
+            out.push(m as &mut dyn crate::control::ConstraintProvider<D>);
         }
         out
     }
@@ -374,10 +394,26 @@ pub fn run_rows<const D: usize>(p: &Problem<D>, plan: &Plan<D>) -> Result<RunRow
         }
         None => None,
     };
+    // every body against every moving obstacle, keeping the barrier margin
+    let moving = (!p.moving.is_empty()).then(|| {
+        let bodies = p
+            .bodies
+            .iter()
+            .map(|b| crate::control::Capsule {
+                a: b.a,
+                b: b.b,
+                radius: b.radius,
+            })
+            .collect();
+        let mut m = crate::control::MovingObstacles::new(bodies, p.moving.clone(), p.sim.alpha);
+        m.margin = p.sim.barrier_margin;
+        m
+    });
     Ok(RunRows {
         self_pairs: p.self_collision.clone(),
         floor: p.floor.clone(),
         per_body,
+        moving,
     })
 }
 

@@ -147,6 +147,15 @@ pub struct Summary {
     pub joint_limit_steps: usize,
     /// The largest distance a joint was outside its limits (rad or m; 0: always inside).
     pub max_joint_limit_excess: f64,
+    /// With moving obstacles: the smallest clearance of any body from one, over the motion
+    /// (a lower bound between samples; `null` without moving obstacles).
+    pub moving_min_clearance: Option<f64>,
+    /// Contacts with a moving obstacle that are not excused (the run is then unsafe; see
+    /// `verify::moving` for what is excused).
+    pub moving_contacts: usize,
+    /// Contacts excused: an obstacle faster than the robot can flee ran into it while it stood
+    /// still or moved away.
+    pub moving_contacts_excused: usize,
     /// The filter's timing.
     pub qp: Qp,
     /// Steps the sampled-data guard scaled.
@@ -217,6 +226,13 @@ impl Summary {
                 num(self.min_self_clearance)
             ));
         }
+        if self.moving_contacts > 0 {
+            why.push(format!(
+                "the independent check found {} steps where a moving obstacle touched the robot it could have avoided (min clearance {} m)",
+                self.moving_contacts,
+                num(self.moving_min_clearance)
+            ));
+        }
         if self.sideways_steps > 0 {
             why.push(format!(
                 "the independent check found {} steps where the two-wheeled base moved sideways (by up to {} m)",
@@ -225,6 +241,7 @@ impl Summary {
             ));
         }
         if self.collisions == 0
+            && self.moving_contacts == 0
             && self.sideways_steps == 0
             && self.joint_limit_steps == 0
             && self.true_geometry_collisions == 0
@@ -307,6 +324,13 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
             .flatten(),
         joint_limit_steps: o.verdict.joint_limit_steps,
         max_joint_limit_excess: o.verdict.max_joint_limit_excess,
+        moving_min_clearance: o
+            .verdict
+            .moving
+            .as_ref()
+            .and_then(|m| finite(m.min_clearance_continuous)),
+        moving_contacts: o.verdict.moving.as_ref().map_or(0, |m| m.contacts),
+        moving_contacts_excused: o.verdict.moving.as_ref().map_or(0, |m| m.excused),
         qp: Qp {
             median_us: o.report.qp_median_us,
             max_us: o.report.qp_max_us,

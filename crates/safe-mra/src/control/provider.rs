@@ -72,6 +72,9 @@ pub trait ConstraintProvider<const D: usize> {
     /// The simulation has entered route region `region` (the rows from now on are that
     /// region's). Default: nothing.
     fn enter(&mut self, _region: usize) {}
+    /// The time of the coming step (s): rows of a moving world depend on it, and
+    /// [`certify`](Self::certify) takes the held step from it. Default: nothing.
+    fn at_time(&mut self, _t: f64) {}
 }
 
 /// The rows a provider keeps for one step, each findable by its stable key (keys are

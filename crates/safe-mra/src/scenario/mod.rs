@@ -25,8 +25,10 @@
 
 mod builtin;
 pub mod moveit;
+pub mod moving;
 mod robot;
 mod sensors;
+pub use sensors::live_cloud_boxes;
 
 pub use builtin::{BUILTINS, builtin, mra3d_with};
 pub use robot::{JointSpec, MAX_EDGE_POINTS, ModelKind, RobotSpec};
@@ -194,6 +196,15 @@ pub struct ObstacleSpec {
     /// objects' boxes, cylinders and spheres as obstacles ([`moveit::read_scene`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub moveit: Option<String>,
+    /// A sphere (a moving obstacle when it has `motion`; [`moving`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sphere: Option<moving::SphereSpec>,
+    /// A capsule (a person, an arm; [`moving`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capsule: Option<moving::CapsuleSpec>,
+    /// How a `sphere` or `capsule` moves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<moving::MotionSpec>,
 }
 
 /// A rigid transform: `translation`, then roll-pitch-yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`,
@@ -311,6 +322,9 @@ pub struct Problem<const D: usize> {
     /// lower face ([`floor_of`]): rows for every other point, and the regions grown down to
     /// hold the carried bodies. `None`: the lower face bounds every body, as before.
     pub floor: Option<crate::control::Floor<D>>,
+    /// Obstacles that move (spheres and capsules, [`moving`]): kept away by the controller's
+    /// time-varying rows and checked by the verifier at every step's time.
+    pub moving: Vec<crate::control::MovingObstacle<D>>,
     /// Route settings.
     pub route: RouteSettings,
     /// Simulation settings.
@@ -559,6 +573,10 @@ pub fn scene_of<const D: usize>(
             }
             continue;
         }
+        if moving::is_moving_shape(o) || o.motion.is_some() {
+            // the controller's moving-obstacle rows, not the regions' ([`moving`])
+            continue;
+        }
         let sensor = o.cloud.is_some() || o.map.is_some();
         if !sensor && (o.voxel.is_some() || o.transform.is_some() || o.height.is_some()) {
             return Err(Error::invalid(
@@ -626,6 +644,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         ));
     }
     let (mut scene, verify_obstacles) = scene_of::<D>(&file.workspace, &file.obstacles, dir)?;
+    let moving = moving::moving_obstacles::<D>(&file.obstacles)?;
     let built = file.robot.build_robot::<D>(dir)?;
     // each body its own radius: the regions keep the smallest from obstacles, and every edge
     // point stays as much deeper inside its safe set as its widest body exceeds that
@@ -891,6 +910,7 @@ fn build<const D: usize>(file: ScenarioFile, dir: Option<&std::path::Path>) -> R
         _ => None,
     };
     Ok(Problem {
+        moving,
         floor,
         geometry,
         warnings,

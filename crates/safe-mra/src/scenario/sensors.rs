@@ -155,3 +155,58 @@ pub(crate) fn obstacles<const D: usize>(
         })
         .collect())
 }
+
+/// The boxes covering a live point cloud (world frame; cubes of side `voxel` around the
+/// points, merged, clipped to the workspace `[lo, hi]`), as a sensor reports it while the
+/// robot runs (the ROS 2 node's `/points`).
+pub fn live_cloud_boxes<const D: usize>(
+    points: &[[f64; 3]],
+    voxel: f64,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> Result<Vec<(Vector<D>, Vector<D>)>> {
+    voxel::cloud_boxes(points, voxel, lo, hi).map_err(|e| Error::invalid("cloud.voxel", e))
+}
+
+impl<const D: usize> super::Problem<D> {
+    /// This problem with `boxes` (a live cloud's, [`live_cloud_boxes`]) as obstacles too, for
+    /// the controller, the planner and the verifier alike, started from `start` (where the
+    /// robot is): what a route is regrown for when a sensor sees something new. Saved regions
+    /// and explicit seeds are dropped (neither was checked against the new obstacles); the
+    /// route is seeded afresh.
+    pub fn with_boxes(
+        &self,
+        boxes: &[(Vector<D>, Vector<D>)],
+        start: crate::kinematics::Config<D>,
+    ) -> Result<Self> {
+        if self.verify_obstacles.len() + boxes.len() > super::MAX_OBSTACLES {
+            return Err(Error::invalid(
+                "cloud",
+                format!(
+                    "{} boxes with the scene's {} obstacles: at most {} in all",
+                    boxes.len(),
+                    self.verify_obstacles.len(),
+                    super::MAX_OBSTACLES
+                ),
+            ));
+        }
+        let mut p = self.clone();
+        for (k, (a, b)) in boxes.iter().enumerate() {
+            p.scene.add_box(*a, *b, &format!("cloud.boxes[{k}]"))?;
+            let v = crate::verify::VerifyObstacle::from_box(*a, *b);
+            if let Some((_, obstacles)) = p.geometry.as_mut() {
+                obstacles.push(crate::verify::geometry::GeometryObstacle::new(
+                    v.vertices()
+                        .iter()
+                        .map(|x| Vector3::from_fn(|k, _| if k < D { x[k] } else { 0.0 }))
+                        .collect(),
+                ));
+            }
+            p.verify_obstacles.push(v);
+        }
+        p.start = start;
+        p.regions = None;
+        p.seeds = None;
+        Ok(p)
+    }
+}

@@ -565,6 +565,9 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         if settings.nominal_in_box {
             scale_into_box(&mut nominal, &lo, &hi);
         }
+        for pr in providers.iter_mut() {
+            pr.at_time(t);
+        }
         let t0 = Instant::now();
         let mut out = filter.filter_with(robot, &q, set, providers, &nominal, &params);
         if matches!(&out, Ok(o) if o.status != FilterStatus::Optimal) && params.margin > 0.0 {

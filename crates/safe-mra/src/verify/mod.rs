@@ -19,6 +19,7 @@
 //! clearance over the whole motion, computed with the same exact minimum-norm machinery.
 
 pub mod geometry;
+pub mod moving;
 pub mod paper_fk;
 
 use nalgebra::SVector;
@@ -44,6 +45,9 @@ pub struct Verdict {
     /// forward kinematics ([`geometry`]); `None` for the paper's models, whose bodies are
     /// their geometry.
     pub geometry: Option<geometry::GeometryVerdict>,
+    /// With moving obstacles: their check ([`moving`], what safety means when the world
+    /// moves); `None` without any.
+    pub moving: Option<moving::MovingVerdict>,
 }
 
 impl Verdict {
@@ -55,6 +59,7 @@ impl Verdict {
             && self.joint_limit_steps == 0
             && self.min_clearance >= 0.0
             && self.min_clearance_continuous >= 0.0
+            && self.moving.as_ref().is_none_or(|m| m.contacts == 0)
             && self.geometry.as_ref().is_none_or(|g| {
                 g.colliding_steps == 0
                     && g.min_clearance >= 0.0
@@ -476,6 +481,7 @@ impl<'a, const D: usize> Verifier<'a, D> {
                 joint_limit_steps: 0,
                 max_joint_limit_excess: 0.0,
                 geometry: None,
+                moving: None,
             },
         }
     }
@@ -588,6 +594,7 @@ pub fn verify<'a, const D: usize>(
             joint_limit_steps: 0,
             max_joint_limit_excess: 0.0,
             geometry: None,
+            moving: None,
         },
         |v| v.verdict(),
     )

@@ -9,6 +9,7 @@ mod fitted_bodies;
 mod input_limits;
 mod iris_volume;
 mod loader_no_panic;
+mod moving;
 mod mvie;
 mod online;
 mod per_body;

@@ -1,0 +1,362 @@
+//! Moving obstacles (issue 24): spheres and capsules translating along a known motion (a
+//! constant velocity, or a piecewise-linear path held after its last time), kept apart from
+//! every body of the robot by a time-varying barrier per (body, obstacle) pair:
+//!
+//! ```text
+//! h(x, t) = dist(segment_body(x), segment_obstacle(t)) - r_body - r_obstacle - margin
+//! dh/dt   = n . (v_p - v_q)            (n: from the obstacle's closest point to the body's)
+//! ```
+//!
+//! with `v_q` the obstacle's velocity. The CBF condition `dh/dt >= -alpha h` is then
+//! `n . v_p >= -alpha h + n . v_q + e`, still linear in the input: the obstacle's motion moves to
+//! the right-hand side. `e >= 0` is the robust term for a speed known only to within `e` m/s
+//! (a sensor's estimate). A provider row's right-hand side is `-alpha h_row`, so the row
+//! reports `h_row = h - (n . v_q + e) / alpha`: an obstacle coming closer tightens the row
+//! before it is near.
+//!
+//! # Between samples
+//! Over a held step of length `dt` the body's ends move by at most `D_b` (their chords; plus
+//! `A dt^2 / 8` off the chord for an acceleration bound `A`) and the obstacle by `D_o` (its
+//! motion over the step, exact). Every pair of points of the two segments then moves apart by at
+//! most `L = D_b + D_o`, so the distance at any time in the step is at least
+//! `(d(0) + d(dt) - L) / 2` (each point pair's distance is `L/dt`-Lipschitz in time: its lower
+//! envelope from both ends meets there). The guard certifies a step when that, less the bodies'
+//! radii and the margin, is `>= 0` for every pair, checked for every pair whose bounding
+//! spheres come that close.
+//!
+//! # When the robot cannot flee
+//! An obstacle faster than the robot may catch it: the QP is then infeasible and the filter
+//! stops the robot (the step guard's answer, too). What the verifier counts as safe in a moving
+//! world is in [`crate::verify::moving`].
+
+use super::provider::{Capsule, ConstraintProvider, KeptRows, ProvidedRow, closest_parameters};
+use crate::error::{Error, Result};
+use crate::geometry::Vector;
+
+/// How an obstacle translates over time.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Motion<const D: usize> {
+    /// `offset(t) = v t`.
+    Velocity(Vector<D>),
+    /// Piecewise-linear through `(t_k, offset_k)` (times increasing), held before the first
+    /// time and after the last.
+    Path(Vec<(f64, Vector<D>)>),
+}
+
+impl<const D: usize> Motion<D> {
+    /// A path through `points` (times strictly increasing, every value finite).
+    pub fn path(points: Vec<(f64, Vector<D>)>) -> Result<Self> {
+        if points.is_empty() {
+            return Err(Error::invalid("motion.path", "needs at least one point"));
+        }
+        for (k, (t, x)) in points.iter().enumerate() {
+            if !t.is_finite() || x.iter().any(|v| !v.is_finite()) {
+                return Err(Error::invalid(
+                    format!("motion.path[{k}]"),
+                    "must be finite",
+                ));
+            }
+            if k > 0 && !(*t > points[k - 1].0) {
+                return Err(Error::invalid(
+                    format!("motion.path[{k}]"),
+                    format!("time {t} does not follow {}", points[k - 1].0),
+                ));
+            }
+        }
+        Ok(Motion::Path(points))
+    }
+
+    /// The translation at time `t`.
+    pub fn offset(&self, t: f64) -> Vector<D> {
+        match self {
+            Motion::Velocity(v) => v * t,
+            Motion::Path(p) => {
+                let k = p.partition_point(|(tk, _)| *tk <= t);
+                if k == 0 {
+                    p[0].1
+                } else if k == p.len() {
+                    p[k - 1].1
+                } else {
+                    let (t0, x0) = &p[k - 1];
+                    let (t1, x1) = &p[k];
+                    x0.lerp(x1, (t - t0) / (t1 - t0))
+                }
+            }
+        }
+    }
+
+    /// The velocity at time `t` (a path's segment's; at a corner, the one after it).
+    pub fn velocity(&self, t: f64) -> Vector<D> {
+        match self {
+            Motion::Velocity(v) => *v,
+            Motion::Path(p) => {
+                let k = p.partition_point(|(tk, _)| *tk <= t);
+                if k == 0 || k == p.len() {
+                    Vector::<D>::zeros()
+                } else {
+                    let (t0, x0) = &p[k - 1];
+                    let (t1, x1) = &p[k];
+                    (x1 - x0) / (t1 - t0)
+                }
+            }
+        }
+    }
+
+    /// The largest speed the motion reaches.
+    pub fn max_speed(&self) -> f64 {
+        match self {
+            Motion::Velocity(v) => v.norm(),
+            Motion::Path(p) => p
+                .windows(2)
+                .map(|w| (w[1].1 - w[0].1).norm() / (w[1].0 - w[0].0))
+                .fold(0.0, f64::max),
+        }
+    }
+}
+
+/// A moving sphere (`a == b`) or capsule: its axis at time 0, radius and motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MovingObstacle<const D: usize> {
+    /// One end of the axis at time 0 (the centre of a sphere).
+    pub a: Vector<D>,
+    /// The other end (`a` for a sphere).
+    pub b: Vector<D>,
+    /// Radius (m).
+    pub radius: f64,
+    /// How it translates.
+    pub motion: Motion<D>,
+}
+
+impl<const D: usize> MovingObstacle<D> {
+    /// Its axis at time `t`.
+    pub fn axis_at(&self, t: f64) -> (Vector<D>, Vector<D>) {
+        let o = self.motion.offset(t);
+        (self.a + o, self.b + o)
+    }
+}
+
+/// The rows keeping every body clear of every moving obstacle (see the module docs).
+#[derive(Clone, Debug)]
+pub struct MovingObstacles<const D: usize> {
+    bodies: Vec<Capsule>,
+    obstacles: Vec<MovingObstacle<D>>,
+    /// The time of the step (s), set by the loop ([`ConstraintProvider::at_time`]).
+    t: f64,
+    /// The CBF gain the filter uses (the obstacle's term is folded into the row's `h`).
+    pub alpha: f64,
+    /// Pairs whose clearance is below this plus what the obstacle covers in a second get a
+    /// row (m).
+    pub activation: f64,
+    /// Kept between bodies and obstacles beyond their radii (m).
+    pub margin: f64,
+    /// The obstacles' speed is known to within this (m/s): the robust term.
+    pub speed_error: f64,
+    kept: KeptRows<D>,
+}
+
+impl<const D: usize> MovingObstacles<D> {
+    /// Rows between `bodies` (capsules between edge points) and `obstacles`, for a filter with
+    /// CBF gain `alpha`.
+    pub fn new(bodies: Vec<Capsule>, obstacles: Vec<MovingObstacle<D>>, alpha: f64) -> Self {
+        let keys = bodies.len() * obstacles.len();
+        MovingObstacles {
+            bodies,
+            obstacles,
+            t: 0.0,
+            alpha,
+            activation: 0.3,
+            margin: 0.0,
+            speed_error: 0.0,
+            kept: KeptRows::new(keys),
+        }
+    }
+
+    /// The obstacles.
+    pub fn obstacles(&self) -> &[MovingObstacle<D>] {
+        &self.obstacles
+    }
+
+    /// The time the rows are for.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// Clearance of body `i` from obstacle `j` at `points` and time `t` (beyond both radii),
+    /// with the closest points' parameter on the body and the direction from the obstacle.
+    fn pair(&self, i: usize, j: usize, points: &[Vector<D>], t: f64) -> (f64, f64, Vector<D>) {
+        let body = &self.bodies[i];
+        let ob = &self.obstacles[j];
+        let (q0, q1) = ob.axis_at(t);
+        let (p0, p1) = (&points[body.a], &points[body.b]);
+        let (s, u) = closest_parameters(p0, p1, &q0, &q1);
+        let w = p0.lerp(p1, s) - q0.lerp(&q1, u);
+        (w.norm() - body.radius - ob.radius, s, w)
+    }
+
+    /// The smallest clearance of any body from any obstacle at `points` and time `t` (beyond
+    /// the radii; infinite without obstacles).
+    pub fn min_clearance(&self, points: &[Vector<D>], t: f64) -> f64 {
+        let mut h = f64::INFINITY;
+        for i in 0..self.bodies.len() {
+            for j in 0..self.obstacles.len() {
+                let c = self.pair(i, j, points, t).0;
+                if !(c >= h) {
+                    h = c;
+                }
+            }
+        }
+        h
+    }
+}
+
+impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
+    fn name(&self) -> &'static str {
+        "moving obstacles"
+    }
+
+    fn kept(&self) -> &KeptRows<D> {
+        &self.kept
+    }
+
+    fn at_time(&mut self, t: f64) {
+        self.t = t;
+    }
+
+    fn update(&mut self, points: &[Vector<D>]) -> bool {
+        self.kept.clear();
+        if !(self.alpha > 0.0 && self.alpha.is_finite() && self.t.is_finite()) {
+            return false;
+        }
+        let n_ob = self.obstacles.len();
+        for i in 0..self.bodies.len() {
+            for j in 0..n_ob {
+                let (c, s, w) = self.pair(i, j, points, self.t);
+                let h = c - self.margin;
+                let v = self.obstacles[j].motion.velocity(self.t);
+                let reach = self.activation + v.norm() + self.speed_error;
+                if !h.is_finite() {
+                    return false;
+                }
+                if h > reach {
+                    continue;
+                }
+                let d = w.norm();
+                if !(d > 0.0) {
+                    // the axes meet: no direction to push (the bodies are deep in each other)
+                    return false;
+                }
+                let n = w / d;
+                let body = self.bodies[i];
+                let h_row = h - (n.dot(&v) + self.speed_error) / self.alpha;
+                let mut row = ProvidedRow::new(i * n_ob + j, h_row);
+                row.add(body.a, n * (1.0 - s));
+                row.add(body.b, n * s);
+                self.kept.push(row);
+            }
+        }
+        true
+    }
+
+    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+        let (t0, t1) = (self.t, self.t + dt);
+        for (i, body) in self.bodies.iter().enumerate() {
+            let moved = (after[body.a] - before[body.a])
+                .norm()
+                .max((after[body.b] - before[body.b]).norm());
+            let bend = accel[body.a].max(accel[body.b]) * dt * dt / 8.0;
+            for (j, ob) in self.obstacles.iter().enumerate() {
+                let drift = (ob.motion.offset(t1) - ob.motion.offset(t0)).norm();
+                let c0 = self.pair(i, j, before, t0).0;
+                let c1 = self.pair(i, j, after, t1).0;
+                let r = body.radius + ob.radius;
+                // distances between the axes at both ends, and their bound between
+                let (d0, d1) = (c0 + r, c1 + r);
+                let low = 0.5 * (d0 + d1 - moved - drift) - bend - r - self.margin;
+                if !(low >= 0.0 && c0 >= self.margin && c1 >= self.margin) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    fn person() -> MovingObstacle<3> {
+        MovingObstacle {
+            a: Vector3::new(0.0, -2.0, 0.0),
+            b: Vector3::new(0.0, -2.0, 1.7),
+            radius: 0.25,
+            motion: Motion::Velocity(Vector3::new(0.0, 1.2, 0.0)),
+        }
+    }
+
+    #[test]
+    fn a_path_is_held_before_and_after_and_linear_between() {
+        let m = Motion::path(vec![
+            (1.0, Vector3::new(0.0, 0.0, 0.0)),
+            (3.0, Vector3::new(2.0, 0.0, 0.0)),
+        ])
+        .unwrap();
+        assert_eq!(m.offset(0.0), Vector3::zeros());
+        assert_eq!(m.offset(2.0), Vector3::new(1.0, 0.0, 0.0));
+        assert_eq!(m.offset(9.0), Vector3::new(2.0, 0.0, 0.0));
+        assert_eq!(m.velocity(2.0), Vector3::new(1.0, 0.0, 0.0));
+        assert_eq!(m.velocity(5.0), Vector3::zeros());
+        assert_eq!(m.max_speed(), 1.0);
+        assert!(Motion::path(vec![(1.0, Vector3::zeros()), (1.0, Vector3::zeros())]).is_err());
+    }
+
+    #[test]
+    fn the_rows_derivative_matches_finite_differences_with_the_obstacle_moving() {
+        // a capsule body between points 0 and 1; the person walking at it
+        let bodies = vec![Capsule {
+            a: 0,
+            b: 1,
+            radius: 0.1,
+        }];
+        let mut m = MovingObstacles::new(bodies, vec![person()], 2.0);
+        m.activation = 10.0;
+        let pts = [Vector3::new(0.1, 0.0, 0.5), Vector3::new(0.4, 0.2, 1.0)];
+        let vel = [Vector3::new(0.3, -0.2, 0.1), Vector3::new(-0.1, 0.5, 0.0)];
+        m.at_time(0.7);
+        assert!(m.update(&pts));
+        let (_, h_row, terms) = m.row(0);
+        let (h, _, _) = m.pair(0, 0, &pts, 0.7);
+        // dh/dt along the motion, numerically
+        let eps = 1e-6;
+        let moved: Vec<_> = pts.iter().zip(&vel).map(|(p, v)| p + v * eps).collect();
+        let h1 = m.pair(0, 0, &moved, 0.7 + eps).0;
+        let dh = (h1 - h) / eps;
+        let robot: f64 = terms.iter().map(|t| t.g.dot(&vel[t.point])).sum();
+        // the row: robot part + alpha (h - h_row) = the whole derivative's obstacle part
+        let obstacle_part = -(h - h_row) * 2.0;
+        assert!(
+            (robot + obstacle_part - dh).abs() < 1e-5,
+            "{robot} + {obstacle_part} != {dh}"
+        );
+    }
+
+    #[test]
+    fn a_step_the_obstacle_crosses_is_not_certified() {
+        let bodies = vec![Capsule {
+            a: 0,
+            b: 0,
+            radius: 0.1,
+        }];
+        let mut m = MovingObstacles::new(bodies, vec![person()], 1.0);
+        // the robot's point at y = 0; the person from y = -2 at 1.2 m/s: at y = -0.6 after
+        // 1.17 s, past the point after 2.1 s
+        let p = [Vector3::new(0.0, 0.0, 0.5)];
+        let accel = [0.0];
+        m.at_time(1.0);
+        assert!(m.certify(&p, &p, &accel, 0.1), "still 0.45 m off at 1.1 s");
+        // from 1.2 s to 2.0 s it walks through the point: both ends may look clear
+        m.at_time(1.2);
+        assert!(!m.certify(&p, &p, &accel, 1.6));
+    }
+}
