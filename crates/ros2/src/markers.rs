@@ -84,6 +84,31 @@ fn polytope<const D: usize>(p: &Polytope<D>, m: &mut Marker) {
     m.scale.x = 0.01;
 }
 
+const CURRENT: ColorRgba = ColorRgba {
+    r: 0.1,
+    g: 0.8,
+    b: 0.2,
+    a: 0.6,
+};
+const OTHER: ColorRgba = ColorRgba {
+    r: 0.2,
+    g: 0.4,
+    b: 0.9,
+    a: 0.25,
+};
+
+/// Colours `markers` (from [`regions`]) for set `current` in force: the geometry is computed
+/// once per route, the colours on every switch.
+pub fn highlight(markers: &mut MarkerArray, current: usize) {
+    for m in markers.markers.iter_mut().skip(1) {
+        m.color = if m.id as usize == current {
+            CURRENT
+        } else {
+            OTHER
+        };
+    }
+}
+
 /// The markers of `sets` in `frame`, set `current` highlighted; the first clears earlier ones.
 pub fn regions<const D: usize>(sets: &[RouteSet<D>], current: usize, frame: &str) -> MarkerArray {
     let header = Header {
@@ -101,21 +126,7 @@ pub fn regions<const D: usize>(sets: &[RouteSet<D>], current: usize, frame: &str
             header: header.clone(),
             ns: "safe_mra_regions".into(),
             id: k as i32,
-            color: if k == current {
-                ColorRgba {
-                    r: 0.1,
-                    g: 0.8,
-                    b: 0.2,
-                    a: 0.6,
-                }
-            } else {
-                ColorRgba {
-                    r: 0.2,
-                    g: 0.4,
-                    b: 0.9,
-                    a: 0.25,
-                }
-            },
+            color: if k == current { CURRENT } else { OTHER },
             ..Default::default()
         };
         match s {
@@ -156,5 +167,10 @@ mod tests {
             assert!((got - want).abs() < 1e-9, "{s:?}");
         }
         assert!(e.color.g > e.color.b, "the set in force is green");
+        let mut b = a.clone();
+        highlight(&mut b, 0);
+        assert_eq!(b.markers[1].color, CURRENT);
+        assert_eq!(b.markers[2].color, OTHER);
+        assert_eq!(b.markers[1].points, a.markers[1].points);
     }
 }

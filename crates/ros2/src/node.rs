@@ -313,6 +313,8 @@ struct Loop<'a, const D: usize> {
     latency: Vec<f64>,
     step_time: Vec<f64>,
     shown_region: usize,
+    /// The route's markers (`None`: to be computed for a new route).
+    markers: Option<MarkerArray>,
     /// The scenario as loaded: what a route is regrown from.
     base: Problem<D>,
     started: Instant,
@@ -455,6 +457,7 @@ impl<const D: usize> Loop<'_, D> {
         }) {
             Ok(f) => {
                 self.filter = f;
+                self.markers = None;
                 self.blocked = None;
                 self.summary.regrowths += 1;
                 self.summary
@@ -618,10 +621,20 @@ impl<const D: usize> Loop<'_, D> {
         }
     }
 
+    /// The route's markers: their geometry computed when the route changes (vertex
+    /// enumeration takes milliseconds), coloured for the set in force.
     fn publish_regions(&mut self) {
         self.shown_region = self.filter.region();
-        let m = crate::markers::regions(self.filter.sets(), self.shown_region, &self.opt.frame);
-        let _ = self.ports.regions.publish(m);
+        let m = match self.markers.as_mut() {
+            Some(m) => m,
+            None => self.markers.insert(crate::markers::regions(
+                self.filter.sets(),
+                self.shown_region,
+                &self.opt.frame,
+            )),
+        };
+        crate::markers::highlight(m, self.shown_region);
+        let _ = self.ports.regions.publish(m.clone());
     }
 }
 
@@ -692,6 +705,7 @@ pub fn run<const D: usize>(
         latency: Vec::new(),
         step_time: Vec::new(),
         shown_region: usize::MAX,
+        markers: None,
         base: p.clone(),
         started: Instant::now(),
         hold,

@@ -82,13 +82,18 @@ class Robot:
         self.rates = [0.0] * len(self.q)
 
     def publish_state(self, t):
+        """The joint state, then the odometry: returns when the joint state was written (what
+        the node answers; it takes the newest odometry it has, a period old at most)."""
         h = rt.Header(stamp=stamp(t), frame_id="odom")
-        self.js_w.write(rt.JointState(header=h, name=self.names, position=list(self.q),
-                                      velocity=[], effort=[]))
+        js = rt.JointState(header=h, name=self.names, position=list(self.q), velocity=[],
+                           effort=[])
         odom = rt.Odometry(header=h, child_frame_id="base_link")
         odom.pose.pose.position = rt.Point(x=self.base[0], y=self.base[1], z=self.base[2])
         odom.pose.pose.orientation = yaw_quaternion(self.yaw)
+        sent = time.perf_counter()
+        self.js_w.write(js)
         self.odom_w.write(odom)
+        return sent
 
     def publish_cloud(self, t, points):
         """A sensor's cloud (world frame): x, y, z as little-endian FLOAT32, 16-byte points."""
@@ -123,9 +128,10 @@ class Robot:
             self.got.markers.append((now, s))
         return new_twist and new_joints
 
-    def wait_command(self, deadline):
-        """Polls until a new command is in or `deadline` (perf_counter) passes: its latency."""
-        t0 = time.perf_counter()
+    def wait_command(self, deadline, since=None):
+        """Waits until a new command is in or `deadline` (perf_counter) passes: the time from
+        `since` (default: now) to its arrival, or None."""
+        t0 = time.perf_counter() if since is None else since
         twist = joints = False
         while True:
             now = time.perf_counter()

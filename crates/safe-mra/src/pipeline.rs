@@ -343,7 +343,7 @@ pub fn verify_motion<const D: usize>(p: &Problem<D>, samples: &[Sample<D>]) -> R
 /// The rows a run adds to every control step beyond its safe set, each a copy of the
 /// problem's own (a provider keeps per-step state): the self-collision pairs and the floor of a
 /// URDF robot, and a per-body plan's sets.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct RunRows<const D: usize> {
     /// The self-collision rows ([`Problem::self_collision`]).
     pub self_pairs: Option<crate::control::SelfCollision<D>>,
@@ -394,8 +394,18 @@ pub fn run_rows<const D: usize>(p: &Problem<D>, plan: &Plan<D>) -> Result<RunRow
         }
         None => None,
     };
-    // every body against every moving obstacle, keeping the barrier margin
-    let moving = (!p.moving.is_empty()).then(|| {
+    Ok(RunRows {
+        self_pairs: p.self_collision.clone(),
+        floor: p.floor.clone(),
+        per_body,
+        moving: moving_rows(p),
+    })
+}
+
+/// The rows of `p`'s moving obstacles, if it has any: every body against every obstacle,
+/// keeping the barrier margin, with the robust term `controller.moving_speed_error`.
+pub fn moving_rows<const D: usize>(p: &Problem<D>) -> Option<crate::control::MovingObstacles<D>> {
+    (!p.moving.is_empty()).then(|| {
         let bodies = p
             .bodies
             .iter()
@@ -407,13 +417,8 @@ pub fn run_rows<const D: usize>(p: &Problem<D>, plan: &Plan<D>) -> Result<RunRow
             .collect();
         let mut m = crate::control::MovingObstacles::new(bodies, p.moving.clone(), p.sim.alpha);
         m.margin = p.sim.barrier_margin;
+        m.speed_error = p.sim.moving_speed_error;
         m
-    });
-    Ok(RunRows {
-        self_pairs: p.self_collision.clone(),
-        floor: p.floor.clone(),
-        per_body,
-        moving,
     })
 }
 

@@ -13,12 +13,11 @@
 //! of self-contact and of the floor, as a robot in closed loop is.
 
 use crate::io::{CliError, CliResult, to_json, write_file};
-use safe_mra::control::{
-    ConstraintProvider, DenseFilter, FilterParams, Floor, SafetyFilter, SelfCollision,
-};
+use safe_mra::control::{ConstraintProvider, DenseFilter, FilterParams, SafetyFilter};
 use safe_mra::kinematics::Kinematics;
 #[cfg(feature = "clarabel")]
 use safe_mra::mra_qp::{Problem, reference};
+use safe_mra::pipeline::RunRows;
 use safe_mra::testing::{FilterInstance, SplitMix, mra_instance, random_mra, robot_instance};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -86,33 +85,28 @@ fn time_batches(samples: &mut Vec<f64>, batches: usize, mut step: impl FnMut(usi
     std::hint::black_box(sink);
 }
 
-/// The constraint providers of a `--robot` bench (none for the random MRAs).
+/// The constraint providers of a `--robot` bench (none for the random MRAs): the scenario's
+/// rows as a run has them (self-collision pairs, the floor, moving obstacles at time 0).
 #[derive(Clone, Default)]
-struct Rows {
-    self_pairs: Option<SelfCollision<3>>,
-    floor: Option<Floor<3>>,
-}
+struct Rows(RunRows<3>);
 
 impl Rows {
     /// `f` with the providers as the filter takes them, without allocating.
     fn with<R>(&mut self, f: impl FnOnce(&mut [&mut dyn ConstraintProvider<3>]) -> R) -> R {
-        match (self.self_pairs.as_mut(), self.floor.as_mut()) {
-            (Some(a), Some(b)) => f(&mut [a, b]),
-            (Some(a), None) => f(&mut [a]),
-            (None, Some(b)) => f(&mut [b]),
-            (None, None) => f(&mut []),
-        }
+        f(&mut self.0.providers())
     }
 
-    /// Whether the robot at `points` is clear of itself and of the floor.
+    /// Whether the robot at `points` is clear of itself, of the floor and of the moving
+    /// obstacles.
     fn clear(&self, points: &[safe_mra::geometry::Vector<3>]) -> bool {
-        self.self_pairs
+        let r = &self.0;
+        r.self_pairs
             .as_ref()
             .is_none_or(|s| s.min_barrier(points) > 0.0)
-            && self
-                .floor
+            && r.floor.as_ref().is_none_or(|f| f.min_barrier(points) > 0.0)
+            && r.moving
                 .as_ref()
-                .is_none_or(|f| f.min_barrier(points) > 0.0)
+                .is_none_or(|m| m.min_clearance(points, 0.0) > m.margin)
     }
 }
 
@@ -319,10 +313,12 @@ fn scenario_robot(name: &str) -> CliResult<(String, safe_mra::kinematics::Robot<
             p.name.clone(),
             p.robot.clone(),
             p.start.base[2],
-            Rows {
+            Rows(RunRows {
                 self_pairs: p.self_collision.clone(),
                 floor: p.floor.clone(),
-            },
+                per_body: None,
+                moving: safe_mra::pipeline::moving_rows(&p),
+            }),
         )),
         safe_mra::scenario::Scenario::D2(_) => {
             Err(CliError(format!("--robot {name}: a 3D scenario is needed")))
@@ -440,11 +436,16 @@ pub fn run(
             (0..robot.joint_count())
                 .filter(|&j| robot.joint_limits(j)[0].is_finite())
                 .count(),
-            providers.self_pairs.as_ref().map_or(0, |s| s.pairs().len()),
-            if providers.floor.is_some() {
-                ", the floor"
-            } else {
-                ""
+            providers
+                .0
+                .self_pairs
+                .as_ref()
+                .map_or(0, |s| s.pairs().len()),
+            match (providers.0.floor.is_some(), &providers.0.moving) {
+                (true, Some(m)) => format!(", the floor, {} moving obstacles", m.obstacles().len()),
+                (false, Some(m)) => format!(", {} moving obstacles", m.obstacles().len()),
+                (true, None) => ", the floor".to_string(),
+                (false, None) => String::new(),
             }
         );
         let mut row = time_row(&instances, steps, vs_daqp, &mut providers)?;

@@ -229,11 +229,23 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
         }
         let n_ob = self.obstacles.len();
         for i in 0..self.bodies.len() {
+            let body = self.bodies[i];
+            let (pa, pb) = (&points[body.a], &points[body.b]);
+            // the body's bounding ball: a far pair is passed on one distance
+            let (bc, br) = ((pa + pb) * 0.5, (pa - pb).norm() * 0.5 + body.radius);
             for j in 0..n_ob {
+                let ob = &self.obstacles[j];
+                let off = ob.motion.offset(self.t);
+                let oc = (ob.a + ob.b) * 0.5 + off;
+                let or = (ob.a - ob.b).norm() * 0.5 + ob.radius;
+                let v = ob.motion.velocity(self.t);
+                let reach = self.activation + v.norm() + self.speed_error;
+                let gap = (bc - oc).norm() - br - or - self.margin;
+                if gap > reach {
+                    continue;
+                }
                 let (c, s, w) = self.pair(i, j, points, self.t);
                 let h = c - self.margin;
-                let v = self.obstacles[j].motion.velocity(self.t);
-                let reach = self.activation + v.norm() + self.speed_error;
                 if !h.is_finite() {
                     return false;
                 }
@@ -246,7 +258,6 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
                     return false;
                 }
                 let n = w / d;
-                let body = self.bodies[i];
                 let h_row = h - (n.dot(&v) + self.speed_error) / self.alpha;
                 let mut row = ProvidedRow::new(i * n_ob + j, h_row);
                 row.add(body.a, n * (1.0 - s));

@@ -56,6 +56,10 @@ pub struct SimSettings {
     /// Bound on each base velocity component (m/s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_base_speed: Option<f64>,
+    /// Moving obstacles' speeds are known to within this (m/s): the robust term of their
+    /// rows (default 0).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub moving_speed_error: f64,
     /// Bound on each joint rate (rad/s or m/s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_joint_rate: Option<f64>,
@@ -87,6 +91,7 @@ impl Default for SimSettings {
             waypoint_tolerance: 0.01,
             max_steps_per_region: 5000,
             max_base_speed: None,
+            moving_speed_error: 0.0,
             max_joint_rate: None,
             barrier_margin: 0.002,
             goal_joint_tolerance: None,
@@ -128,6 +133,12 @@ impl SimSettings {
         }
         if let Some(v) = self.max_joint_rate {
             positive(v, "controller.max_joint_rate")?;
+        }
+        if !(self.moving_speed_error >= 0.0 && self.moving_speed_error.is_finite()) {
+            return Err(Error::invalid(
+                "controller.moving_speed_error",
+                format!("must be >= 0 m/s, got {}", self.moving_speed_error),
+            ));
         }
         if let Some(v) = self.goal_joint_tolerance {
             positive(v, "controller.goal_joint_tolerance")?;
@@ -614,6 +625,10 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     rep.qp_median_us = times.median();
     rep.qp_max_us = times.max();
     Ok((traj, rep))
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 /// The input box `[lo, hi]` of every control step: the settings' base speed and joint rate,

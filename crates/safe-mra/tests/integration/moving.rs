@@ -1,7 +1,8 @@
 //! A world that moves (issue 24): a person (a capsule walking at 1.2 m/s) crosses the
 //! mobile_arm's way beyond the doorway (`examples/moving/mobile_arm_person.toml`). With the
 //! moving-obstacle rows the robot waits and reaches the goal, never touched; the same motion
-//! planned without them is caught by the verifier.
+//! planned without them is caught by the verifier; twenty random crossings (speeds up to the
+//! robot's) all keep the verifier's definition of safety in a moving world.
 
 use safe_mra::kinematics::{Config, Kinematics};
 use safe_mra::pipeline::{Sample, execute, verify_motion};
@@ -54,4 +55,49 @@ fn without_the_rows_the_person_walks_into_the_robot_and_the_verifier_says_so() {
     let mv = v.moving.as_ref().unwrap();
     assert!(mv.contacts > 0, "{mv:?}");
     assert!(!v.is_safe());
+}
+
+/// The person scene with a person crossing at `x`, setting off at `t0` at `speed` (north when
+/// `north`, else south), 0.25 m wide.
+fn crossing(x: f64, t0: f64, speed: f64, north: bool) -> Problem<3> {
+    let mut p = person_scene();
+    let (y0, y1) = if north { (0.4, 5.6) } else { (5.6, 0.4) };
+    let ob = &mut p.moving[0];
+    ob.a = nalgebra::Vector3::new(x, y0, -0.6);
+    ob.b = nalgebra::Vector3::new(x, y0, 1.1);
+    let t1 = t0 + (y1 - y0).abs() / speed;
+    ob.motion = safe_mra::control::Motion::path(vec![
+        (0.0, nalgebra::Vector3::zeros()),
+        (t0, nalgebra::Vector3::zeros()),
+        (t1, nalgebra::Vector3::new(0.0, y1 - y0, 0.0)),
+    ])
+    .unwrap();
+    p
+}
+
+/// Twenty random crossings (place, time, direction, speeds up to the robot's 1.5 m/s): the
+/// verifier's definition of safety in a moving world holds in every run.
+#[test]
+fn twenty_random_crossings_never_end_in_a_contact_the_robot_could_avoid() {
+    let mut rng = safe_mra::testing::SplitMix::new(2024);
+    let (mut reached, mut excused, mut worst) = (0, 0, f64::INFINITY);
+    for k in 0..20 {
+        let (x, t0) = (rng.range(5.0, 6.6), rng.range(3.0, 12.0));
+        let (speed, north) = (rng.range(0.3, 1.5), rng.uniform() < 0.5);
+        let p = crossing(x, t0, speed, north);
+        let o = execute(&p, &mut |_, _| {}).unwrap();
+        let m = o.verdict.moving.as_ref().unwrap();
+        assert_eq!(
+            m.contacts, 0,
+            "crossing {k} (x {x:.2}, from {t0:.1} s at {speed:.2} m/s): {m:?}"
+        );
+        assert!(o.verdict.is_safe(), "crossing {k}: {:?}", o.verdict);
+        reached += usize::from(o.report.reached_goal());
+        excused += m.excused;
+        worst = worst.min(m.min_clearance_continuous);
+    }
+    println!(
+        "20 crossings: {reached} reached the goal, 0 contacts, {excused} excused, closest {worst:.3} m"
+    );
+    assert!(reached >= 18, "{reached} of 20 reached the goal");
 }
