@@ -12,6 +12,7 @@ mod cloud;
 mod markers;
 mod msg;
 mod node;
+mod realtime;
 mod remap;
 
 use clap::Parser;
@@ -39,6 +40,10 @@ struct Args {
     /// Drive the scenario's own route instead of listening to the nominal topics.
     #[arg(long)]
     follow_route: bool,
+    /// Run the control loop and the DDS threads under SCHED_FIFO at this priority (1-99;
+    /// needs CAP_SYS_NICE), as a real-time control loop runs.
+    #[arg(long)]
+    realtime: Option<i32>,
     /// A cloud's voxel on /points (m): every point an occupied cube of this side.
     #[arg(long, default_value_t = 0.05)]
     voxel: f64,
@@ -80,6 +85,7 @@ fn run() -> Result<(), String> {
         follow_route: args.follow_route,
         domain,
         voxel: args.voxel,
+        realtime: args.realtime,
         ros,
     };
     opt.validate()?;

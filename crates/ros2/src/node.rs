@@ -94,6 +94,8 @@ pub struct Options {
     pub follow_route: bool,
     /// DDS domain (ROS_DOMAIN_ID).
     pub domain: u16,
+    /// Run the loop and the DDS threads under SCHED_FIFO at this priority.
+    pub realtime: Option<i32>,
     /// A cloud's voxel (m): every point an occupied cube of this side.
     pub voxel: f64,
     /// Remappings, node name and namespace.
@@ -113,6 +115,12 @@ impl Options {
             return Err(format!(
                 "--nominal-timeout must be > 0 s, got {}",
                 self.nominal_timeout
+            ));
+        }
+        if self.realtime.is_some_and(|p| !(1..=99).contains(&p)) {
+            return Err(format!(
+                "--realtime {:?}: a SCHED_FIFO priority is 1 to 99",
+                self.realtime
             ));
         }
         if !(self.voxel > 0.0 && self.voxel.is_finite()) {
@@ -344,6 +352,7 @@ fn cloud_worker<const D: usize>(
     let (tx, rx) = std::sync::mpsc::channel::<PointCloud2>();
     let (btx, brx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
+        crate::realtime::background();
         while let Ok(mut msg) = rx.recv() {
             while let Ok(newer) = rx.try_recv() {
                 msg = newer;
@@ -429,6 +438,7 @@ impl<const D: usize> Loop<'_, D> {
         let boxes = self.boxes.clone();
         let start = self.q.clone();
         std::thread::spawn(move || {
+            crate::realtime::background();
             let out = base
                 .with_boxes(&boxes, start)
                 .and_then(|p| safe_mra::pipeline::plan_problem(&p).map(|plan| (p, plan)))
@@ -653,6 +663,10 @@ pub fn run<const D: usize>(
     let hold = 3.0 * period.as_secs_f64();
     let filter =
         OnlineFilter::new(p, plan, hold).map_err(|e| NodeError(format!("the filter: {e}")))?;
+    // before the DDS participant, so its threads inherit the policy
+    if let Some(prio) = opt.realtime {
+        crate::realtime::fifo(prio).map_err(NodeError)?;
+    }
     let context = Context::with_options(ContextOptions::new().domain_id(opt.domain))
         .map_err(ros("DDS participant"))?;
     let node_name = NodeName::new(&opt.ros.namespace, &opt.ros.node).map_err(ros("node name"))?;

@@ -8,18 +8,26 @@ filter certified; the record (trajectory.csv's columns) is what `safe-mra verify
 Only loopback is addressed: run it in a network namespace of its own (`unshare -n`)."""
 
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
-from cyclonedds.core import (InstanceState, Policy, Qos, ReadCondition, SampleState, ViewState,
-                             WaitSet)
-from cyclonedds.domain import DomainParticipant
-from cyclonedds.pub import DataWriter
-from cyclonedds.sub import DataReader
-from cyclonedds.topic import Topic
-from cyclonedds.util import duration
+# re-announce this participant every second (Cyclone's default is 30 s): the node, started
+# first, then finds the robot at once instead of at the next announcement
+os.environ.setdefault(
+    "CYCLONEDDS_URI",
+    "<CycloneDDS><Domain><Discovery><SPDPInterval>1s</SPDPInterval></Discovery></Domain></CycloneDDS>",
+)
 
-import ros_types as rt
+from cyclonedds.core import (  # noqa: E402
+    InstanceState, Policy, Qos, ReadCondition, SampleState, ViewState, WaitSet)
+from cyclonedds.domain import DomainParticipant  # noqa: E402
+from cyclonedds.pub import DataWriter  # noqa: E402
+from cyclonedds.sub import DataReader  # noqa: E402
+from cyclonedds.topic import Topic  # noqa: E402
+from cyclonedds.util import duration  # noqa: E402
+
+import ros_types as rt  # noqa: E402
 
 
 def yaw_quaternion(yaw):

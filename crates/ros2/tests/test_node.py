@@ -94,7 +94,11 @@ def session(tmp_path_factory):
     start = start_state(tmp)
     joint_cols = [c for c in start if c.startswith("q_")]
     names = [c[2:] for c in joint_cols]
-    node = subprocess.Popen([NODE, "mobile_arm", "--rate", str(RATE), "--voxel", str(VOXEL)],
+    # SAFE_MRA_ROS2_REALTIME=PRIO: the node under SCHED_FIFO (CI runs this test beside a build)
+    realtime = os.environ.get("SAFE_MRA_ROS2_REALTIME")
+    extra = ["--realtime", realtime] if realtime else []
+    node = subprocess.Popen([NODE, "mobile_arm", "--rate", str(RATE), "--voxel", str(VOXEL),
+                             *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     robot = Robot(base=[float(start[c]) for c in ("base_x", "base_y", "base_z")],
                   yaw=float(start["base_yaw"]), joint_names=names,
