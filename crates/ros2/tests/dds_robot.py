@@ -118,23 +118,28 @@ class Robot:
         self.nom_twist_w.write(twist)
         self.nom_joints_w.write(rt.Float64MultiArray(data=list(rates)))
 
-    def take(self, now):
-        """Everything that arrived; whether a new command (both topics) is in."""
-        new_twist = new_joints = False
+    def _take_commands(self, now):
+        """The commands that arrived: whether a twist and whether joint rates came."""
+        twist = joints = False
         for s in self.cmd_r.take(100):
             self.got.cmd_vel.append((now, s))
             self.twist = s
-            new_twist = True
+            twist = True
         for s in self.joint_cmd_r.take(100):
             self.got.joints.append((now, s))
             if len(s.data) == len(self.rates):
                 self.rates = list(s.data)
-            new_joints = True
+            joints = True
+        return twist, joints
+
+    def take(self, now):
+        """Everything that arrived; whether a new command (both topics) is in."""
+        twist, joints = self._take_commands(now)
         for s in self.status_r.take(100):
             self.got.status.append((now, s))
         for s in self.markers_r.take(10):
             self.got.markers.append((now, s))
-        return new_twist and new_joints
+        return twist and joints
 
     def wait_command(self, deadline, since=None):
         """Waits until a new command is in or `deadline` (perf_counter) passes: the time from
@@ -143,15 +148,8 @@ class Robot:
         twist = joints = False
         while True:
             now = time.perf_counter()
-            for s in self.cmd_r.take(100):
-                self.got.cmd_vel.append((now, s))
-                self.twist = s
-                twist = True
-            for s in self.joint_cmd_r.take(100):
-                self.got.joints.append((now, s))
-                if len(s.data) == len(self.rates):
-                    self.rates = list(s.data)
-                joints = True
+            t, j = self._take_commands(now)
+            twist, joints = twist or t, joints or j
             if twist and joints:
                 return now - t0
             if now >= deadline:

@@ -34,14 +34,7 @@ fn point_segment<const D: usize>(
     a: &SVector<f64, D>,
     b: &SVector<f64, D>,
 ) -> f64 {
-    let d = b - a;
-    let len2 = d.norm_squared();
-    let s = if len2 > 0.0 {
-        ((x - a).dot(&d) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (x - (a + d * s)).norm()
+    (x - a.lerp(b, point_parameter(x, a, b))).norm()
 }
 
 /// A certified lower bound on the distance between segments `[p0, p1]` and `[q0, q1]`, and
