@@ -14,7 +14,7 @@ mod sampled;
 pub use dense::DenseFilter;
 pub use filter::{FilterConstraint, FilterOutput, FilterParams, FilterStatus, SafetyFilter};
 pub use floor::Floor;
-pub use moving::{Motion, MovingObstacle, MovingObstacles};
+pub use moving::{Motion, MovingObstacle, MovingObstacles, MovingShape};
 pub use nominal::proportional;
 pub use per_body::PerBodySets;
 pub use provider::{Capsule, ConstraintProvider, KeptRows, ProvidedRow, SelfCollision};

@@ -114,25 +114,155 @@ impl<const D: usize> Motion<D> {
     }
 }
 
-/// A moving sphere (`a == b`) or capsule: its axis at time 0, radius and motion.
+/// The shape of a moving obstacle at time 0.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MovingShape<const D: usize> {
+    /// A capsule of `radius` around the segment `[a, b]` (a sphere when `a == b`).
+    Capsule {
+        /// One end of the axis (the centre of a sphere).
+        a: Vector<D>,
+        /// The other end.
+        b: Vector<D>,
+        /// Radius (m).
+        radius: f64,
+    },
+    /// An axis-aligned box `[min, max]` (a box sliding across a table); it translates, never
+    /// turns, so it stays axis-aligned.
+    Box {
+        /// Lower corner.
+        min: Vector<D>,
+        /// Upper corner.
+        max: Vector<D>,
+    },
+}
+
+/// A moving obstacle: its shape at time 0 and how it translates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MovingObstacle<const D: usize> {
-    /// One end of the axis at time 0 (the centre of a sphere).
-    pub a: Vector<D>,
-    /// The other end (`a` for a sphere).
-    pub b: Vector<D>,
-    /// Radius (m).
-    pub radius: f64,
+    /// The shape at time 0.
+    pub shape: MovingShape<D>,
     /// How it translates.
     pub motion: Motion<D>,
 }
 
 impl<const D: usize> MovingObstacle<D> {
-    /// Its axis at time `t`.
-    pub fn axis_at(&self, t: f64) -> (Vector<D>, Vector<D>) {
-        let o = self.motion.offset(t);
-        (self.a + o, self.b + o)
+    /// A capsule of `radius` around `[a, b]` (a sphere when `a == b`).
+    pub fn capsule(a: Vector<D>, b: Vector<D>, radius: f64, motion: Motion<D>) -> Self {
+        MovingObstacle {
+            shape: MovingShape::Capsule { a, b, radius },
+            motion,
+        }
     }
+
+    /// The axis-aligned box `[min, max]`.
+    pub fn aabb(min: Vector<D>, max: Vector<D>, motion: Motion<D>) -> Self {
+        MovingObstacle {
+            shape: MovingShape::Box { min, max },
+            motion,
+        }
+    }
+
+    /// The radius around the shape's core (a capsule's; 0 for a box).
+    pub fn radius(&self) -> f64 {
+        match &self.shape {
+            MovingShape::Capsule { radius, .. } => *radius,
+            MovingShape::Box { .. } => 0.0,
+        }
+    }
+
+    /// The ends of the core at time `t`: a capsule's axis, a box's lower and upper corners.
+    pub fn core_at(&self, t: f64) -> (Vector<D>, Vector<D>) {
+        let o = self.motion.offset(t);
+        match &self.shape {
+            MovingShape::Capsule { a, b, .. } => (a + o, b + o),
+            MovingShape::Box { min, max } => (min + o, max + o),
+        }
+    }
+
+    /// The centre and radius of a ball holding the whole obstacle at time `t`.
+    pub fn bounding_ball(&self, t: f64) -> (Vector<D>, f64) {
+        let (p, q) = self.core_at(t);
+        ((p + q) * 0.5, (q - p).norm() * 0.5 + self.radius())
+    }
+
+    /// The point of the obstacle's core closest to the segment `[p0, p1]`: the segment's
+    /// parameter and the core's point.
+    fn closest_to(&self, p0: &Vector<D>, p1: &Vector<D>, t: f64) -> (f64, Vector<D>) {
+        let (c0, c1) = self.core_at(t);
+        match &self.shape {
+            MovingShape::Capsule { .. } => {
+                let (s, u) = closest_parameters(p0, p1, &c0, &c1);
+                (s, c0.lerp(&c1, u))
+            }
+            MovingShape::Box { .. } => segment_box_closest(p0, p1, &c0, &c1),
+        }
+    }
+}
+
+/// The point of the segment `[p0, p1]` closest to the box `[lo, hi]`: its parameter `s` and the
+/// box's point nearest to it. Exact: the squared distance from `p(s)` to the box is convex and
+/// piecewise quadratic in `s`, quadratic between the (at most `2 D`) parameters where `p(s)`
+/// crosses a face's plane, so the minimum is the best of each piece's own minimum. On a segment
+/// that meets the box, a parameter inside it (distance 0).
+pub fn segment_box_closest<const D: usize>(
+    p0: &Vector<D>,
+    p1: &Vector<D>,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> (f64, Vector<D>) {
+    // the pieces' ends: 0, 1 and every face-plane crossing between (at most 2 D + 2 of them,
+    // on the stack: the planar and spatial cases)
+    const { assert!(D <= 3, "boxes in at most three dimensions") };
+    let d = p1 - p0;
+    let mut cuts = [0.0_f64; 8];
+    let mut n = 0;
+    for k in 0..D {
+        if d[k] != 0.0 {
+            for face in [lo[k], hi[k]] {
+                let s = (face - p0[k]) / d[k];
+                if s > 0.0 && s < 1.0 {
+                    cuts[n] = s;
+                    n += 1;
+                }
+            }
+        }
+    }
+    cuts[n] = 0.0;
+    cuts[n + 1] = 1.0;
+    let cuts = &mut cuts[..n + 2];
+    cuts.sort_unstable_by(f64::total_cmp);
+    let gap2 = |s: f64| {
+        let x = p0 + d * s;
+        (x - x.sup(lo).inf(hi)).norm_squared()
+    };
+    let (mut best_s, mut best) = (0.0, gap2(0.0));
+    for w in cuts.windows(2) {
+        let (s0, s1) = (w[0], w[1]);
+        // on the piece, each axis is below, inside or above its slab throughout: the squared
+        // gap is sum_k (p0_k + d_k s - face_k)^2 over the axes outside
+        let mid = p0 + d * (0.5 * (s0 + s1));
+        let (mut a, mut b) = (0.0, 0.0);
+        for k in 0..D {
+            let face = if mid[k] < lo[k] {
+                lo[k]
+            } else if mid[k] > hi[k] {
+                hi[k]
+            } else {
+                continue;
+            };
+            a += d[k] * d[k];
+            b += d[k] * (p0[k] - face);
+        }
+        let s = if a > 0.0 { (-b / a).clamp(s0, s1) } else { s0 };
+        for s in [s, s1] {
+            let g = gap2(s);
+            if g < best {
+                (best_s, best) = (s, g);
+            }
+        }
+    }
+    let x = p0 + d * best_s;
+    (best_s, x.sup(lo).inf(hi))
 }
 
 /// The rows keeping every body clear of every moving obstacle (see the module docs).
@@ -186,11 +316,10 @@ impl<const D: usize> MovingObstacles<D> {
     fn pair(&self, i: usize, j: usize, points: &[Vector<D>], t: f64) -> (f64, f64, Vector<D>) {
         let body = &self.bodies[i];
         let ob = &self.obstacles[j];
-        let (q0, q1) = ob.axis_at(t);
         let (p0, p1) = (&points[body.a], &points[body.b]);
-        let (s, u) = closest_parameters(p0, p1, &q0, &q1);
-        let w = p0.lerp(p1, s) - q0.lerp(&q1, u);
-        (w.norm() - body.radius - ob.radius, s, w)
+        let (s, q) = ob.closest_to(p0, p1, t);
+        let w = p0.lerp(p1, s) - q;
+        (w.norm() - body.radius - ob.radius(), s, w)
     }
 
     /// The smallest clearance of any body from any obstacle at `points` and time `t` (beyond
@@ -235,9 +364,7 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
             let (bc, br) = ((pa + pb) * 0.5, (pa - pb).norm() * 0.5 + body.radius);
             for j in 0..n_ob {
                 let ob = &self.obstacles[j];
-                let off = ob.motion.offset(self.t);
-                let oc = (ob.a + ob.b) * 0.5 + off;
-                let or = (ob.a - ob.b).norm() * 0.5 + ob.radius;
+                let (oc, or) = ob.bounding_ball(self.t);
                 let v = ob.motion.velocity(self.t);
                 let reach = self.activation + v.norm() + self.speed_error;
                 let gap = (bc - oc).norm() - br - or - self.margin;
@@ -279,7 +406,7 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
                 let drift = (ob.motion.offset(t1) - ob.motion.offset(t0)).norm();
                 let c0 = self.pair(i, j, before, t0).0;
                 let c1 = self.pair(i, j, after, t1).0;
-                let r = body.radius + ob.radius;
+                let r = body.radius + ob.radius();
                 // distances between the axes at both ends, and their bound between
                 let (d0, d1) = (c0 + r, c1 + r);
                 let low = 0.5 * (d0 + d1 - moved - drift) - bend - r - self.margin;
@@ -298,12 +425,84 @@ mod tests {
     use nalgebra::Vector3;
 
     fn person() -> MovingObstacle<3> {
-        MovingObstacle {
-            a: Vector3::new(0.0, -2.0, 0.0),
-            b: Vector3::new(0.0, -2.0, 1.7),
-            radius: 0.25,
-            motion: Motion::Velocity(Vector3::new(0.0, 1.2, 0.0)),
+        MovingObstacle::capsule(
+            Vector3::new(0.0, -2.0, 0.0),
+            Vector3::new(0.0, -2.0, 1.7),
+            0.25,
+            Motion::Velocity(Vector3::new(0.0, 1.2, 0.0)),
+        )
+    }
+
+    /// A box sliding along x at 0.5 m/s.
+    fn sliding_box() -> MovingObstacle<3> {
+        MovingObstacle::aabb(
+            Vector3::new(-1.0, -0.2, 0.0),
+            Vector3::new(-0.7, 0.2, 0.3),
+            Motion::Velocity(Vector3::new(0.5, 0.0, 0.0)),
+        )
+    }
+
+    #[test]
+    fn the_segment_box_distance_matches_the_hull_distance_of_wolfes_algorithm() {
+        // the verifier's Minkowski-difference distance (another method) on random pairs
+        let mut rng = crate::rng::SplitMix::new(11);
+        let (lo, hi) = (Vector3::new(-0.3, -0.2, -0.1), Vector3::new(0.4, 0.1, 0.5));
+        let corners: Vec<Vector3<f64>> = (0..8)
+            .map(|c| Vector3::from_fn(|k, _| if c >> k & 1 == 1 { hi[k] } else { lo[k] }))
+            .collect();
+        let mut touching = 0;
+        for _ in 0..3000 {
+            let mut v = || Vector3::from_fn(|_, _| rng.range(-1.0, 1.0));
+            let (p0, p1) = (v(), v());
+            let (s, q) = segment_box_closest(&p0, &p1, &lo, &hi);
+            let mine = (p0.lerp(&p1, s) - q).norm();
+            let wolfe = crate::verify::hull_pair_distance(&[p0, p1], &corners);
+            assert!((mine - wolfe).abs() < 1e-9, "{mine} vs {wolfe}");
+            assert!(
+                (q - q.sup(&lo).inf(&hi)).norm() == 0.0,
+                "the point is in the box"
+            );
+            touching += usize::from(mine == 0.0);
         }
+        assert!(touching > 100, "segments through the box tried too");
+        // a point segment, and one parallel to a face
+        let (s, q) = segment_box_closest(
+            &Vector3::new(1.0, 0.0, 0.0),
+            &Vector3::new(1.0, 0.0, 0.0),
+            &lo,
+            &hi,
+        );
+        assert_eq!((s, q), (0.0, Vector3::new(0.4, 0.0, 0.0)));
+        let (p0, p1) = (Vector3::new(-1.0, 0.5, 0.2), Vector3::new(1.0, 0.5, 0.2));
+        let (s, q) = segment_box_closest(&p0, &p1, &lo, &hi);
+        assert!(((p0.lerp(&p1, s) - q).norm() - 0.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_sliding_boxs_row_matches_finite_differences() {
+        let bodies = vec![Capsule {
+            a: 0,
+            b: 1,
+            radius: 0.05,
+        }];
+        let mut m = MovingObstacles::new(bodies, vec![sliding_box()], 3.0);
+        m.activation = 10.0;
+        let pts = [Vector3::new(0.1, 0.3, 0.5), Vector3::new(0.5, -0.1, 0.7)];
+        let vel = [Vector3::new(-0.3, 0.2, 0.1), Vector3::new(0.1, 0.4, -0.2)];
+        m.at_time(1.1);
+        assert!(m.update(&pts));
+        let (_, h_row, terms) = m.row(0);
+        let (h, _, _) = m.pair(0, 0, &pts, 1.1);
+        let eps = 1e-6;
+        let moved: Vec<_> = pts.iter().zip(&vel).map(|(p, v)| p + v * eps).collect();
+        let dh = (m.pair(0, 0, &moved, 1.1 + eps).0 - h) / eps;
+        let robot: f64 = terms.iter().map(|t| t.g.dot(&vel[t.point])).sum();
+        let obstacle_part = -(h - h_row) * 3.0;
+        assert!(
+            (robot + obstacle_part - dh).abs() < 1e-5,
+            "{robot} + {obstacle_part} != {dh}"
+        );
+        assert!(obstacle_part < 0.0, "the box slides toward the body");
     }
 
     #[test]

@@ -25,7 +25,7 @@
 //! obstacle's displacement, so the clearance over the step is at least
 //! `(d(0) + d(dt) - L) / 2 - r`.
 
-use crate::control::MovingObstacle;
+use crate::control::{MovingObstacle, MovingShape};
 use nalgebra::SVector;
 
 /// Distance from `x` to the segment `[a, b]`.
@@ -45,7 +45,54 @@ pub fn segment_distance<const D: usize>(
     q0: &SVector<f64, D>,
     q1: &SVector<f64, D>,
 ) -> (f64, SVector<f64, D>) {
-    let f = |s: f64| point_segment(&p0.lerp(p1, s), q0, q1);
+    distance_along(p0, p1, |x| point_segment(x, q0, q1))
+}
+
+/// Distance from `x` to the box `[lo, hi]`.
+fn point_box<const D: usize>(
+    x: &SVector<f64, D>,
+    lo: &SVector<f64, D>,
+    hi: &SVector<f64, D>,
+) -> f64 {
+    let mut g2 = 0.0;
+    for k in 0..D {
+        let g = (lo[k] - x[k]).max(x[k] - hi[k]).max(0.0);
+        g2 += g * g;
+    }
+    g2.sqrt()
+}
+
+/// A certified lower bound on the distance between the segment `[p0, p1]` and the obstacle's
+/// core at time `t` (a capsule's axis, a box), with the segment's point where it is reached
+/// (approximately) and the core's point nearest to that.
+pub fn core_distance<const D: usize>(
+    p0: &SVector<f64, D>,
+    p1: &SVector<f64, D>,
+    ob: &MovingObstacle<D>,
+    t: f64,
+) -> (f64, SVector<f64, D>, SVector<f64, D>) {
+    let (c0, c1) = ob.core_at(t);
+    match ob.shape {
+        MovingShape::Capsule { .. } => {
+            let (d, p) = segment_distance(p0, p1, &c0, &c1);
+            (d, p, c0.lerp(&c1, point_parameter(&p, &c0, &c1)))
+        }
+        MovingShape::Box { .. } => {
+            let (d, p) = distance_along(p0, p1, |x| point_box(x, &c0, &c1));
+            (d, p, p.sup(&c0).inf(&c1))
+        }
+    }
+}
+
+/// A certified lower bound on `min_s dist(p0 + s (p1 - p0))` for the distance `dist` to a
+/// convex set (1-Lipschitz and convex, so convex along the segment), and the segment's point
+/// where it is reached (approximately).
+fn distance_along<const D: usize>(
+    p0: &SVector<f64, D>,
+    p1: &SVector<f64, D>,
+    dist: impl Fn(&SVector<f64, D>) -> f64,
+) -> (f64, SVector<f64, D>) {
+    let f = |s: f64| dist(&p0.lerp(p1, s));
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     let g = (5.0_f64.sqrt() - 1.0) / 2.0;
     let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
@@ -141,20 +188,14 @@ impl<'a, const D: usize> MovingCheck<'a, D> {
                 0.0
             };
             for ob in self.obstacles {
-                let axis = |t: f64| {
-                    let o = ob.motion.offset(t);
-                    (ob.a + o, ob.b + o)
-                };
-                let rr = r + ob.radius;
-                let (q0, q1) = axis(t);
-                let (d1, p) = segment_distance(&after[a], &after[b], &q0, &q1);
+                let rr = r + ob.radius();
+                let (d1, p, qc) = core_distance(&after[a], &after[b], ob, t);
                 let c1 = d1 - rr;
                 let fast = ob.motion.max_speed() > self.flee_speed;
                 self.verdict.min_clearance = self.verdict.min_clearance.min(c1);
                 let mut low = c1;
                 if dt > 0.0 {
-                    let (q0b, q1b) = axis(t - dt);
-                    let d0 = segment_distance(&before[a], &before[b], &q0b, &q1b).0;
+                    let d0 = core_distance(&before[a], &before[b], ob, t - dt).0;
                     let drift = (ob.motion.offset(t) - ob.motion.offset(t - dt)).norm();
                     let bend = eps[a].max(eps[b]);
                     low = low.min(0.5 * (d0 + d1 - moved - drift) - bend - rr);
@@ -169,10 +210,6 @@ impl<'a, const D: usize> MovingCheck<'a, D> {
                     // did the robot move into it? its closest point's velocity toward the
                     // obstacle over the step (its chord), or any motion between samples
                     let toward = if dt > 0.0 {
-                        let qc = {
-                            let s = point_parameter(&p, &q0, &q1);
-                            q0.lerp(&q1, s)
-                        };
                         let n = (p - qc).normalize();
                         let s = point_parameter(&p, &after[a], &after[b]);
                         let v = (after[a] - before[a]).lerp(&(after[b] - before[b]), s) / dt;
@@ -246,11 +283,9 @@ mod tests {
 
     #[test]
     fn a_fast_obstacle_hitting_a_standing_robot_is_excused_a_slow_one_is_not() {
-        let ob = |speed: f64| MovingObstacle {
-            a: Vector3::new(0.0, -1.0, 0.0),
-            b: Vector3::new(0.0, -1.0, 0.0),
-            radius: 0.2,
-            motion: Motion::Velocity(Vector3::new(0.0, speed, 0.0)),
+        let ob = |speed: f64| {
+            let c = Vector3::new(0.0, -1.0, 0.0);
+            MovingObstacle::capsule(c, c, 0.2, Motion::Velocity(Vector3::new(0.0, speed, 0.0)))
         };
         let p = [Vector3::new(0.0, 0.0, 0.0)];
         for (speed, excused) in [(2.0, true), (0.5, false)] {

@@ -2,27 +2,64 @@
 //! mobile_arm's way beyond the doorway (`examples/moving/mobile_arm_person.toml`). With the
 //! moving-obstacle rows the robot waits and reaches the goal, never touched; the same motion
 //! planned without them is caught by the verifier; twenty random crossings (speeds up to the
-//! robot's) all keep the verifier's definition of safety in a moving world.
+//! robot's) all keep the verifier's definition of safety in a moving world. A box sliding
+//! across a table (`examples/moving/mobile_arm_sliding_box.toml`) holds the arm back until it
+//! has passed; without the rows the box runs into the arm.
 
 use safe_mra::kinematics::{Config, Kinematics};
 use safe_mra::pipeline::{Sample, execute, verify_motion};
 use safe_mra::scenario::{Problem, Scenario, parse_file};
 use std::path::PathBuf;
 
-fn person_scene() -> Problem<3> {
+fn example(name: &str) -> Problem<3> {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/moving/mobile_arm_person.toml");
+        .join("../../examples/moving")
+        .join(name);
     let Scenario::D3(p) = parse_file(&path).unwrap() else {
         panic!("3D expected")
     };
     *p
 }
 
+fn person_scene() -> Problem<3> {
+    example("mobile_arm_person.toml")
+}
+
+fn sliding_box_scene() -> Problem<3> {
+    example("mobile_arm_sliding_box.toml")
+}
+
 #[test]
 fn the_person_never_touches_the_robot_and_the_goal_is_reached() {
-    let p = person_scene();
+    never_touched_and_reached(&person_scene());
+}
+
+#[test]
+fn the_sliding_box_holds_the_arm_back_and_the_goal_is_reached_after() {
+    let p = sliding_box_scene();
+    assert!(matches!(
+        p.moving[0].shape,
+        safe_mra::control::MovingShape::Box { .. }
+    ));
+    let steps = never_touched_and_reached(&p);
+    // without the box the reach takes under half the time: the arm waited for it
+    let mut empty = p.clone();
+    empty.moving.clear();
+    let free = execute(&empty, &mut |_, _| {}).unwrap();
+    assert!(free.report.reached_goal());
+    println!("{steps} steps with the box, {} without", free.report.steps);
+    assert!(steps > 2 * free.report.steps);
+}
+
+#[test]
+fn without_the_rows_the_box_runs_into_the_arm_and_the_verifier_says_so() {
+    caught_without_the_rows(&sliding_box_scene());
+}
+
+/// Runs `p`: the goal is reached with no contact, excused or not; the number of steps.
+fn never_touched_and_reached(p: &Problem<3>) -> usize {
     assert_eq!(p.moving.len(), 1);
-    let o = execute(&p, &mut |_, _| {}).unwrap();
+    let o = execute(p, &mut |_, _| {}).unwrap();
     let m = o.verdict.moving.as_ref().expect("the moving check ran");
     println!(
         "{} steps, moving clearance {:.4} m, contacts {}, excused {}",
@@ -32,11 +69,16 @@ fn the_person_never_touches_the_robot_and_the_goal_is_reached() {
     assert_eq!((m.contacts, m.excused), (0, 0));
     assert!(m.min_clearance_continuous >= 0.0);
     assert!(o.verdict.is_safe(), "{:?}", o.verdict);
+    o.report.steps
 }
 
 #[test]
 fn without_the_rows_the_person_walks_into_the_robot_and_the_verifier_says_so() {
-    let with = person_scene();
+    caught_without_the_rows(&person_scene());
+}
+
+/// `with` planned and run without its moving obstacles, then verified with them: unsafe.
+fn caught_without_the_rows(with: &Problem<3>) {
     let mut without = with.clone();
     without.moving.clear();
     let o = execute(&without, &mut |_, _| {}).unwrap();
@@ -51,7 +93,7 @@ fn without_the_rows_the_person_walks_into_the_robot_and_the_verifier_says_so() {
             u: tr.u[(k + 1).min(tr.len() - 1) * m..((k + 1).min(tr.len() - 1) + 1) * m].to_vec(),
         })
         .collect();
-    let v = verify_motion(&with, &samples).unwrap();
+    let v = verify_motion(with, &samples).unwrap();
     let mv = v.moving.as_ref().unwrap();
     assert!(mv.contacts > 0, "{mv:?}");
     assert!(!v.is_safe());
@@ -63,8 +105,11 @@ fn crossing(x: f64, t0: f64, speed: f64, north: bool) -> Problem<3> {
     let mut p = person_scene();
     let (y0, y1) = if north { (0.4, 5.6) } else { (5.6, 0.4) };
     let ob = &mut p.moving[0];
-    ob.a = nalgebra::Vector3::new(x, y0, -0.6);
-    ob.b = nalgebra::Vector3::new(x, y0, 1.1);
+    ob.shape = safe_mra::control::MovingShape::Capsule {
+        a: nalgebra::Vector3::new(x, y0, -0.6),
+        b: nalgebra::Vector3::new(x, y0, 1.1),
+        radius: 0.25,
+    };
     let t1 = t0 + (y1 - y0).abs() / speed;
     ob.motion = safe_mra::control::Motion::path(vec![
         (0.0, nalgebra::Vector3::zeros()),
