@@ -185,16 +185,20 @@ impl<const D: usize> MovingObstacle<D> {
         ((p + q) * 0.5, (q - p).norm() * 0.5 + self.radius())
     }
 
-    /// The point of the obstacle's core closest to the segment `[p0, p1]`: the segment's
-    /// parameter and the core's point.
-    fn closest_to(&self, p0: &Vector<D>, p1: &Vector<D>, t: f64) -> (f64, Vector<D>) {
-        let (c0, c1) = self.core_at(t);
+    /// The point of the obstacle's core (its ends `c0`, `c1` at some time, [`Self::core_at`])
+    /// closest to the segment `[p0, p1]`: the segment's parameter and the core's point.
+    fn closest_to(
+        &self,
+        p0: &Vector<D>,
+        p1: &Vector<D>,
+        (c0, c1): &(Vector<D>, Vector<D>),
+    ) -> (f64, Vector<D>) {
         match &self.shape {
             MovingShape::Capsule { .. } => {
-                let (s, u) = closest_parameters(p0, p1, &c0, &c1);
-                (s, c0.lerp(&c1, u))
+                let (s, u) = closest_parameters(p0, p1, c0, c1);
+                (s, c0.lerp(c1, u))
             }
-            MovingShape::Box { .. } => segment_box_closest(p0, p1, &c0, &c1),
+            MovingShape::Box { .. } => segment_box_closest(p0, p1, c0, c1),
         }
     }
 }
@@ -265,17 +269,38 @@ pub fn segment_box_closest<const D: usize>(
     (best_s, x.sup(lo).inf(hi))
 }
 
+/// Where an obstacle is at the step's time: computed once per step ([`MovingObstacles::at_time`])
+/// for all the bodies.
+#[derive(Clone, Copy, Debug)]
+struct ObstacleNow<const D: usize> {
+    /// The core's ends.
+    core: (Vector<D>, Vector<D>),
+    /// Its bounding ball.
+    center: Vector<D>,
+    ball: f64,
+    /// Its velocity.
+    v: Vector<D>,
+    /// Its speed.
+    speed: f64,
+    /// How far from its centre a body's ball may be and still get a row: its ball, the
+    /// activation distance, the margin and what it may close in `1 / alpha` seconds (set by
+    /// [`ConstraintProvider::update`]).
+    reach: f64,
+}
+
 /// The rows keeping every body clear of every moving obstacle (see the module docs).
 #[derive(Clone, Debug)]
 pub struct MovingObstacles<const D: usize> {
     bodies: Vec<Capsule>,
     obstacles: Vec<MovingObstacle<D>>,
+    /// each obstacle at `t`
+    now: Vec<ObstacleNow<D>>,
     /// The time of the step (s), set by the loop ([`ConstraintProvider::at_time`]).
     t: f64,
     /// The CBF gain the filter uses (the obstacle's term is folded into the row's `h`).
     pub alpha: f64,
-    /// Pairs whose clearance is below this plus what the obstacle covers in a second get a
-    /// row (m).
+    /// A pair gets a row when its clearance, or its row's `h` (the clearance less what the
+    /// obstacle closes in `1 / alpha` seconds), is below this (m).
     pub activation: f64,
     /// Kept between bodies and obstacles beyond their radii (m).
     pub margin: f64,
@@ -289,8 +314,9 @@ impl<const D: usize> MovingObstacles<D> {
     /// CBF gain `alpha`.
     pub fn new(bodies: Vec<Capsule>, obstacles: Vec<MovingObstacle<D>>, alpha: f64) -> Self {
         let keys = bodies.len() * obstacles.len();
-        MovingObstacles {
+        let mut m = MovingObstacles {
             bodies,
+            now: Vec::with_capacity(obstacles.len()),
             obstacles,
             t: 0.0,
             alpha,
@@ -298,7 +324,9 @@ impl<const D: usize> MovingObstacles<D> {
             margin: 0.0,
             speed_error: 0.0,
             kept: KeptRows::new(keys),
-        }
+        };
+        m.at_time(0.0);
+        m
     }
 
     /// The obstacles.
@@ -314,10 +342,21 @@ impl<const D: usize> MovingObstacles<D> {
     /// Clearance of body `i` from obstacle `j` at `points` and time `t` (beyond both radii),
     /// with the closest points' parameter on the body and the direction from the obstacle.
     fn pair(&self, i: usize, j: usize, points: &[Vector<D>], t: f64) -> (f64, f64, Vector<D>) {
+        self.pair_with(i, j, points, &self.obstacles[j].core_at(t))
+    }
+
+    /// [`Self::pair`] with the obstacle's core at the time given.
+    fn pair_with(
+        &self,
+        i: usize,
+        j: usize,
+        points: &[Vector<D>],
+        core: &(Vector<D>, Vector<D>),
+    ) -> (f64, f64, Vector<D>) {
         let body = &self.bodies[i];
         let ob = &self.obstacles[j];
         let (p0, p1) = (&points[body.a], &points[body.b]);
-        let (s, q) = ob.closest_to(p0, p1, t);
+        let (s, q) = ob.closest_to(p0, p1, core);
         let w = p0.lerp(p1, s) - q;
         (w.norm() - body.radius - ob.radius(), s, w)
     }
@@ -349,6 +388,19 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
 
     fn at_time(&mut self, t: f64) {
         self.t = t;
+        self.now.clear();
+        for ob in &self.obstacles {
+            let (center, ball) = ob.bounding_ball(t);
+            let v = ob.motion.velocity(t);
+            self.now.push(ObstacleNow {
+                core: ob.core_at(t),
+                center,
+                ball,
+                v,
+                speed: v.norm(),
+                reach: f64::INFINITY,
+            });
+        }
     }
 
     fn update(&mut self, points: &[Vector<D>]) -> bool {
@@ -357,35 +409,39 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
             return false;
         }
         let n_ob = self.obstacles.len();
+        let (alpha, e) = (self.alpha, self.speed_error);
+        let near = self.margin + self.activation;
+        for now in self.now.iter_mut() {
+            now.reach = now.ball + near + (now.speed + e) / alpha;
+        }
         for i in 0..self.bodies.len() {
             let body = self.bodies[i];
             let (pa, pb) = (&points[body.a], &points[body.b]);
             // the body's bounding ball: a far pair is passed on one distance
             let (bc, br) = ((pa + pb) * 0.5, (pa - pb).norm() * 0.5 + body.radius);
             for j in 0..n_ob {
-                let ob = &self.obstacles[j];
-                let (oc, or) = ob.bounding_ball(self.t);
-                let v = ob.motion.velocity(self.t);
-                let reach = self.activation + v.norm() + self.speed_error;
-                let gap = (bc - oc).norm() - br - or - self.margin;
-                if gap > reach {
+                let now = &self.now[j];
+                // the row's h is at least the balls' gap less what the obstacle may close
+                // (compared squared: no root for the pairs passed)
+                let far = br + now.reach;
+                if (bc - now.center).norm_squared() > far * far {
                     continue;
                 }
-                let (c, s, w) = self.pair(i, j, points, self.t);
+                let (c, s, w) = self.pair_with(i, j, points, &now.core);
                 let h = c - self.margin;
                 if !h.is_finite() {
                     return false;
                 }
-                if h > reach {
-                    continue;
-                }
                 let d = w.norm();
                 if !(d > 0.0) {
-                    // the axes meet: no direction to push (the bodies are deep in each other)
+                    // the cores meet: no direction to push (the bodies are deep in each other)
                     return false;
                 }
                 let n = w / d;
-                let h_row = h - (n.dot(&v) + self.speed_error) / self.alpha;
+                let h_row = h - (n.dot(&now.v) + e) / alpha;
+                if h.min(h_row) > self.activation {
+                    continue;
+                }
                 let mut row = ProvidedRow::new(i * n_ob + j, h_row);
                 row.add(body.a, n * (1.0 - s));
                 row.add(body.b, n * s);
