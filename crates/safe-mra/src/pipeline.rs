@@ -11,6 +11,8 @@
 //! assert_eq!(o.verdict.colliding_steps, 0);
 //! ```
 
+pub mod regrowth;
+
 use crate::error::Result;
 use crate::geometry::Vector;
 use crate::kinematics::Kinematics;
@@ -264,22 +266,54 @@ pub fn bodies<const D: usize>(p: &Problem<D>) -> Vec<Body> {
     p.bodies.clone()
 }
 
-/// Runs Algorithm 1 on an existing plan and verifies every step.
+/// Runs Algorithm 1 on an existing plan and verifies every step. With moving obstacles the
+/// route ahead is regrown online ([`regrowth`]): the run goes on from where the robot stands
+/// along each new route, the verifier checking the whole motion against the real world.
 pub fn simulate_and_verify<const D: usize>(
     p: &Problem<D>,
     plan: &Plan<D>,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<(Trajectory<D>, SimReport, Verdict)> {
     let mut obs = Checking::new(p, progress);
+    if p.moving.is_empty() {
+        let (trajectory, report) = simulate_segment(p, plan, &p.start, &p.sim, &mut obs)?;
+        return Ok((trajectory, report, obs.verdict()));
+    }
+    let mut watch = regrowth::Watch::new(p, &mut obs);
+    let (mut trajectory, mut report) = simulate_segment(p, plan, &p.start, &p.sim, &mut watch)?;
+    report.regrow_ms.append(&mut watch.regrow_ms);
+    report.regrow_failed += std::mem::take(&mut watch.failed);
+    while let (crate::sim::StopReason::Interrupted, Some((p2, plan2, q))) =
+        (&report.stop, watch.regrown.take())
+    {
+        let mut sim = p.sim;
+        sim.start_time = report.sim_time_s;
+        sim.start_step = report.steps;
+        let (more, mut rep) = simulate_segment(&p2, &plan2, &q, &sim, &mut watch)?;
+        rep.regrow_ms.append(&mut watch.regrow_ms);
+        rep.regrow_failed += std::mem::take(&mut watch.failed);
+        trajectory.append(more);
+        report.append(rep);
+    }
+    drop(watch);
+    Ok((trajectory, report, obs.verdict()))
+}
+
+/// One stretch of Algorithm 1 along `plan` from `start`, with `p`'s rows.
+fn simulate_segment<const D: usize>(
+    p: &Problem<D>,
+    plan: &Plan<D>,
+    start: &crate::kinematics::Config<D>,
+    sim: &crate::sim::SimSettings,
+    observer: &mut dyn Observer<D>,
+) -> Result<(Trajectory<D>, SimReport)> {
     let mut rows = run_rows(p, plan)?;
     let mut providers = rows.providers();
     // per-body sets: the nominal drives the path's straight segments, scaled into the input
     // box as a whole
-    let mut sim = p.sim;
+    let mut sim = *sim;
     sim.nominal_in_box |= plan.per_body.is_some();
-    let (trajectory, report) =
-        crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, &p.start, &sim, &mut obs)?;
-    Ok((trajectory, report, obs.verdict()))
+    crate::sim::simulate_plan_with(&p.robot, plan, &mut providers, start, &sim, observer)
 }
 
 /// One sample of a recorded motion (a real robot's, or a simulator's driven by the ROS 2

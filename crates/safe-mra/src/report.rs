@@ -9,6 +9,10 @@ use crate::route::Plan;
 use crate::scenario::Problem;
 use crate::sim::Trajectory;
 use serde::{Deserialize, Serialize};
+
+fn is_zero_count(n: &usize) -> bool {
+    *n == 0
+}
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 
@@ -166,6 +170,13 @@ pub struct Summary {
     pub stalls: usize,
     /// Stalls recovered from.
     pub recoveries: usize,
+    /// With moving obstacles: the wall time of each regrowth of the route ahead (ms; see
+    /// `pipeline::regrowth`), including those that found no route.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub regrow_ms: Vec<f64>,
+    /// Regrowths that found no route (the robot went on with the one it had).
+    #[serde(default, skip_serializing_if = "is_zero_count")]
+    pub regrow_failed: usize,
     /// Every how many steps `trajectory.csv` has a row (1 unless the run was very long).
     pub recorded_every: usize,
     /// Wall time of planning (s).
@@ -340,6 +351,8 @@ pub fn summary_of<const D: usize>(p: &Problem<D>, o: &Outcome<D>, wall_time_s: f
         guard_stopped_steps: o.report.guard_stopped,
         stalls: o.report.stalls,
         recoveries: o.report.recoveries,
+        regrow_ms: o.report.regrow_ms.clone(),
+        regrow_failed: o.report.regrow_failed,
         recorded_every: o.trajectory.stride(),
         plan_time_s: o.plan_time_s,
         sim_wall_time_s: o.sim_time_s,

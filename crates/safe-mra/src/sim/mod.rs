@@ -79,6 +79,18 @@ pub struct SimSettings {
     /// segments. Not a file key.
     #[serde(skip)]
     pub nominal_in_box: bool,
+    /// With moving obstacles (issue 24): when the robot has made no progress toward the goal
+    /// for this long (s) while a moving obstacle holds it, the route ahead is regrown around
+    /// the moving obstacles from where it stands ([`crate::pipeline::execute`]). Default 1 s;
+    /// a value beyond the run's length waits for the way to clear instead.
+    pub regrow_after: f64,
+    /// The time of step 0 (s): a run continued from another's last state, as after a
+    /// regrowth. Not a file key.
+    #[serde(skip)]
+    pub start_time: f64,
+    /// The index of step 0. Not a file key.
+    #[serde(skip)]
+    pub start_step: usize,
 }
 
 impl Default for SimSettings {
@@ -96,6 +108,9 @@ impl Default for SimSettings {
             barrier_margin: 0.002,
             goal_joint_tolerance: None,
             nominal_in_box: false,
+            regrow_after: 1.0,
+            start_time: 0.0,
+            start_step: 0,
         }
     }
 }
@@ -143,6 +158,13 @@ impl SimSettings {
         if let Some(v) = self.goal_joint_tolerance {
             positive(v, "controller.goal_joint_tolerance")?;
         }
+        positive(self.regrow_after, "controller.regrow_after")?;
+        if !self.start_time.is_finite() {
+            return Err(Error::invalid(
+                "controller.start_time",
+                format!("must be finite, got {}", self.start_time),
+            ));
+        }
         if !(0.0..0.02).contains(&self.barrier_margin) {
             return Err(Error::invalid(
                 "controller.barrier_margin",
@@ -186,6 +208,9 @@ pub enum StopReason {
     },
     /// The safety filter rejected its input (for instance a configuration that is not finite).
     FilterRejected(Error),
+    /// The observer asked to stop ([`Observer::interrupt`]): a new route is to take over
+    /// from here.
+    Interrupted,
 }
 
 impl fmt::Display for StopReason {
@@ -212,6 +237,7 @@ impl fmt::Display for StopReason {
             StopReason::FilterRejected(e) => {
                 write!(f, "stopped: the safety filter rejected its input ({e})")
             }
+            StopReason::Interrupted => write!(f, "interrupted for a new route"),
         }
     }
 }
@@ -223,7 +249,8 @@ pub struct SimReport {
     pub stop: StopReason,
     /// Control steps taken.
     pub steps: usize,
-    /// Simulated time (s).
+    /// Simulated time at the end (s; counted from 0 also for a run continued from another's
+    /// state, [`SimSettings::start_time`]).
     pub sim_time_s: f64,
     /// Smallest barrier value over every edge point and step, against the region in force.
     pub min_barrier: f64,
@@ -243,9 +270,37 @@ pub struct SimReport {
     pub recoveries: usize,
     /// Route regions entered.
     pub regions_visited: usize,
+    /// With moving obstacles: the wall time of each regrowth of the route ahead (ms), in
+    /// order, those that found no route too ([`crate::pipeline::execute`]).
+    pub regrow_ms: Vec<f64>,
+    /// Regrowths that found no route (the robot went on with the one it had).
+    pub regrow_failed: usize,
 }
 
 impl SimReport {
+    /// Adds `next`, the report of a run continued from this one's last state: counts add up,
+    /// the stop and the end time are `next`'s. The median step time is the two medians'
+    /// mean weighted by their steps (an estimate: the histograms are not kept).
+    pub fn append(&mut self, next: SimReport) {
+        let (a, b) = (self.steps as f64, next.steps as f64);
+        if a + b > 0.0 {
+            self.qp_median_us = (self.qp_median_us * a + next.qp_median_us * b) / (a + b);
+        }
+        self.stop = next.stop;
+        self.steps += next.steps;
+        self.sim_time_s = next.sim_time_s;
+        self.min_barrier = self.min_barrier.min(next.min_barrier);
+        self.qp_max_us = self.qp_max_us.max(next.qp_max_us);
+        self.qp_infeasible += next.qp_infeasible;
+        self.guard_scaled += next.guard_scaled;
+        self.guard_stopped += next.guard_stopped;
+        self.stalls += next.stalls;
+        self.recoveries += next.recoveries;
+        self.regions_visited += next.regions_visited;
+        self.regrow_ms.extend(next.regrow_ms);
+        self.regrow_failed += next.regrow_failed;
+    }
+
     /// Whether the goal was reached.
     pub fn reached_goal(&self) -> bool {
         self.stop == StopReason::ReachedGoal
@@ -289,6 +344,11 @@ pub trait Observer<const D: usize> {
     /// A step was taken (also called once for step 0, with `before == after`).
     fn on_step(&mut self, step: &StepView<'_, D>) {
         let _ = step;
+    }
+    /// Asked after every step seen: `true` stops the run at the state just seen
+    /// ([`StopReason::Interrupted`]).
+    fn interrupt(&mut self) -> bool {
+        false
     }
 }
 
@@ -426,6 +486,8 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         stalls: 0,
         recoveries: 0,
         regions_visited: 0,
+        regrow_ms: Vec::new(),
+        regrow_failed: 0,
     };
     let mut q = start.clone();
     let mut prev_q = start.clone();
@@ -440,7 +502,7 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
     let mut barrier = vec![0.0; n];
     let mut distance = vec![0.0; n];
     let nreg = sets.len();
-    let mut t = 0.0;
+    let mut t = settings.start_time;
     let mut qp_us = 0.0;
     let window = ((1.0 / settings.dt).round() as usize).clamp(50, 1_000_000);
     robot.positions(&q, &mut pts);
@@ -484,7 +546,7 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
                 rep.min_barrier = rep.min_barrier.min(barrier[i]);
             }
             observer.on_step(&StepView {
-                step: rep.steps,
+                step: settings.start_step + rep.steps,
                 t,
                 region,
                 before: &prev_q,
@@ -495,10 +557,14 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
                 dt: if rep.steps == 0 { 0.0 } else { settings.dt },
             });
         }
+        let stop = match stop {
+            None if fresh && observer.interrupt() => Some(StopReason::Interrupted),
+            s => s,
+        };
         if fresh || stop.is_some() {
             fresh = false;
             let record = StepRecord {
-                step: rep.steps,
+                step: settings.start_step + rep.steps,
                 t,
                 region,
                 base: &q.base,

@@ -161,6 +161,38 @@ impl<const D: usize> Trajectory<D> {
         }
     }
 
+    /// Appends `next`, a run continued from this one's last state (its records up to this
+    /// one's last step are dropped: the state both hold). The finer of the two is thinned to
+    /// the other's stride first, and the whole to the capacity after.
+    pub fn append(&mut self, mut next: Trajectory<D>) {
+        while self.stride < next.stride {
+            self.decimate();
+        }
+        while next.stride < self.stride {
+            next.decimate();
+        }
+        let skip = match self.step.last() {
+            Some(&last) => next.step.partition_point(|&s| s <= last),
+            None => 0,
+        };
+        let (n, nj, m) = (self.n_ep, self.n_joints, self.m);
+        self.step.extend_from_slice(&next.step[skip..]);
+        self.t.extend_from_slice(&next.t[skip..]);
+        self.region.extend_from_slice(&next.region[skip..]);
+        self.base.extend_from_slice(&next.base[skip..]);
+        self.joints.extend_from_slice(&next.joints[skip * nj..]);
+        self.points.extend_from_slice(&next.points[skip * n..]);
+        self.u.extend_from_slice(&next.u[skip * m..]);
+        self.nominal.extend_from_slice(&next.nominal[skip * m..]);
+        self.barrier.extend_from_slice(&next.barrier[skip * n..]);
+        self.distance.extend_from_slice(&next.distance[skip * n..]);
+        self.qp_us.extend_from_slice(&next.qp_us[skip..]);
+        self.active.extend_from_slice(&next.active[skip * n..]);
+        while self.len() > self.capacity {
+            self.decimate();
+        }
+    }
+
     /// Drops every other record and doubles the stride.
     fn decimate(&mut self) {
         let (n, nj, m) = (self.n_ep, self.n_joints, self.m);

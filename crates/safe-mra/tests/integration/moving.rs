@@ -146,3 +146,37 @@ fn twenty_random_crossings_never_end_in_a_contact_the_robot_could_avoid() {
     );
     assert!(reached >= 18, "{reached} of 20 reached the goal");
 }
+
+/// A cart rolls into the doorway ahead and stays (`mobile_arm_cart_in_doorway.toml`): the
+/// route ahead is regrown around it from where the robot waits, and the robot goes through
+/// the other doorway, never touched; told to wait instead, it never gets there.
+#[test]
+fn a_cart_left_in_the_doorway_is_driven_around_after_the_route_is_regrown() {
+    let p = example("mobile_arm_cart_in_doorway.toml");
+    let o = execute(&p, &mut |_, _| {}).unwrap();
+    let m = o.verdict.moving.as_ref().unwrap();
+    println!(
+        "{} steps, regrowths {:?} ms ({} found no route), moving clearance {:.4} m",
+        o.report.steps, o.report.regrow_ms, o.report.regrow_failed, m.min_clearance_continuous
+    );
+    assert!(o.report.reached_goal(), "{}", o.report.message());
+    assert!(!o.report.regrow_ms.is_empty());
+    assert_eq!((m.contacts, m.excused), (0, 0));
+    assert!(o.verdict.is_safe(), "{:?}", o.verdict);
+    // the runs joined into one motion: every step once, in time order
+    let tr = &o.trajectory;
+    assert_eq!(tr.stride(), 1);
+    assert_eq!(tr.len(), o.report.steps + 1);
+    assert!(tr.step.windows(2).all(|w| w[1] == w[0] + 1));
+    assert!(tr.t.windows(2).all(|w| w[1] > w[0]));
+    // through the far doorway (y in [5.2, 6.8]): the near one is blocked
+    let far = (0..tr.len()).any(|k| tr.base[k].x > 4.4 && tr.base[k].y > 5.2);
+    assert!(far, "went through the far doorway");
+
+    let mut waiting = p.clone();
+    waiting.sim.regrow_after = 1e9;
+    let w = execute(&waiting, &mut |_, _| {}).unwrap();
+    assert!(!w.report.reached_goal());
+    assert!(w.report.regrow_ms.is_empty());
+    assert!(w.verdict.is_safe());
+}
