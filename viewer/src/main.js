@@ -124,6 +124,40 @@ scene.add(obstacles);
   }
 }
 
+// moving obstacles (issue 24): their shape at time 0, moved by each frame's offset
+const MOVING = 0xc03060;
+const moving = new THREE.Group();
+obstacles.add(moving); // shown and hidden with the static ones
+const movers = (data.moving || []).map((ob) => {
+  const material = new THREE.MeshLambertMaterial({ color: MOVING, transparent: true, opacity: 0.85 });
+  const group = new THREE.Group();
+  const a = new THREE.Vector3(ob.a[0], ob.a[1], is2d ? 0 : ob.a[2]);
+  const b = new THREE.Vector3(ob.b[0], ob.b[1], is2d ? 0 : ob.b[2]);
+  if (ob.kind === "box") {
+    const g = new THREE.BoxGeometry(b.x - a.x, b.y - a.y, is2d ? slab : b.z - a.z);
+    const mesh = new THREE.Mesh(g, material);
+    mesh.position.copy(a).add(b).multiplyScalar(0.5);
+    group.add(mesh, new THREE.LineSegments(new THREE.EdgesGeometry(g), new THREE.LineBasicMaterial({ color: 0x601830 })));
+    group.children[1].position.copy(mesh.position);
+  } else {
+    const d = b.clone().sub(a);
+    const len = d.length();
+    const g = len > 1e-9 ? new THREE.CapsuleGeometry(ob.radius, len, 6, 20) : new THREE.SphereGeometry(ob.radius, 20, 12);
+    const mesh = new THREE.Mesh(g, material);
+    mesh.position.copy(a).addScaledVector(d, 0.5);
+    if (len > 1e-9) mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), d.divideScalar(len));
+    group.add(mesh);
+  }
+  moving.add(group);
+  return { group, offsets: ob.offsets };
+});
+function poseMoving(f) {
+  for (const m of movers) {
+    const o = m.offsets[Math.min(f, m.offsets.length - 1)];
+    if (o) m.group.position.set(o[0], o[1], is2d ? 0 : o[2]);
+  }
+}
+
 // the route's safe sets
 const polytopes = new THREE.Group();
 const ellipsoids = new THREE.Group();
@@ -351,6 +385,7 @@ resize();
 
 function redraw() {
   poseArm(frame);
+  poseMoving(frame);
   slider.value = String(frame);
   timeLabel.textContent = `t = ${(frames ? data.t[frame] : 0).toFixed(2)} s`;
   drawPlot(frame);
@@ -371,6 +406,7 @@ function tick(now) {
   rendered += 1;
   status.dataset.frames = String(rendered);
   status.dataset.frame = String(frame);
+  status.dataset.moving = String(movers.length);
   requestAnimationFrame(tick);
 }
 redraw();

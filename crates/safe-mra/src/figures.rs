@@ -3,6 +3,8 @@
 //! 2D scenes are drawn as they are; 3D scenes in a fixed oblique projection.
 //!
 //! - `scene_regions`: obstacles, regions (ellipse outlines) and transition states (Fig. 2, 6)
+//!   (moving obstacles in `motion`: where they were at each of its snapshots, fainter, and at
+//!   the end)
 //! - `motion`: the arm along the way and the paths of the edge points (Fig. 3, 7)
 //! - `barrier_distance`: each edge point's distance to the current safe set boundary (Fig. 5)
 
@@ -316,6 +318,63 @@ impl<'a, const D: usize> Scene2<'a, D> {
         Ok(())
     }
 
+    /// The moving obstacles at time `t` (issue 24): magenta, `alpha` opaque; the first drawn
+    /// with the legend's label when `label`.
+    fn draw_moving<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<'_, DB>,
+        t: f64,
+        alpha: f64,
+        label: bool,
+    ) -> std::result::Result<(), String> {
+        let colour = RGBColor(192, 48, 96);
+        let mut label = label;
+        for ob in &self.problem.moving {
+            let (a, b) = ob.core_at(t);
+            // the silhouette: the projected hull of the core's corners (a box) or of points
+            // around both ends of the axis, on directions spread over the sphere (a capsule)
+            let mut pts = Vec::new();
+            match ob.shape {
+                crate::control::MovingShape::Box { .. } => {
+                    for mask in 0..(1usize << D) {
+                        let c = Vector::<D>::from_fn(
+                            |k, _| if mask >> k & 1 == 1 { b[k] } else { a[k] },
+                        );
+                        pts.push(self.view.proj(&c));
+                    }
+                }
+                crate::control::MovingShape::Capsule { radius, .. } => {
+                    for end in [a, b] {
+                        for k in 0..48 {
+                            let (th, ph) = (k as f64 * 0.7, (k as f64 * 0.37).sin());
+                            let d = Vector::<D>::from_fn(|i, _| match i {
+                                0 => th.cos() * (1.0 - ph * ph).sqrt(),
+                                1 => th.sin() * (1.0 - ph * ph).sqrt(),
+                                _ => ph,
+                            });
+                            let d = if d.norm() > 0.0 { d / d.norm() } else { d };
+                            pts.push(self.view.proj(&(end + d * radius)));
+                        }
+                    }
+                }
+            }
+            let poly = hull2(pts);
+            let s = chart
+                .draw_series(std::iter::once(Polygon::new(
+                    poly,
+                    colour.mix(alpha).filled(),
+                )))
+                .map_err(|e| e.to_string())?;
+            if label {
+                s.label("moving obstacle").legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 15, y + 5)], colour.filled())
+                });
+                label = false;
+            }
+        }
+        Ok(())
+    }
+
     fn draw_arm<DB: DrawingBackend>(
         &self,
         chart: &mut Chart<'_, DB>,
@@ -508,6 +567,8 @@ fn motion<DB: DrawingBackend, const D: usize>(
         } else {
             0
         };
+        // the moving obstacles where they were at the arm's snapshots, fainter
+        s.draw_moving(&mut chart, traj.t[st], 0.12, false)?;
         s.draw_arm(&mut chart, traj.points_at(st), 0.35, 3)?;
     }
     for i in 0..n {
@@ -522,6 +583,7 @@ fn motion<DB: DrawingBackend, const D: usize>(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
     }
     if steps > 0 {
+        s.draw_moving(&mut chart, traj.t[steps - 1], 0.6, true)?;
         s.draw_arm(&mut chart, traj.points_at(steps - 1), 1.0, 5)?;
     }
     legend(&mut chart, SeriesLabelPosition::UpperLeft)?;

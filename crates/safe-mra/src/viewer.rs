@@ -7,7 +7,9 @@
 //! vertices), the route's regions (polytope vertices; ellipsoids as `c + L u`, `|u| <= 1`),
 //! the transition states' edge points, the collision bodies, and the trajectory decimated for
 //! display to at most [`MAX_FRAMES`] frames (the data files keep every recorded step): time,
-//! edge points, region, each edge point's signed distance to its safe set's boundary.
+//! edge points, region, each edge point's signed distance to its safe set's boundary. Moving
+//! obstacles (issue 24) come as their shape at time 0 (a capsule's axis and radius, a box's
+//! corners) and their offset at each frame's time, so the page moves them with the robot.
 
 use crate::geometry::Vector;
 use crate::geometry::linalg::cholesky;
@@ -107,6 +109,28 @@ pub fn data<const D: usize>(p: &Problem<D>, plan: &Plan<D>, traj: &Trajectory<D>
         })
         .collect();
     let region: Vec<usize> = frames.iter().map(|&s| traj.region[s]).collect();
+    let moving: Vec<Value> = p
+        .moving
+        .iter()
+        .map(|ob| {
+            let offsets: Vec<[f64; 3]> = frames
+                .iter()
+                .map(|&s| xyz(&ob.motion.offset(traj.t[s])))
+                .collect();
+            let (a, b) = ob.core_at(0.0);
+            let kind = match ob.shape {
+                crate::control::MovingShape::Capsule { .. } => "capsule",
+                crate::control::MovingShape::Box { .. } => "box",
+            };
+            json!({
+                "kind": kind,
+                "a": xyz(&a),
+                "b": xyz(&b),
+                "radius": round(ob.radius()),
+                "offsets": offsets,
+            })
+        })
+        .collect();
     json!({
         "name": crate::report::display_name(&p.name),
         "dim": D,
@@ -122,6 +146,7 @@ pub fn data<const D: usize>(p: &Problem<D>, plan: &Plan<D>, traj: &Trajectory<D>
         "points": points,
         "distance": distance,
         "region": region,
+        "moving": moving,
     })
 }
 

@@ -187,3 +187,64 @@ fn maze2d_view_renders_and_animates_in_chromium() {
 fn mra3d_view_renders_and_animates_in_chromium() {
     check("mra3d", [0.5, 15.5]);
 }
+
+/// The centroid of the moving obstacles' pixels (their magenta, lit) and how many there are.
+fn moving_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
+    let (mut n, mut sx, mut sy) = (0usize, 0.0, 0.0);
+    for (i, p) in px.iter().enumerate().take(w * rows) {
+        let (r, g, b) = (p[0] as i32, p[1] as i32, p[2] as i32);
+        if r > 110 && r > g + 70 && b > g + 15 {
+            n += 1;
+            sx += (i % w) as f64;
+            sy += (i / w) as f64;
+        }
+    }
+    (n, sx / n.max(1) as f64, sy / n.max(1) as f64)
+}
+
+/// The box sliding across the table (issue 24) is drawn where it is at each time: its pixels
+/// move between two times, and the page counts one moving obstacle.
+#[test]
+fn a_moving_obstacle_moves_in_the_view() {
+    let Some(exe) = chromium() else { return };
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/moving/mobile_arm_sliding_box.toml");
+    let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-moving", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
+        .arg("run")
+        .arg(&scenario)
+        .args(["--no-figures", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let url = format!("file://{}", dir.join("view.html").display());
+    let profile = dir.join("profile");
+    let mut seen = Vec::new();
+    for (k, t) in [1.0, 6.0].iter().enumerate() {
+        let shot = dir.join(format!("shot{k}.png"));
+        browser(
+            &exe,
+            &profile,
+            &[&format!("--screenshot={}", shot.display())],
+            &format!("{url}#t={t}&ellipsoids=0&polytopes=0&paths=0&transitions=0"),
+        );
+        let (w, h, px) = pixels(&shot);
+        let m = moving_pixels(w, h.saturating_sub(240), &px);
+        assert!(m.0 > 50, "t={t}: {} moving-obstacle pixels", m.0);
+        seen.push(m);
+    }
+    let moved = ((seen[0].1 - seen[1].1).powi(2) + (seen[0].2 - seen[1].2).powi(2)).sqrt();
+    assert!(
+        moved > 10.0,
+        "the box moved {moved} px between the two times"
+    );
+    let dom = browser(&exe, &profile, &["--dump-dom"], &url);
+    assert!(dom.contains("data-moving=\"1\""), "{dom:.300}");
+    assert!(dom.contains("data-errors=\"0\""));
+    std::fs::remove_dir_all(&dir).ok();
+}
