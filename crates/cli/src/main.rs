@@ -131,6 +131,10 @@ enum Command {
         /// the joint limits' rows only).
         #[arg(long, requires = "robot")]
         without_providers: bool,
+        /// Time regrowing the route ahead of this scenario's run when a box appears in its
+        /// way (the repair beside planning anew), instead of the control step.
+        #[arg(long, conflicts_with_all = ["robot", "scenario"])]
+        regrow: Option<String>,
     },
     /// Run many scenario files in parallel; one row per scenario in DIR/batch.jsonl.
     Batch {
@@ -273,6 +277,9 @@ fn main() -> ExitCode {
             },
         ),
         Some(Command::Bench {
+            regrow: Some(name), ..
+        }) => commands::regrow::run(&name),
+        Some(Command::Bench {
             n_ep,
             json,
             steps,
@@ -280,6 +287,7 @@ fn main() -> ExitCode {
             vs_daqp,
             robot,
             without_providers,
+            regrow: None,
         }) => commands::bench::run(
             n_ep,
             json,

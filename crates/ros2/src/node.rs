@@ -325,6 +325,8 @@ struct Loop<'a, const D: usize> {
     markers: Option<MarkerArray>,
     /// The scenario as loaded: what a route is regrown from.
     base: Problem<D>,
+    /// The plan in force: what a regrowth repairs.
+    in_force: safe_mra::route::Plan<D>,
     started: Instant,
     hold: f64,
     /// The newest cloud's boxes, and whether a route is being regrown around them.
@@ -435,13 +437,14 @@ impl<const D: usize> Loop<'_, D> {
         self.blocked = Some("regrowing the route around a cloud".to_string());
         let (tx, rx) = std::sync::mpsc::channel();
         let base = self.base.clone();
+        let in_force = self.in_force.clone();
         let boxes = self.boxes.clone();
         let start = self.q.clone();
         std::thread::spawn(move || {
             crate::realtime::background();
-            let out = base
-                .with_boxes(&boxes, start)
-                .and_then(|p| safe_mra::pipeline::plan_problem(&p).map(|plan| (p, plan)))
+            // the route ahead repaired where the boxes leave it, else planned anew
+            let out = safe_mra::pipeline::regrowth::regrow_plan(&base, &in_force, &boxes, &start)
+                .map(|(p, plan, _)| (p, plan))
                 .map_err(|e| e.to_string());
             let _ = tx.send(out);
         });
@@ -463,10 +466,13 @@ impl<const D: usize> Loop<'_, D> {
         };
         self.regrowing = None;
         match got.and_then(|(p, plan)| {
-            OnlineFilter::new(&p, &plan, self.hold).map_err(|e| e.to_string())
+            OnlineFilter::new(&p, &plan, self.hold)
+                .map(|f| (f, plan))
+                .map_err(|e| e.to_string())
         }) {
-            Ok(f) => {
+            Ok((f, plan)) => {
                 self.filter = f;
+                self.in_force = plan;
                 self.markers = None;
                 self.blocked = None;
                 self.summary.regrowths += 1;
@@ -721,6 +727,7 @@ pub fn run<const D: usize>(
         shown_region: usize::MAX,
         markers: None,
         base: p.clone(),
+        in_force: plan.clone(),
         started: Instant::now(),
         hold,
         boxes: Vec::new(),

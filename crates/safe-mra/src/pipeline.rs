@@ -279,7 +279,7 @@ pub fn simulate_and_verify<const D: usize>(
         let (trajectory, report) = simulate_segment(p, plan, &p.start, &p.sim, &mut obs)?;
         return Ok((trajectory, report, obs.verdict()));
     }
-    let mut watch = regrowth::Watch::new(p, &mut obs);
+    let mut watch = regrowth::Watch::new(p, plan, &mut obs);
     let (mut trajectory, mut report) = simulate_segment(p, plan, &p.start, &p.sim, &mut watch)?;
     report.regrow_ms.append(&mut watch.regrow_ms);
     report.regrow_failed += std::mem::take(&mut watch.failed);

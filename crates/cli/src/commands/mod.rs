@@ -6,6 +6,7 @@ pub mod mbm;
 pub mod mbm_solve;
 pub mod poses;
 pub mod regions;
+pub mod regrow;
 pub mod run;
 pub mod scan;
 pub mod scenarios;

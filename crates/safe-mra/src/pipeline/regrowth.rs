@@ -9,7 +9,9 @@
 //! is regrown from where the robot stands, around the static
 //! obstacles and the boxes each moving obstacle sweeps over the next `regrow_after` seconds
 //! (cut back from the robot's bodies where they reach them, by what the regions keep from an
-//! obstacle: that part is left to the rows). A route found takes
+//! obstacle: that part is left to the rows), repaired where it can be ([`regrow_plan`]), with
+//! `auto` safe sets (a robot held at an obstacle may have no whole-robot region from where it
+//! stands). A route found takes
 //! over at once; none found leaves the robot on the one it has, and the watch tries again
 //! after another `regrow_after` seconds. The filter keeps the robot safe throughout, the
 //! verifier checks the whole motion against the real world (the boxes only shape the new
@@ -35,6 +37,11 @@ pub const MAX_REGROWTHS: usize = 50;
 /// Watches a run for a robot held by a moving obstacle and regrows its route (module docs).
 pub(crate) struct Watch<'o, 'a, const D: usize> {
     p: &'a Problem<D>,
+    /// `p` with `auto` safe sets: a robot held at an obstacle may have no whole-robot region
+    /// from where it stands
+    base: Problem<D>,
+    /// the plan in force
+    in_force: Plan<D>,
     inner: &'o mut dyn Observer<D>,
     /// the goal's edge points
     goal: Vec<Vector<D>>,
@@ -55,13 +62,19 @@ pub(crate) struct Watch<'o, 'a, const D: usize> {
 }
 
 impl<'o, 'a, const D: usize> Watch<'o, 'a, D> {
-    /// A watch over runs of `p`, passing every step on to `inner`.
-    pub(crate) fn new(p: &'a Problem<D>, inner: &'o mut dyn Observer<D>) -> Self {
+    /// A watch over runs of `p` along `plan`, passing every step on to `inner`.
+    pub(crate) fn new(p: &'a Problem<D>, plan: &Plan<D>, inner: &'o mut dyn Observer<D>) -> Self {
+        let mut base = p.clone();
+        if base.route.scope == crate::route::SetScope::Whole {
+            base.route.scope = crate::route::SetScope::Auto;
+        }
         let mut goal = vec![Vector::<D>::zeros(); p.robot.edge_points()];
         p.robot.positions(&p.goal, &mut goal);
         let goal_pts = goal.clone();
         Watch {
             p,
+            base,
+            in_force: plan.clone(),
             inner,
             goal: goal_pts,
             best: f64::INFINITY,
@@ -157,17 +170,11 @@ impl<'o, 'a, const D: usize> Watch<'o, 'a, D> {
         self.count += 1;
         let t0 = Instant::now();
         let boxes = self.swept_boxes(pts, t, self.p.sim.regrow_after);
-        // a robot held at an obstacle may have no whole-robot region from where it stands:
-        // per-body sets then (`auto`)
-        let found = self.p.with_boxes(&boxes, q.clone()).and_then(|mut p2| {
-            if p2.route.scope == crate::route::SetScope::Whole {
-                p2.route.scope = crate::route::SetScope::Auto;
-            }
-            super::plan_problem(&p2).map(|plan| (p2, plan))
-        });
+        let found = regrow_plan(&self.base, &self.in_force, &boxes, q);
         self.regrow_ms.push(t0.elapsed().as_secs_f64() * 1e3);
         match found {
-            Ok((p2, plan)) => {
+            Ok((p2, plan, _)) => {
+                self.in_force = plan.clone();
                 self.regrown = Some((p2, plan, q.clone()));
                 self.due = true;
                 self.best = f64::INFINITY;
@@ -217,4 +224,81 @@ impl<const D: usize> Observer<D> for Watch<'_, '_, D> {
     fn interrupt(&mut self) -> bool {
         std::mem::take(&mut self.due)
     }
+}
+
+/// How a route was regrown ([`regrow_plan`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Regrown {
+    /// Repaired: the old plan's regions that no new box meets kept as they are, those it meets
+    /// regrown from their own seeds around it, the start's and goal's grown as always, and the
+    /// route searched among them, automatic seeding filling only the gaps
+    /// ([`crate::route::plan_warm`]).
+    Repaired {
+        /// Old regions kept as they were.
+        kept: usize,
+        /// Old regions a new box met, regrown from their seeds (those whose seed it covers
+        /// are dropped).
+        regrown: usize,
+    },
+    /// Planned from scratch: a per-body plan, or no whole-robot route from the repair.
+    Replanned,
+}
+
+/// The problem and plan after `boxes` appear in `p`'s scene with the robot at `q`, `plan`
+/// being the route in force: repaired where it can be ([`Regrown::Repaired`]; a region is
+/// kept when [`crate::regions::saved::check_region`] finds it the regions' margin from every
+/// new box: it already kept the scene's own obstacles), else planned anew from scratch.
+pub fn regrow_plan<const D: usize>(
+    p: &Problem<D>,
+    plan: &Plan<D>,
+    boxes: &[(Vector<D>, Vector<D>)],
+    q: &Config<D>,
+) -> crate::error::Result<(Problem<D>, Plan<D>, Regrown)> {
+    let fresh = p.with_boxes(boxes, q.clone())?;
+    if plan.per_body.is_none() && !plan.regions.is_empty() {
+        let mut only_new = crate::scene::Scene::new(p.scene.lower, p.scene.upper)?;
+        for (k, (a, b)) in boxes.iter().enumerate() {
+            only_new.add_box(*a, *b, &format!("boxes[{k}]"))?;
+        }
+        let mut qp = mra_qp::QpWorkspace::new(2 * D, 64);
+        let mut inflator = crate::regions::Inflator::new();
+        let iris = p.route.iris;
+        // the route's own regions (each one once): the rest of the old graph would only cost
+        // transition checks
+        let mut route = plan.route.clone();
+        route.sort_unstable();
+        route.dedup();
+        let (mut warm, mut regrown) = (Vec::new(), 0);
+        for r in route.iter().map(|&i| &plan.regions[i]) {
+            if crate::regions::saved::check_region(r, &only_new, iris.margin, "region", &mut qp)
+                .is_ok()
+            {
+                warm.push(r.clone());
+            } else if let Ok(r2) = inflator.inflate(&fresh.scene, &r.seed, &iris) {
+                warm.push(r2);
+                regrown += 1;
+            }
+        }
+        let kept = warm.len() - regrown;
+        let keep = crate::route::KeepRows {
+            self_pairs: fresh.self_collision.clone(),
+            floor: fresh.floor.clone(),
+        };
+        let mut settings = fresh.route;
+        // the old plan's safe-set kind: its regions were grown for it
+        settings.safe_set = plan.safe_set;
+        if let Ok(repaired) = crate::route::plan_warm(
+            &fresh.scene,
+            &fresh.robot.holonomic_twin(),
+            &fresh.start,
+            &fresh.goal,
+            &warm,
+            &settings,
+            &keep,
+        ) {
+            return Ok((fresh, repaired, Regrown::Repaired { kept, regrown }));
+        }
+    }
+    let plan = super::plan_problem(&fresh)?;
+    Ok((fresh, plan, Regrown::Replanned))
 }

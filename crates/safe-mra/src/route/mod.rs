@@ -265,12 +265,38 @@ pub fn plan_through<const D: usize, R: Kinematics<D>>(
     )
 }
 
+/// [`plan_keeping`] starting from `warm` regions (a regrowth's repair, issue 24): the route
+/// runs through them (and the start's and goal's, grown anew) when it can; where it cannot,
+/// automatic seeding fills the gaps, reusing every warm region that holds a seed.
+#[allow(clippy::too_many_arguments)]
+pub fn plan_warm<const D: usize, R: Kinematics<D>>(
+    scene: &Scene<D>,
+    robot: &R,
+    start: &Config<D>,
+    goal: &Config<D>,
+    warm: &[Region<D>],
+    settings: &RouteSettings,
+    keep: &KeepRows<D>,
+) -> Result<Plan<D>> {
+    plan_between(
+        scene,
+        robot,
+        start,
+        goal,
+        Between::Warm(warm),
+        settings,
+        Some(keep),
+    )
+}
+
 /// Where the regions between the start's and the goal's come from.
 #[derive(Clone, Copy)]
 enum Between<'a, const D: usize> {
     Automatic,
     Seeds(&'a [Vec<Vector<D>>]),
     Regions(&'a [Region<D>]),
+    /// Regions to start from, automatic seeding after.
+    Warm(&'a [Region<D>]),
 }
 
 fn plan_between<const D: usize, R: Kinematics<D>>(
@@ -363,10 +389,13 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
         let r = arm_region(&mut g.inflator, scene, robot, q, &iris, ell_margin, what)?;
         g.add_region(r);
     }
-    if let Between::Regions(given) = between {
+    if let Between::Regions(given) | Between::Warm(given) = between {
         for r in given {
             g.add_region(r.clone());
         }
+    }
+    if let (Between::Warm(_), Some(route)) = (between, g.found()) {
+        return g.finish(route);
     }
     if let Between::Seeds(seeds) = between {
         for (i, s) in seeds.iter().enumerate() {
@@ -382,7 +411,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
             g.add_region(r);
         }
     }
-    if !matches!(between, Between::Automatic) {
+    if !matches!(between, Between::Automatic | Between::Warm(_)) {
         let route = g.found().ok_or_else(|| {
             let reached = g.reachable().iter().filter(|r| **r).count();
             PlanError::NoRoute {

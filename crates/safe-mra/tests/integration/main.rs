@@ -14,6 +14,7 @@ mod mvie;
 mod online;
 mod per_body;
 mod regions;
+mod regrowth;
 mod reliability;
 mod robot_files_no_panic;
 mod sampled_safety;
