@@ -226,47 +226,18 @@ impl<const D: usize> Observer<D> for Watch<'_, '_, D> {
     }
 }
 
-/// `seed` moved off `boxes` (their bounding box grown by `margin`) along each axis, both ways:
-/// just far enough that the seed's own bounding box clears theirs on that side.
-fn seeds_around<const D: usize>(
-    seed: &[Vector<D>],
-    boxes: &[(Vector<D>, Vector<D>)],
-    margin: f64,
-) -> Vec<Vec<Vector<D>>> {
-    let (Some(first), Some(b0)) = (seed.first(), boxes.first()) else {
-        return Vec::new();
-    };
-    let (slo, shi) = seed
-        .iter()
-        .fold((*first, *first), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
-    let (blo, bhi) = boxes
-        .iter()
-        .fold((b0.0, b0.1), |(lo, hi), b| (lo.inf(&b.0), hi.sup(&b.1)));
-    let mut out = Vec::with_capacity(2 * D);
-    for k in 0..D {
-        for shift in [bhi[k] + margin - slo[k], blo[k] - margin - shi[k]] {
-            let mut d = Vector::<D>::zeros();
-            d[k] = shift;
-            out.push(seed.iter().map(|p| p + d).collect());
-        }
-    }
-    out
-}
-
 /// How a route was regrown ([`regrow_plan`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Regrown {
     /// Repaired: the old plan's regions that no new box meets kept as they are, those it meets
-    /// regrown around it from their own seeds and from those moved off it (the ways around),
-    /// the start's and goal's grown as always, and the
+    /// regrown from their own seeds around it, the start's and goal's grown as always, and the
     /// route searched among them, automatic seeding filling only the gaps
     /// ([`crate::route::plan_warm`]).
     Repaired {
         /// Old regions kept as they were.
         kept: usize,
-        /// Regions grown anew where a new box met an old one: from its seed and from that seed
-        /// moved off the box along each axis, both ways (those whose seed a box covers are
-        /// left out).
+        /// Old regions a new box met, regrown from their seeds (those whose seed it covers
+        /// are dropped).
         regrown: usize,
     },
     /// Planned from scratch: a per-body plan, or no whole-robot route from the repair.
@@ -305,15 +276,12 @@ pub fn regrow_plan<const D: usize>(
                 warm.push(r.clone());
                 continue;
             }
-            // a region a box meets: regrown from its own seed, and from that seed moved off
-            // the boxes along each axis, both ways (the ways around them)
-            let mut seeds = vec![r.seed.clone()];
-            seeds.extend(seeds_around(&r.seed, boxes, iris.margin));
-            for seed in &seeds {
-                if let Ok(r2) = inflator.inflate(&fresh.scene, seed, &iris) {
-                    warm.push(r2);
-                    regrown += 1;
-                }
+            // a region a box meets: regrown from its own seed (seeds moved off the box as
+            // well made the search slower, not surer: the ROS 2 test's regrowth went from
+            // 15 ms to 1.5 s)
+            if let Ok(r2) = inflator.inflate(&fresh.scene, &r.seed, &iris) {
+                warm.push(r2);
+                regrown += 1;
             }
         }
         let kept = warm.len() - regrown;
