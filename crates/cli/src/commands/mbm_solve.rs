@@ -238,7 +238,8 @@ fn save_joints(dir: &Path, p: &safe_mra::scenario::Problem<3>, t: &safe_mra::sim
     let _ = std::fs::write(dir.join(format!("{}.csv", p.name)), text);
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+/// The median of the finite values of `v` (NaN when there are none).
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.retain(|x| x.is_finite());
     if v.is_empty() {
         return f64::NAN;

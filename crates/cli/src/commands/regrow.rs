@@ -6,6 +6,7 @@
 //! ([`safe_mra::pipeline::regrowth::regrow_plan`]), beside planning anew from scratch (what the
 //! ROS 2 node and the simulator did before), both timed on the same inputs.
 
+use super::mbm_solve::median;
 use crate::io::{CliError, CliResult};
 use safe_mra::geometry::Vector;
 use safe_mra::kinematics::Config;
@@ -26,19 +27,6 @@ pub fn run(name: &str) -> CliResult<ExitCode> {
     match super::run::load(Some(name), None)? {
         Scenario::D2(p) => measure(&p),
         Scenario::D3(p) => measure(&p),
-    }
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
     }
 }
 
@@ -93,11 +81,7 @@ fn measure<const D: usize>(p: &Problem<D>) -> CliResult<ExitCode> {
         }
     }
     let tried = regrow_ms.len();
-    let (m_all, m_found, m_fresh) = (
-        median(&mut regrow_ms),
-        median(&mut found_ms),
-        median(&mut fresh_ms),
-    );
+    let (m_all, m_found, m_fresh) = (median(regrow_ms), median(found_ms), median(fresh_ms));
     println!(
         "{}: {tried} boxes ahead ({skipped} skipped at the robot): {repaired} repaired, {replanned} planned anew, {failed} without a route; regrowth median {m_found:.2} ms where a route was found ({m_all:.2} ms over all), planning from scratch median {m_fresh:.2} ms ({:.1}x)",
         p.name,

@@ -82,19 +82,28 @@ fn near(p: [u8; 4], c: [u8; 3], tol: i32) -> bool {
     (0..3).all(|k| (p[k] as i32 - c[k] as i32).abs() <= tol)
 }
 
-/// The centroid of the arm's pixels (its blue, lit) and how many there are, in the 3D view
-/// (the top `rows` rows: not the controls, whose slider is blue too).
-fn arm_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
+/// The centroid of the pixels `is` picks and how many there are, in the top `rows` rows.
+fn pixels_where(
+    w: usize,
+    rows: usize,
+    px: &[[u8; 4]],
+    is: impl Fn(i32, i32, i32) -> bool,
+) -> (usize, f64, f64) {
     let (mut n, mut sx, mut sy) = (0usize, 0.0, 0.0);
     for (i, p) in px.iter().enumerate().take(w * rows) {
-        let (r, g, b) = (p[0] as i32, p[1] as i32, p[2] as i32);
-        if b > 110 && b > r + 70 && b > g + 35 {
+        if is(p[0] as i32, p[1] as i32, p[2] as i32) {
             n += 1;
             sx += (i % w) as f64;
             sy += (i / w) as f64;
         }
     }
     (n, sx / n.max(1) as f64, sy / n.max(1) as f64)
+}
+
+/// The centroid of the arm's pixels (its blue, lit) and how many there are, in the 3D view
+/// (the top `rows` rows: not the controls, whose slider is blue too).
+fn arm_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
+    pixels_where(w, rows, px, |r, g, b| b > 110 && b > r + 70 && b > g + 35)
 }
 
 fn check(scenario: &str, times: [f64; 2]) {
@@ -190,16 +199,7 @@ fn mra3d_view_renders_and_animates_in_chromium() {
 
 /// The centroid of the moving obstacles' pixels (their magenta, lit) and how many there are.
 fn moving_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
-    let (mut n, mut sx, mut sy) = (0usize, 0.0, 0.0);
-    for (i, p) in px.iter().enumerate().take(w * rows) {
-        let (r, g, b) = (p[0] as i32, p[1] as i32, p[2] as i32);
-        if r > 110 && r > g + 70 && b > g + 15 {
-            n += 1;
-            sx += (i % w) as f64;
-            sy += (i / w) as f64;
-        }
-    }
-    (n, sx / n.max(1) as f64, sy / n.max(1) as f64)
+    pixels_where(w, rows, px, |r, g, b| r > 110 && r > g + 70 && b > g + 15)
 }
 
 /// The box sliding across the table (issue 24) is drawn where it is at each time: its pixels

@@ -185,6 +185,14 @@ impl<'o, 'a, const D: usize> Watch<'o, 'a, D> {
     }
 }
 
+/// The largest distance between corresponding points of `a` and `b` (the paper's `|X - Y|`).
+fn largest_distance<const D: usize>(a: &[Vector<D>], b: &[Vector<D>]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).norm())
+        .fold(0.0, f64::max)
+}
+
 impl<const D: usize> Observer<D> for Watch<'_, '_, D> {
     fn on_region(&mut self, k: usize, n: usize) {
         self.inner.on_region(k, n);
@@ -195,18 +203,8 @@ impl<const D: usize> Observer<D> for Watch<'_, '_, D> {
             self.inner.on_step(s);
             self.seen = Some(s.step);
         }
-        let d = s
-            .points_after
-            .iter()
-            .zip(&self.goal)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-        let moved = s
-            .points_after
-            .iter()
-            .zip(&self.anchor)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
+        let d = largest_distance(s.points_after, &self.goal);
+        let moved = largest_distance(s.points_after, &self.anchor);
         if d < self.best - PROGRESS || moved > MOVED || !(self.best.is_finite()) {
             self.best = self.best.min(d);
             self.anchor.copy_from_slice(s.points_after);

@@ -140,16 +140,11 @@ pub fn moving_obstacles<const D: usize>(
             }
             continue;
         }
-        let others = o.min.is_some()
+        if o.min.is_some()
             || o.max.is_some()
-            || o.vertices.is_some()
-            || o.cloud.is_some()
-            || o.map.is_some()
-            || o.moveit.is_some()
-            || o.voxel.is_some()
-            || o.transform.is_some()
-            || o.height.is_some();
-        if others || (o.sphere.is_some() && o.capsule.is_some()) {
+            || has_static_keys(o)
+            || (o.sphere.is_some() && o.capsule.is_some())
+        {
             return Err(Error::invalid(
                 field,
                 "a `sphere` or a `capsule` takes only `motion` beside it",
@@ -176,16 +171,21 @@ pub fn moving_obstacles<const D: usize>(
     Ok(out)
 }
 
-/// A box `min`/`max` with a `motion`: nothing else beside them, `min < max` on every axis.
-fn moving_box<const D: usize>(o: &ObstacleSpec, field: &str) -> Result<MovingObstacle<D>> {
-    let others = o.vertices.is_some()
+/// Whether the entry has a key of the static obstacles other than `min` and `max` (none of
+/// them may stand beside a moving shape).
+fn has_static_keys(o: &ObstacleSpec) -> bool {
+    o.vertices.is_some()
         || o.cloud.is_some()
         || o.map.is_some()
         || o.moveit.is_some()
         || o.voxel.is_some()
         || o.transform.is_some()
-        || o.height.is_some();
-    if others {
+        || o.height.is_some()
+}
+
+/// A box `min`/`max` with a `motion`: nothing else beside them, `min < max` on every axis.
+fn moving_box<const D: usize>(o: &ObstacleSpec, field: &str) -> Result<MovingObstacle<D>> {
+    if has_static_keys(o) {
         return Err(Error::invalid(
             field,
             "a moving box takes only `min`, `max` and `motion`",
