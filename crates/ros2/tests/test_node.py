@@ -238,9 +238,11 @@ def test_stale_inputs_give_zero_velocities_within_two_periods(session):
     stale = [m for t, m in got.status if t > last and m.level == 2 and "stale" in m.message]
     assert stale, "the status never said the inputs were stale"
     assert "joint_states" in stale[0].message
-    # the node zeroes them the moment the last state is two periods old (its own clock) ...
+    # the node zeroes them the moment the last state is two periods old (its own clock), woken
+    # within 2 ms of it (CI's machine, loaded by the checks beside the test, once woke it 1.1 ms
+    # late) ...
     age_ms = float(re.search(r"joint_states \(([0-9.]+) ms old\)", stale[0].message).group(1))
-    assert 2 * PERIOD * 1e3 < age_ms <= 2 * PERIOD * 1e3 + 1.0, stale[0].message
+    assert 2 * PERIOD * 1e3 < age_ms <= 2 * PERIOD * 1e3 + 2.0, stale[0].message
     # ... and the robot has them within the two periods and both ways' transport (3 ms)
     assert delay <= 2 * PERIOD + 3e-3
 
