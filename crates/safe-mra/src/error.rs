@@ -203,7 +203,7 @@ impl fmt::Display for PlanError {
                 write!(
                     f,
                     "the goal is unreachable: no collision-free path of the base from {} to {} \
-                     on a grid of {cells} cells",
+                     on a grid of {cells} cells per axis",
                     pt(from),
                     pt(to)
                 )?;

@@ -195,8 +195,20 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
                 .map(|&k| grid.cell[k])
                 .fold(0.0, f64::max);
             let spacing = s.seed_spacing.unwrap_or((0.5 * reach).max(2.0 * hcell));
+            // the least demanding path first: a path that needs more clearance only uses cells
+            // and steps this one may use, so if none exists here, none of the others does
+            // either and the grid is refined at once (without this, a goal walled off from the
+            // start cost four searches of the start's whole component at every refinement)
+            let loosest = s
+                .path_clearances
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
+            let connected = grid
+                .path(from, to, min_clear + loosest * reach + 1e-9)
+                .is_some();
             // paths with room for the arm first; tighter ones add to the same graph
-            for frac in s.path_clearances {
+            for frac in s.path_clearances.into_iter().filter(|_| connected) {
                 let Some(mut path) = grid.path(from, to, min_clear + frac * reach + 1e-9) else {
                     continue;
                 };
