@@ -106,33 +106,54 @@ fn arm_pixels(w: usize, rows: usize, px: &[[u8; 4]]) -> (usize, f64, f64) {
     pixels_where(w, rows, px, |r, g, b| b > 110 && b > r + 70 && b > g + 35)
 }
 
+/// A run of `scenario` (a built-in name or a file) and its page: the run's folder, the page's
+/// URL and a browser profile inside the folder.
+struct View {
+    dir: PathBuf,
+    url: String,
+    profile: PathBuf,
+}
+
+impl View {
+    fn of(scenario: &Path, tag: &str) -> View {
+        let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-{tag}", std::process::id()));
+        let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
+            .arg("run")
+            .arg(scenario)
+            .args(["--no-figures", "--out"])
+            .arg(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let url = format!("file://{}", dir.join("view.html").display());
+        let profile = dir.join("profile");
+        View { dir, url, profile }
+    }
+
+    /// The page at time `t` with the view options `hash`, screenshot `k`: its pixels.
+    fn shot(&self, exe: &Path, k: usize, t: f64, hash: &str) -> (usize, usize, Vec<[u8; 4]>) {
+        let shot = self.dir.join(format!("shot{k}.png"));
+        browser(
+            exe,
+            &self.profile,
+            &[&format!("--screenshot={}", shot.display())],
+            &format!("{}#t={t}&{hash}", self.url),
+        );
+        pixels(&shot)
+    }
+}
+
 fn check(scenario: &str, times: [f64; 2]) {
     let Some(exe) = chromium() else { return };
-    let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-{scenario}", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
-        .args(["run", scenario, "--no-figures", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let page = dir.join("view.html");
-    let url = format!("file://{}", page.display());
-    let profile = dir.join("profile");
+    let view = View::of(Path::new(scenario), scenario);
     let mut arms = Vec::new();
-    for (k, t) in times.iter().enumerate() {
-        let shot = dir.join(format!("shot{k}.png"));
+    for (k, &t) in times.iter().enumerate() {
         // only the obstacles and the arm, so that the arm's colour is the arm's
-        browser(
-            &exe,
-            &profile,
-            &[&format!("--screenshot={}", shot.display())],
-            &format!("{url}#t={t}&ellipsoids=0&paths=0&transitions=0"),
-        );
-        let (w, h, px) = pixels(&shot);
+        let (w, h, px) = view.shot(&exe, k, t, "ellipsoids=0&paths=0&transitions=0");
         // the view is the page less the control bar and the 150 px plot
         let rows = h.saturating_sub(240);
         let obstacle = px[..w * rows]
@@ -158,7 +179,7 @@ fn check(scenario: &str, times: [f64; 2]) {
     // the test fails
     let mut last = String::new();
     for budget in [3000, 10_000, 30_000] {
-        let dom = browser_for(&exe, &profile, &["--dump-dom"], &url, budget);
+        let dom = browser_for(&exe, &view.profile, &["--dump-dom"], &view.url, budget);
         let status = dom
             .split("id=\"status\"")
             .nth(1)
@@ -179,7 +200,7 @@ fn check(scenario: &str, times: [f64; 2]) {
             "{scenario}: the page reported errors"
         );
         if attr("data-frames") >= 2 && attr("data-frame") > 0 {
-            std::fs::remove_dir_all(&dir).ok();
+            std::fs::remove_dir_all(&view.dir).ok();
             return;
         }
         last = status;
@@ -209,31 +230,11 @@ fn a_moving_obstacle_moves_in_the_view() {
     let Some(exe) = chromium() else { return };
     let scenario = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../examples/moving/mobile_arm_sliding_box.toml");
-    let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-moving", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
-        .arg("run")
-        .arg(&scenario)
-        .args(["--no-figures", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let url = format!("file://{}", dir.join("view.html").display());
-    let profile = dir.join("profile");
+    let view = View::of(&scenario, "moving");
     let mut seen = Vec::new();
-    for (k, t) in [1.0, 6.0].iter().enumerate() {
-        let shot = dir.join(format!("shot{k}.png"));
-        browser(
-            &exe,
-            &profile,
-            &[&format!("--screenshot={}", shot.display())],
-            &format!("{url}#t={t}&ellipsoids=0&polytopes=0&paths=0&transitions=0"),
-        );
-        let (w, h, px) = pixels(&shot);
+    for (k, t) in [1.0, 6.0].into_iter().enumerate() {
+        let hash = "ellipsoids=0&polytopes=0&paths=0&transitions=0";
+        let (w, h, px) = view.shot(&exe, k, t, hash);
         let m = moving_pixels(w, h.saturating_sub(240), &px);
         assert!(m.0 > 50, "t={t}: {} moving-obstacle pixels", m.0);
         seen.push(m);
@@ -243,8 +244,8 @@ fn a_moving_obstacle_moves_in_the_view() {
         moved > 10.0,
         "the box moved {moved} px between the two times"
     );
-    let dom = browser(&exe, &profile, &["--dump-dom"], &url);
+    let dom = browser(&exe, &view.profile, &["--dump-dom"], &view.url);
     assert!(dom.contains("data-moving=\"1\""), "{dom:.300}");
     assert!(dom.contains("data-errors=\"0\""));
-    std::fs::remove_dir_all(&dir).ok();
+    std::fs::remove_dir_all(&view.dir).ok();
 }
