@@ -39,6 +39,9 @@ pub struct CspaceSettings {
     pub seed: u64,
     /// Tree nodes at most (both trees together) before giving up.
     pub max_nodes: usize,
+    /// Random samples at most before giving up: a sample whose extension is blocked adds no
+    /// node, so without this cap a start boxed in on every side would be sampled forever.
+    pub max_samples: usize,
     /// Longest extension of a tree per sample (configuration-space distance).
     pub step: f64,
     /// Largest motion of an edge point between two checked configurations of a segment (m):
@@ -60,6 +63,7 @@ impl Default for CspaceSettings {
         CspaceSettings {
             seed: 0x5eed_c5ace,
             max_nodes: 20_000,
+            max_samples: 400_000,
             step: 1.0,
             resolution: 0.05,
             clearance: 0.0,
@@ -577,13 +581,17 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
         if direct {
             a.push(goal.clone(), 0);
         }
+        let mut samples = 0usize;
         let found = loop {
             if direct {
                 break Some((1, 0));
             }
-            if a.nodes.len() + b.nodes.len() >= settings.max_nodes {
+            if a.nodes.len() + b.nodes.len() >= settings.max_nodes
+                || samples >= settings.max_samples
+            {
                 break None;
             }
+            samples += 1;
             let target = sample(robot, start, (&lower, &upper), &mut rng);
             if let Extend::Advanced(i) | Extend::Reached(i) =
                 extend(check, &mut a, &target, settings.step)
@@ -607,9 +615,9 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
         nodes = a.nodes.len() + b.nodes.len();
         let Some((i, j)) = found else {
             return Err(Error::Plan(PlanError::Cspace(format!(
-                "no configuration-space path from start to goal within {} tree nodes \
-                 (RRT-Connect, seed {})",
-                settings.max_nodes, settings.seed
+                "no configuration-space path from start to goal within {} tree nodes and {} \
+                 samples ({nodes} nodes grown from {samples} samples; RRT-Connect, seed {})",
+                settings.max_nodes, settings.max_samples, settings.seed
             ))));
         };
         let mut p = head[..head.len() - 1].to_vec();
@@ -709,5 +717,40 @@ mod tests {
         let goal = Config::new(Vector2::new(3.0, 3.0), vec![0.0]);
         let e = plan_path(&mut check, &start, &goal, &CspaceSettings::default()).unwrap_err();
         assert!(e.to_string().contains("start"), "{e}");
+    }
+
+    /// Boxes walling in the cell `x in [cx - 0.15, cx + 0.15]`, `y in [-0.2, 1.2]`: the rod
+    /// standing in it (radius 0.1) can move by millimetres only.
+    fn cell(cx: f64) -> Vec<VerifyObstacle<2>> {
+        let b = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            VerifyObstacle::from_box(Vector2::new(cx + x0, y0), Vector2::new(cx + x1, y1))
+        };
+        vec![
+            b(-0.5, -0.5, -0.15, 1.5),
+            b(0.15, -0.5, 0.5, 1.5),
+            b(-0.5, -0.5, 0.5, -0.2),
+            b(-0.5, 1.2, 0.5, 1.5),
+        ]
+    }
+
+    #[test]
+    fn start_and_goal_walled_in_end_at_the_sample_cap_not_never() {
+        // every extension of both trees is blocked, so no node is ever added: only the sample
+        // cap ends the search (it looped forever before the cap)
+        let rod = Robot::rod(Rod::new(1.0).unwrap());
+        let bodies = Body::chain(2, 0.1);
+        let mut obstacles = cell(0.0);
+        obstacles.extend(cell(3.0));
+        let bounds = (Vector2::new(-5.0, -5.0), Vector2::new(5.0, 5.0));
+        let mut check = BodyChecker::new(&rod, &bodies, &obstacles, bounds, 0.0);
+        let start = Config::new(Vector2::new(0.0, 0.0), vec![0.0]);
+        let goal = Config::new(Vector2::new(3.0, 0.0), vec![0.0]);
+        assert!(check.free(&start) && check.free(&goal));
+        let settings = CspaceSettings {
+            max_samples: 3_000,
+            ..CspaceSettings::default()
+        };
+        let e = plan_path(&mut check, &start, &goal, &settings).unwrap_err();
+        assert!(e.to_string().contains("3000 samples"), "{e}");
     }
 }
