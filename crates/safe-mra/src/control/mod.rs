@@ -7,6 +7,7 @@ mod filter;
 pub mod floor;
 pub mod moving;
 mod nominal;
+mod pair_groups;
 pub mod per_body;
 pub mod provider;
 mod sampled;
@@ -17,5 +18,7 @@ pub use floor::Floor;
 pub use moving::{Motion, MovingObstacle, MovingObstacles, MovingShape};
 pub use nominal::proportional;
 pub use per_body::PerBodySets;
-pub use provider::{Capsule, ConstraintProvider, KeptRows, ProvidedRow, SelfCollision};
+pub use provider::{
+    Capsule, ConstraintProvider, KeptRows, PairScratch, ProvidedRow, SelfCollision,
+};
 pub use sampled::{StepGuard, StepOutcome};

@@ -14,6 +14,7 @@
 //! [`certify`](ConstraintProvider::certify) the held step between the samples. A new kind of row
 //! is one new type implementing this trait; neither the filter nor the guard changes.
 
+use super::pair_groups::PairGroups;
 use crate::geometry::Vector;
 
 /// One term `g . v_point` of a row's derivative.
@@ -221,6 +222,15 @@ pub struct SelfCollision<const D: usize> {
     /// per body: its bounding sphere at the last update (centre, radius), computed once for
     /// all the pairs it is in
     balls: Vec<(Vector<D>, f64)>,
+    /// the broad phase over groups of bodies ([`with_groups`](Self::with_groups))
+    groups: PairGroups<D>,
+}
+
+/// Scratch of [`SelfCollision::min_barrier_capped`]: the bodies' and the groups' balls.
+#[derive(Clone, Debug, Default)]
+pub struct PairScratch<const D: usize> {
+    balls: Vec<(Vector<D>, f64)>,
+    groups: Option<PairGroups<D>>,
 }
 
 /// Closest points of the segments `[p0, p1]` and `[q0, q1]`: parameters `(s, t)` in `[0, 1]`.
@@ -272,7 +282,9 @@ impl<const D: usize> SelfCollision<D> {
     pub fn new(bodies: Vec<Capsule>, pairs: Vec<(usize, usize)>) -> Self {
         let n = pairs.len();
         let balls = vec![(Vector::<D>::zeros(), 0.0); bodies.len()];
+        let groups = PairGroups::each_body(bodies.len(), &pairs);
         SelfCollision {
+            groups,
             bodies,
             pairs,
             activation: 0.1,
@@ -294,6 +306,17 @@ impl<const D: usize> SelfCollision<D> {
             } else {
                 0.0
             };
+        }
+        self
+    }
+
+    /// Groups the bodies for the broad phase (`group_of[b]`: body `b`'s group, usually its
+    /// link frame): the pairs between two groups whose bounding balls are far apart are passed
+    /// with one test (see `control/pair_groups.rs`). Only the speed depends on the grouping.
+    /// Ignored unless it has one group per body.
+    pub fn with_groups(mut self, group_of: Vec<usize>) -> Self {
+        if group_of.len() == self.bodies.len() {
+            self.groups = PairGroups::new(group_of, &self.pairs);
         }
         self
     }
@@ -327,6 +350,42 @@ impl<const D: usize> SelfCollision<D> {
         )
     }
 
+    /// Keeps pair `k`'s row if its barrier is within the activation distance (its balls first);
+    /// false when its barrier is not finite or its axes cross (no direction to push).
+    fn pair_row(&mut self, k: usize, points: &[Vector<D>]) -> bool {
+        let (i, j) = self.pairs[k];
+        let ((cp, rp), (cq, rq)) = (&self.balls[i], &self.balls[j]);
+        // far: |cp - cq| - rp - rq - margin + allowance > activation
+        let reach = rp + rq + self.margin - self.allowance[k] + self.activation;
+        let d2 = (cp - cq).norm_squared();
+        if reach > 0.0 && d2 > reach * reach {
+            return true;
+        }
+        if !d2.is_finite() || !reach.is_finite() {
+            return false;
+        }
+        let (h, s, t, w, d) = self.pair_barrier(k, points);
+        if !(h.is_finite() && d.is_finite()) {
+            return false;
+        }
+        if h > self.activation {
+            return true;
+        }
+        if !(d > 0.0) {
+            return false;
+        }
+        let n = w / d;
+        let (bp, bq) = (self.bodies[i], self.bodies[j]);
+        let mut row = ProvidedRow::new(k, h);
+        // four ends at most: the two segments' (a sphere's end twice is merged)
+        row.add(bp.a, n * (1.0 - s));
+        row.add(bp.b, n * s);
+        row.add(bq.a, -n * (1.0 - t));
+        row.add(bq.b, -n * t);
+        self.kept.push(row);
+        true
+    }
+
     /// A lower bound on pair `k`'s barrier from bounding spheres (one distance).
     fn sphere_bound(&self, k: usize, points: &[Vector<D>]) -> f64 {
         let (i, j) = self.pairs[k];
@@ -339,30 +398,50 @@ impl<const D: usize> SelfCollision<D> {
     }
 
     /// The smallest pair barrier at `points`, or `cap` if every pair's is at least that: a pair
-    /// whose bounding spheres are `cap` apart is passed on their distance alone. NaN stays NaN.
-    /// `balls` is scratch (every body's bounding ball, computed once here).
+    /// whose bounding spheres are `cap` apart is passed on their distance alone, and the pairs
+    /// of two groups whose balls are, on theirs. NaN stays NaN. `scratch` holds the balls
+    /// (made for this `SelfCollision` at the first call; keep one per instance).
     pub fn min_barrier_capped(
         &self,
         points: &[Vector<D>],
         cap: f64,
-        balls: &mut Vec<(Vector<D>, f64)>,
+        scratch: &mut PairScratch<D>,
     ) -> f64 {
+        let balls = &mut scratch.balls;
         balls.clear();
         balls.extend(self.bodies.iter().map(|b| {
             let (x, y) = (&points[b.a], &points[b.b]);
             ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
         }));
+        let groups = scratch.groups.get_or_insert_with(|| self.groups.clone());
+        groups.update(balls);
         let mut h = cap;
-        for (k, &(i, j)) in self.pairs.iter().enumerate() {
-            // the balls' gap is a lower bound on the barrier: at least `h`, the pair cannot
-            // lower it (compared squared, without a square root)
-            let need = balls[i].1 + balls[j].1 + self.margin - self.allowance[k] + h;
-            if need <= 0.0 || (balls[i].0 - balls[j].0).norm_squared() >= need * need {
+        for s in groups.spans() {
+            // every pair's barrier is at least its groups' gap less the margin
+            if groups.apart(s, h + self.margin) {
                 continue;
             }
-            let b = self.pair_barrier(k, points).0;
-            if !(b >= h) {
-                h = b;
+            // a body far from the other group's ball passes its pairs in the span at once
+            let (mut current, mut far) = (usize::MAX, false);
+            for &k in groups.pairs_of(s) {
+                let (i, j) = self.pairs[k];
+                if i != current {
+                    current = i;
+                    far = groups.ball_apart(&balls[i], j, h + self.margin);
+                }
+                if far {
+                    continue;
+                }
+                // the balls' gap is a lower bound on the barrier: at least `h`, the pair
+                // cannot lower it (compared squared, without a square root)
+                let need = balls[i].1 + balls[j].1 + self.margin - self.allowance[k] + h;
+                if need <= 0.0 || (balls[i].0 - balls[j].0).norm_squared() >= need * need {
+                    continue;
+                }
+                let b = self.pair_barrier(k, points).0;
+                if !(b >= h) {
+                    h = b;
+                }
             }
         }
         h
@@ -418,38 +497,28 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
             let (x, y) = (&points[b.a], &points[b.b]);
             *ball = ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius);
         }
-        for k in 0..self.pairs.len() {
-            let (i, j) = self.pairs[k];
-            let ((cp, rp), (cq, rq)) = (&self.balls[i], &self.balls[j]);
-            // far: |cp - cq| - rp - rq - margin + allowance > activation
-            let reach = rp + rq + self.margin - self.allowance[k] + self.activation;
-            let d2 = (cp - cq).norm_squared();
-            if reach > 0.0 && d2 > reach * reach {
+        self.groups.update(&self.balls);
+        for s in self.groups.spans() {
+            // far: every pair's barrier is above the activation distance
+            if self.groups.apart(s, self.activation + self.margin) {
                 continue;
             }
-            if !d2.is_finite() || !reach.is_finite() {
-                return false;
+            let (mut current, mut far) = (usize::MAX, false);
+            let level = self.activation + self.margin;
+            for at in 0..self.groups.span_len(s) {
+                let k = self.groups.pairs_of(s)[at];
+                let (i, j) = self.pairs[k];
+                if i != current {
+                    current = i;
+                    far = self.groups.ball_apart(&self.balls[i], j, level);
+                }
+                if far {
+                    continue;
+                }
+                if !self.pair_row(k, points) {
+                    return false;
+                }
             }
-            let (h, s, t, w, d) = self.pair_barrier(k, points);
-            if !(h.is_finite() && d.is_finite()) {
-                return false;
-            }
-            if h > self.activation {
-                continue;
-            }
-            if !(d > 0.0) {
-                return false;
-            }
-            let n = w / d;
-            let (i, j) = self.pairs[k];
-            let (bp, bq) = (self.bodies[i], self.bodies[j]);
-            let mut row = ProvidedRow::new(k, h);
-            // four ends at most: the two segments' (a sphere's end twice is merged)
-            row.add(bp.a, n * (1.0 - s));
-            row.add(bp.b, n * s);
-            row.add(bq.a, -n * (1.0 - t));
-            row.add(bq.b, -n * t);
-            self.kept.push(row);
         }
         true
     }

@@ -25,6 +25,7 @@
 //!
 //! Runs are reproducible: the sampler is seeded ([`CspaceSettings::seed`]).
 
+use super::nearest::NearestIndex;
 use crate::error::{Error, PlanError, Result};
 use crate::geometry::Vector;
 use crate::kinematics::{Config, Kinematics, wrap_angle};
@@ -104,7 +105,7 @@ pub struct BodyChecker<'a, const D: usize, R: Kinematics<D>> {
     resolution: f64,
     pts: Vec<Vector<D>>,
     /// the self pairs' bounding balls (scratch)
-    balls: Vec<(Vector<D>, f64)>,
+    balls: crate::control::PairScratch<D>,
     /// per flat coordinate (base, then joints): an unbounded angle
     wraps: Vec<bool>,
     /// configurations checked
@@ -146,7 +147,7 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
             clearance,
             resolution: CspaceSettings::default().resolution,
             pts: vec![Vector::<D>::zeros(); robot.edge_points()],
-            balls: Vec::new(),
+            balls: Default::default(),
             wraps: Vec::new(),
             checks: 0,
         }
@@ -339,47 +340,33 @@ pub fn distance<const D: usize>(robot: &impl Kinematics<D>, a: &Config<D>, b: &C
 struct Tree<const D: usize> {
     nodes: Vec<Config<D>>,
     parent: Vec<usize>,
-    /// every node's coordinates (the base's, then the joints'), flat, for the nearest search
-    flat: Vec<f64>,
+    /// every node's coordinates (the base's, then the joints'), for the nearest search
+    index: NearestIndex,
 }
 
 impl<const D: usize> Tree<D> {
-    fn new(root: Config<D>) -> Self {
+    /// A tree of `root`; `wraps[k]`: flat coordinate `k` is an unbounded angle.
+    fn new(root: Config<D>, wraps: &[bool]) -> Self {
         let mut t = Tree {
             nodes: Vec::new(),
             parent: Vec::new(),
-            flat: Vec::new(),
+            index: NearestIndex::new(wraps),
         };
         t.push(root, 0);
         t
     }
 
     fn push(&mut self, q: Config<D>, parent: usize) {
-        self.flat.extend(q.base.iter().chain(&q.joints));
+        self.index.insert(q.base.iter().chain(&q.joints).copied());
         self.nodes.push(q);
         self.parent.push(parent);
     }
 
-    /// The node nearest `q` ([`distance`], squared, over the flat coordinates; `wraps[k]`:
-    /// coordinate `k` is an unbounded angle).
-    fn nearest(&self, q: &Config<D>, wraps: &[bool]) -> usize {
-        let n = D + q.joints.len();
-        let mut best = (0, f64::INFINITY);
-        for (i, node) in self.flat.chunks_exact(n).enumerate() {
-            let mut d2 = 0.0;
-            for (k, &x) in node.iter().enumerate() {
-                let v = if k < D { q.base[k] } else { q.joints[k - D] };
-                let d = if wraps[k] { wrap_angle(v - x) } else { v - x };
-                d2 += d * d;
-                if d2 >= best.1 {
-                    break;
-                }
-            }
-            if d2 < best.1 {
-                best = (i, d2);
-            }
-        }
-        best.0
+    /// The node nearest `q` ([`distance`]).
+    fn nearest(&mut self, q: &Config<D>) -> usize {
+        self.index
+            .nearest(q.base.iter().chain(&q.joints).copied())
+            .map_or(0, |(i, _)| i)
     }
 
     /// The path from the root to node `i`.
@@ -401,14 +388,18 @@ enum Extend {
     Trapped,
 }
 
+/// Extends `tree` by at most `step` toward `target` from its nearest node, or from `from`: the
+/// node the previous extension toward the same target added, which is then the nearest (it is
+/// `step` nearer the target than its parent, the nearest before, along a straight segment).
 fn extend<const D: usize, R: Kinematics<D>>(
     check: &mut BodyChecker<'_, D, R>,
     tree: &mut Tree<D>,
     target: &Config<D>,
     step: f64,
+    from: Option<usize>,
 ) -> Extend {
     let robot = check.robot;
-    let near = tree.nearest(target, &check.wraps);
+    let near = from.unwrap_or_else(|| tree.nearest(target));
     let d = distance(robot, &tree.nodes[near], target);
     let (q, reached) = if d <= step {
         (target.clone(), true)
@@ -574,8 +565,8 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
             .map(|_| false)
             .chain((0..start.joints.len()).map(|j| robot.joint_wraps(j)))
             .collect();
-        let mut a = Tree::new(start.clone());
-        let mut b = Tree::new(goal.clone());
+        let mut a = Tree::new(start.clone(), &check.wraps);
+        let mut b = Tree::new(goal.clone(), &check.wraps);
         let mut a_is_start = true;
         let direct = check.segment_free(start, goal);
         if direct {
@@ -594,13 +585,14 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
             samples += 1;
             let target = sample(robot, start, (&lower, &upper), &mut rng);
             if let Extend::Advanced(i) | Extend::Reached(i) =
-                extend(check, &mut a, &target, settings.step)
+                extend(check, &mut a, &target, settings.step, None)
             {
                 let q = a.nodes[i].clone();
+                let mut last = None;
                 let joined = loop {
-                    match extend(check, &mut b, &q, settings.step) {
+                    match extend(check, &mut b, &q, settings.step, last) {
                         Extend::Reached(j) => break Some(j),
-                        Extend::Advanced(_) => continue,
+                        Extend::Advanced(j) => last = Some(j),
                         Extend::Trapped => break None,
                     }
                 };

@@ -19,6 +19,7 @@ pub mod cspace;
 mod graph;
 mod grid;
 mod intersect;
+mod nearest;
 pub mod per_body;
 pub mod seeding;
 

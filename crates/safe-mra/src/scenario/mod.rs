@@ -1220,7 +1220,9 @@ pub fn self_pairs<const D: usize>(
             allowances.push((k, -lowest + SELF_START_SLACK));
         }
     }
-    let mut sc = SelfCollision::new(capsules, pairs);
+    // the bodies one frame carries are one group of the pairs' broad phase
+    let mut sc =
+        SelfCollision::new(capsules, pairs).with_groups(links.iter().map(|l| l.0).collect());
     for (k, a) in allowances {
         sc = sc.with_allowance(k, a);
     }
