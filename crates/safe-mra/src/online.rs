@@ -370,7 +370,7 @@ impl<const D: usize> OnlineFilter<D> {
             &self.filter.kinematics().points,
             &mut self.u,
             set,
-            &providers,
+            &mut providers,
             self.hold,
         );
         StepReport {

@@ -101,7 +101,13 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
         &self.kept
     }
 
-    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+    fn certify(
+        &mut self,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool {
         if !(dt > 0.0 && dt.is_finite()) {
             return false;
         }
@@ -125,7 +131,7 @@ mod tests {
     /// whose true motion dips below, and passes most steps that stay clear.
     #[test]
     fn certify_never_passes_a_step_that_dips_below() {
-        let f = Floor::<3>::new(0.0, vec![(0, 0.05)]);
+        let mut f = Floor::<3>::new(0.0, vec![(0, 0.05)]);
         let mut rng = SplitMix::new(11);
         let (mut passed, mut clear) = (0, 0);
         for _ in 0..2000 {

@@ -451,7 +451,13 @@ impl<const D: usize> ConstraintProvider<D> for MovingObstacles<D> {
         true
     }
 
-    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+    fn certify(
+        &mut self,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool {
         let (t0, t1) = (self.t, self.t + dt);
         for (i, body) in self.bodies.iter().enumerate() {
             let moved = (after[body.a] - before[body.a])

@@ -30,6 +30,10 @@ pub(crate) struct PairGroups<const D: usize> {
     spans: Vec<(usize, usize, usize, usize)>,
     /// per group: its bounding ball (centre, radius) at the last [`update`](Self::update)
     balls: Vec<(Vector<D>, f64)>,
+    /// per group, for the step guard ([`update_step`](Self::update_step)): its ball at the
+    /// step's start, and the largest speed of an end of its bodies over the step
+    balls_before: Vec<(Vector<D>, f64)>,
+    speed: Vec<f64>,
 }
 
 impl<const D: usize> PairGroups<D> {
@@ -62,6 +66,8 @@ impl<const D: usize> PairGroups<D> {
             order,
             spans,
             balls: vec![(Vector::<D>::zeros(), 0.0); groups],
+            balls_before: vec![(Vector::<D>::zeros(), 0.0); groups],
+            speed: vec![0.0; groups],
         }
     }
 
@@ -91,6 +97,47 @@ impl<const D: usize> PairGroups<D> {
                 ball.1 = reach;
             }
         }
+    }
+
+    /// For [`stays_apart`](Self::stays_apart): the groups' balls from the bodies' balls at the
+    /// start (`before`) and the end (`after`) of a step, and each group's largest
+    /// `speed(body)` (a bound on the speed of every point of the body over the step).
+    pub(crate) fn update_step(
+        &mut self,
+        before: &[(Vector<D>, f64)],
+        after: &[(Vector<D>, f64)],
+        speed: impl Fn(usize) -> f64,
+    ) {
+        self.update(before);
+        std::mem::swap(&mut self.balls, &mut self.balls_before);
+        self.update(after);
+        self.speed.fill(0.0);
+        for (b, &g) in self.group_of.iter().enumerate() {
+            let v = speed(b);
+            // a NaN speed makes the group's NaN (it then never stays apart)
+            if !(v <= self.speed[g]) {
+                self.speed[g] = v;
+            }
+        }
+    }
+
+    /// Whether every pair of bodies of span `s` stays more than `margin` apart over the whole
+    /// step of length `dt` of the last [`update_step`](Self::update_step). The distance
+    /// between two bodies is at least the groups' balls' gap `g` at both samples and changes
+    /// at most at the sum of the two groups' speeds `L` (the distance of two segments moves at
+    /// most as fast as their fastest points), so over the step it is at least
+    /// `min(g0, g1, (g0 + g1 - L dt) / 2)`. A span of one pair is never passed here. NaN fails.
+    pub(crate) fn stays_apart(&self, s: usize, margin: f64, dt: f64) -> bool {
+        let (gi, gj, start, end) = self.spans[s];
+        if end - start < 2 {
+            return false;
+        }
+        let gap = |balls: &[(Vector<D>, f64)]| {
+            (balls[gi].0 - balls[gj].0).norm() - balls[gi].1 - balls[gj].1 - margin
+        };
+        let (g0, g1) = (gap(&self.balls_before), gap(&self.balls));
+        let low = 0.5 * (g0 + g1 - (self.speed[gi] + self.speed[gj]) * dt);
+        g0 >= 0.0 && g1 >= 0.0 && low >= 0.0
     }
 
     /// The spans (pairs of groups with pairs), `0..spans()`.

@@ -185,7 +185,13 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
         &self.kept
     }
 
-    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+    fn certify(
+        &mut self,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool {
         if !(dt > 0.0 && dt.is_finite()) {
             return false;
         }
@@ -235,7 +241,7 @@ mod tests {
             group: 0,
             radius: 0.1,
         }];
-        let s = PerBodySets::new(members, vec![vec![unit_box()]]).unwrap();
+        let mut s = PerBodySets::new(members, vec![vec![unit_box()]]).unwrap();
         let mut rng = SplitMix::new(5);
         let (mut passed, mut clear) = (0, 0);
         for _ in 0..2000 {

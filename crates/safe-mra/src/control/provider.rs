@@ -62,7 +62,13 @@ pub trait ConstraintProvider<const D: usize> {
     /// Whether the held step from `before` to `after` (edge points at both samples, with the
     /// model's acceleration bounds `accel` over `dt`) keeps every barrier of the provider
     /// `>= 0` for the whole step, not only at the samples. Fails closed on non-finite input.
-    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool;
+    fn certify(
+        &mut self,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool;
     /// Algorithm 1's switching test for a provider whose rows follow the route (per-body safe
     /// sets): whether the edge points `points` satisfy the rows of route region `region`. The
     /// simulation switches only when every provider admits the next region. Default: `true`
@@ -207,7 +213,9 @@ impl<const D: usize> ProvidedRow<D> {
 /// `|y(dt) - y(0)| / dt + (A_i + A_a) dt` (its velocity is within that of the mean), so with
 /// `L` that bound the distance over the step is at least
 /// `min(h(0), h(dt), (h(0) + h(dt) - L dt) / 2)`; the guard certifies a step when that is
-/// `>= 0` for every pair. A base driving both bodies adds nothing to `L`.
+/// `>= 0` for every pair. A base driving both bodies adds nothing to `L`. Before that, the pairs
+/// of two groups of bodies ([`with_groups`](SelfCollision::with_groups)) whose balls stay apart
+/// over the step are passed together (`control/pair_groups.rs`).
 #[derive(Clone, Debug)]
 pub struct SelfCollision<const D: usize> {
     bodies: Vec<Capsule>,
@@ -222,6 +230,8 @@ pub struct SelfCollision<const D: usize> {
     /// per body: its bounding sphere at the last update (centre, radius), computed once for
     /// all the pairs it is in
     balls: Vec<(Vector<D>, f64)>,
+    /// the same at the end of a step the guard certifies
+    balls_after: Vec<(Vector<D>, f64)>,
     /// the broad phase over groups of bodies ([`with_groups`](Self::with_groups))
     groups: PairGroups<D>,
 }
@@ -284,6 +294,7 @@ impl<const D: usize> SelfCollision<D> {
         let balls = vec![(Vector::<D>::zeros(), 0.0); bodies.len()];
         let groups = PairGroups::each_body(bodies.len(), &pairs);
         SelfCollision {
+            balls_after: balls.clone(),
             groups,
             bodies,
             pairs,
@@ -386,15 +397,49 @@ impl<const D: usize> SelfCollision<D> {
         true
     }
 
-    /// A lower bound on pair `k`'s barrier from bounding spheres (one distance).
-    fn sphere_bound(&self, k: usize, points: &[Vector<D>]) -> f64 {
+    /// A lower bound on pair `k`'s barrier from its bodies' bounding spheres `balls`.
+    fn ball_bound(&self, k: usize, balls: &[(Vector<D>, f64)]) -> f64 {
         let (i, j) = self.pairs[k];
-        let ball = |b: &Capsule| {
-            let (x, y) = (&points[b.a], &points[b.b]);
-            ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
-        };
-        let ((cp, rp), (cq, rq)) = (ball(&self.bodies[i]), ball(&self.bodies[j]));
+        let ((cp, rp), (cq, rq)) = (&balls[i], &balls[j]);
         (cp - cq).norm() - rp - rq - self.margin + self.allowance[k]
+    }
+
+    /// Whether pair `k` stays clear over the step from `before` to `after` (see the type's
+    /// docs; the bodies' balls at both ends already in `balls` and `balls_after`).
+    fn pair_certified(
+        &self,
+        k: usize,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool {
+        // written so that NaN fails every comparison: fail closed. The speed of `x_i - x_o`:
+        // its mean over the step plus what the two accelerations can add
+        let speed = |i: usize, o: usize| {
+            ((after[i] - after[o]) - (before[i] - before[o])).norm() / dt
+                + (accel[i] + accel[o]) * dt
+        };
+        let (i, j) = self.pairs[k];
+        let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
+        // relative to P's first end (distances do not change under a common translation, so
+        // a base driving both bodies costs nothing): P's other end, Q's faster end
+        let l = speed(bp.b, bp.a) + speed(bq.a, bp.a).max(speed(bq.b, bp.a));
+        if !(l.is_finite() && l >= 0.0) {
+            return false;
+        }
+        // bounding spheres first: a far pair needs no segment distance
+        if stays_clear(
+            self.ball_bound(k, &self.balls),
+            self.ball_bound(k, &self.balls_after),
+            l,
+            dt,
+        ) {
+            return true;
+        }
+        let h0 = self.pair_barrier(k, before).0;
+        let h1 = self.pair_barrier(k, after).0;
+        stays_clear(h0, h1, l, dt)
     }
 
     /// The smallest pair barrier at `points`, or `cap` if every pair's is at least that: a pair
@@ -408,11 +453,8 @@ impl<const D: usize> SelfCollision<D> {
         scratch: &mut PairScratch<D>,
     ) -> f64 {
         let balls = &mut scratch.balls;
-        balls.clear();
-        balls.extend(self.bodies.iter().map(|b| {
-            let (x, y) = (&points[b.a], &points[b.b]);
-            ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius)
-        }));
+        balls.resize(self.bodies.len(), (Vector::<D>::zeros(), 0.0));
+        body_balls(&self.bodies, points, balls);
         let groups = scratch.groups.get_or_insert_with(|| self.groups.clone());
         groups.update(balls);
         let mut h = cap;
@@ -493,10 +535,7 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
     fn update(&mut self, points: &[Vector<D>]) -> bool {
         self.kept.clear();
         // every body's bounding sphere once, then each pair's far test without a square root
-        for (ball, b) in self.balls.iter_mut().zip(&self.bodies) {
-            let (x, y) = (&points[b.a], &points[b.b]);
-            *ball = ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius);
-        }
+        body_balls(&self.bodies, points, &mut self.balls);
         self.groups.update(&self.balls);
         for s in self.groups.spans() {
             // far: every pair's barrier is above the activation distance
@@ -527,38 +566,58 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
         &self.kept
     }
 
-    fn certify(&self, before: &[Vector<D>], after: &[Vector<D>], accel: &[f64], dt: f64) -> bool {
+    fn certify(
+        &mut self,
+        before: &[Vector<D>],
+        after: &[Vector<D>],
+        accel: &[f64],
+        dt: f64,
+    ) -> bool {
         if !(dt > 0.0 && dt.is_finite()) {
             return false;
         }
-        // written so that NaN fails every comparison: fail closed. The speed of `x_i - x_o`:
-        // its mean over the step plus what the two accelerations can add
-        let speed = |i: usize, o: usize| {
-            ((after[i] - after[o]) - (before[i] - before[o])).norm() / dt
-                + (accel[i] + accel[o]) * dt
-        };
-        for k in 0..self.pairs.len() {
-            let (i, j) = self.pairs[k];
-            let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
-            // relative to P's first end (distances do not change under a common translation,
-            // so a base driving both bodies costs nothing): P's other end, Q's faster end
-            let l = speed(bp.b, bp.a) + speed(bq.a, bp.a).max(speed(bq.b, bp.a));
-            if !(l.is_finite() && l >= 0.0) {
-                return false;
-            }
-            let low = |h0: f64, h1: f64| h0.min(h1).min(0.5 * (h0 + h1 - l * dt));
-            // bounding spheres first: a far pair needs no segment distance
-            if low(self.sphere_bound(k, before), self.sphere_bound(k, after)) >= 0.0 {
+        body_balls(&self.bodies, before, &mut self.balls);
+        body_balls(&self.bodies, after, &mut self.balls_after);
+        // every point of a body moves at most as fast as its faster end: its mean speed over
+        // the step plus what its acceleration can add
+        let speed = |i: usize| (after[i] - before[i]).norm() / dt + accel[i] * dt;
+        let bodies = &self.bodies;
+        self.groups
+            .update_step(&self.balls, &self.balls_after, |b| {
+                speed(bodies[b].a).max(speed(bodies[b].b))
+            });
+        for s in self.groups.spans() {
+            // two link frames whose balls stay apart over the whole step: all their pairs
+            if self.groups.stays_apart(s, self.margin, dt) {
                 continue;
             }
-            let h0 = self.pair_barrier(k, before).0;
-            let h1 = self.pair_barrier(k, after).0;
-            if !(low(h0, h1) >= 0.0) {
-                return false;
+            for &k in self.groups.pairs_of(s) {
+                if !self.pair_certified(k, before, after, accel, dt) {
+                    return false;
+                }
             }
         }
         true
     }
+}
+
+/// Every body's bounding sphere (centre, radius) at `points` into `out`.
+fn body_balls<const D: usize>(
+    bodies: &[Capsule],
+    points: &[Vector<D>],
+    out: &mut [(Vector<D>, f64)],
+) {
+    for (ball, b) in out.iter_mut().zip(bodies) {
+        let (x, y) = (&points[b.a], &points[b.b]);
+        *ball = ((x + y) * 0.5, (x - y).norm() * 0.5 + b.radius);
+    }
+}
+
+/// Whether a barrier `L`-Lipschitz in time, `h0` and `h1` at the ends of a step of length
+/// `dt`, stays `>= 0` over it: its lowest is at least `min(h0, h1, (h0 + h1 - L dt) / 2)`.
+/// NaN fails.
+fn stays_clear(h0: f64, h1: f64, l: f64, dt: f64) -> bool {
+    h0 >= 0.0 && h1 >= 0.0 && 0.5 * (h0 + h1 - l * dt) >= 0.0
 }
 
 #[cfg(test)]
@@ -660,7 +719,7 @@ mod tests {
                 radius: 0.05,
             },
         ];
-        let sc = SelfCollision::<3>::new(bodies, vec![(0, 1)]);
+        let mut sc = SelfCollision::<3>::new(bodies, vec![(0, 1)]);
         let mut rng = SplitMix::new(3);
         let mut passed = 0;
         for _ in 0..2000 {
@@ -689,5 +748,57 @@ mod tests {
             }
         }
         assert!(passed > 100, "the certificate passes some steps ({passed})");
+    }
+
+    /// The step certificate with the groups' broad phase, against the true distance along a
+    /// curved motion: a cluster of three spheres swings past three others.
+    #[test]
+    fn certify_by_groups_never_passes_a_step_that_touches() {
+        let bodies: Vec<Capsule> = (0..6)
+            .map(|i| Capsule {
+                a: i,
+                b: i,
+                radius: 0.04,
+            })
+            .collect();
+        let pairs: Vec<(usize, usize)> = (0..3).flat_map(|i| (3..6).map(move |j| (i, j))).collect();
+        let mut sc = SelfCollision::<3>::new(bodies, pairs).with_groups(vec![0, 0, 0, 1, 1, 1]);
+        let mut rng = SplitMix::new(4);
+        let (mut passed, mut by_group) = (0, 0);
+        for _ in 0..2000 {
+            let (w, rad, dt) = (rng.range(0.1, 40.0), rng.range(0.2, 0.6), 0.1);
+            let phase = rng.range(0.0, std::f64::consts::TAU);
+            let at = |t: f64| {
+                // a circle through the fixed cluster's centre
+                let c = Vector3::new(
+                    rad * (phase + w * t).cos(),
+                    rad + rad * (phase + w * t).sin(),
+                    0.0,
+                );
+                let mut p = vec![
+                    Vector3::new(-0.1, 0.0, 0.0),
+                    Vector3::new(0.0, 0.0, 0.0),
+                    Vector3::new(0.1, 0.0, 0.0),
+                ];
+                for d in [-0.08, 0.0, 0.08] {
+                    p.push(c + Vector3::new(0.0, d, 0.03));
+                }
+                p
+            };
+            let accel = [0.0, 0.0, 0.0, w * w * rad, w * w * rad, w * w * rad];
+            let ok = sc.certify(&at(0.0), &at(dt), &accel, dt);
+            let truth = (0..=1000)
+                .map(|k| sc.min_barrier(&at(dt * k as f64 / 1000.0)))
+                .fold(f64::INFINITY, f64::min);
+            if ok {
+                passed += 1;
+                by_group += usize::from(sc.groups.stays_apart(0, sc.margin, dt));
+                assert!(truth >= -1e-9, "certified a step reaching {truth}");
+            }
+        }
+        assert!(
+            by_group > 100 && passed > by_group,
+            "{by_group} of {passed}"
+        );
     }
 }

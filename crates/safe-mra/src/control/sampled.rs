@@ -120,7 +120,7 @@ impl<const D: usize> StepGuard<D> {
         ell: &impl SafeSet<D>,
         dt: f64,
     ) -> StepOutcome {
-        self.certify_with(robot, q, points, u, ell, &[], dt)
+        self.certify_with(robot, q, points, u, ell, &mut [], dt)
     }
 
     /// [`certify`](Self::certify) with the barriers of constraint `providers` too: a step is
@@ -134,7 +134,7 @@ impl<const D: usize> StepGuard<D> {
         points: &[Vector<D>],
         u: &mut [f64],
         ell: &impl SafeSet<D>,
-        providers: &[&mut dyn ConstraintProvider<D>],
+        providers: &mut [&mut dyn ConstraintProvider<D>],
         dt: f64,
     ) -> StepOutcome {
         for halvings in 0..=self.max_halvings {
@@ -144,7 +144,7 @@ impl<const D: usize> StepGuard<D> {
             robot.acceleration_bounds(q, u, dt, &mut self.accel);
             if self.tube_ok(robot, points, ell, dt)
                 && providers
-                    .iter()
+                    .iter_mut()
                     .all(|p| p.certify(points, &self.next_points, &self.accel, dt))
             {
                 return if halvings == 0 {

@@ -460,25 +460,12 @@ impl TrueGeometry {
     /// paths from `base_link` (the path to their lowest common link) move both rigidly. So only
     /// the joints on one path and not the other count, each with its reach bound: `sum_j
     /// |dq_j| R_je` over the two paths' difference.
-    fn relative_travel(&self, a: usize, b: usize, qa: &[f64], qb: &[f64]) -> f64 {
-        let (ra, rb) = (&self.reach[a], &self.reach[b]);
-        let mut s = 0.0;
-        for (mine, other) in [(ra, rb), (rb, ra)] {
-            for &(k, r) in mine {
-                if other.iter().any(|&(j, _)| j == k) {
-                    continue;
-                }
-                let d = (self.joint_value(k, qb) - self.joint_value(k, qa)).abs();
-                if d > 0.0 {
-                    s += d * r;
-                }
-            }
-        }
+    fn pair_motion_bound(&self, terms: &[(usize, f64)], m: &StepMotion) -> f64 {
         // NaN stays NaN (the interval bound then fails closed)
-        if qa.iter().chain(qb).any(|v| !v.is_finite()) {
+        if !m.finite {
             return f64::NAN;
         }
-        s
+        joint_travel(terms, m)
     }
 
     /// How far the base moved across its mean heading between two samples (m): 0 for a
@@ -580,28 +567,81 @@ impl TrueGeometry {
         }
     }
 
-    /// A bound on how far any point of element `e` travels from `(base_a, q_a)` to
-    /// `(base_b, q_b)` along the straight line in configuration space (module docs).
-    fn travel(
+    /// The joints whose motion moves element `e` (joint, reach bound `R_je`): its travel
+    /// bound's terms (module docs).
+    fn element_terms(&self, e: usize) -> Vec<(usize, f64)> {
+        self.reach[e].clone()
+    }
+
+    /// The joints whose motion changes the distance between elements `a` and `b`: those on
+    /// one element's path from `base_link` and not on the other's (see
+    /// [`pair_motion_bound`](Self::pair_motion_bound)).
+    fn pair_terms(&self, a: usize, b: usize) -> Vec<(usize, f64)> {
+        let (ra, rb) = (&self.reach[a], &self.reach[b]);
+        let mut out = Vec::new();
+        for (mine, other) in [(ra, rb), (rb, ra)] {
+            out.extend(
+                mine.iter()
+                    .filter(|&&(k, _)| !other.iter().any(|&(j, _)| j == k)),
+            );
+        }
+        out
+    }
+
+    /// The straight configuration-space step from `(base_a, q_a)` to `(base_b, q_b)`, as the
+    /// travel bounds need it: the base's path length, the yaw's change and every joint's.
+    fn step_motion(
         &self,
-        e: usize,
         da: &Vector3<f64>,
         db: &Vector3<f64>,
         qa: &[f64],
         qb: &[f64],
-    ) -> f64 {
-        let mut s = self.base_path(da, db, qa, qb).0;
-        if let Some(i) = self.yaw {
-            s += (qb[i] - qa[i]).abs() * self.base_reach[e];
-        }
-        for &(k, r) in &self.reach[e] {
-            let d = (self.joint_value(k, qb) - self.joint_value(k, qa)).abs();
-            if d > 0.0 {
-                s += d * r;
-            }
-        }
-        s
+        out: &mut StepMotion,
+    ) {
+        out.base = self.base_path(da, db, qa, qb).0;
+        out.yaw = self.yaw.map_or(0.0, |i| (qb[i] - qa[i]).abs());
+        out.joints.clear();
+        out.joints.extend(
+            (0..self.joints.len())
+                .map(|k| (self.joint_value(k, qb) - self.joint_value(k, qa)).abs()),
+        );
+        out.finite = qa.iter().chain(qb).all(|v| v.is_finite());
     }
+
+    /// A bound on how far any point of element `e` (its joints `terms`) travels over the step
+    /// `m` (module docs).
+    fn element_travel(&self, e: usize, terms: &[(usize, f64)], m: &StepMotion) -> f64 {
+        let mut s = m.base;
+        if self.yaw.is_some() {
+            s += m.yaw * self.base_reach[e];
+        }
+        s + joint_travel(terms, m)
+    }
+}
+
+/// How a straight configuration-space step moves the robot ([`TrueGeometry::step_motion`]).
+#[derive(Clone, Debug, Default)]
+struct StepMotion {
+    /// the base's path length (m)
+    base: f64,
+    /// `|yaw_b - yaw_a|`
+    yaw: f64,
+    /// per joint: `|q_b - q_a|`
+    joints: Vec<f64>,
+    /// every coordinate of both ends finite
+    finite: bool,
+}
+
+/// `sum |dq_k| R_k` over the joints `terms` of a travel bound.
+fn joint_travel(terms: &[(usize, f64)], m: &StepMotion) -> f64 {
+    let mut s = 0.0;
+    for &(k, r) in terms {
+        let d = m.joints[k];
+        if d > 0.0 {
+            s += d * r;
+        }
+    }
+    s
 }
 
 /// An obstacle as the geometry check sees it: vertices and bounding box.
@@ -675,6 +715,11 @@ pub struct GeometryChecker<'a> {
     geometry: &'a TrueGeometry,
     obstacles: &'a [GeometryObstacle],
     items: Vec<Item>,
+    /// per item: the joints of its travel bound (joint, reach)
+    terms: Vec<Vec<(usize, f64)>>,
+    /// the step being checked (scratch), and each item's travel bound over it
+    motion: StepMotion,
+    travels: Vec<f64>,
     /// per item: a certified lower bound at the last sample
     last: Vec<f64>,
     /// per item: the bound carried forward (exact value less travel since)
@@ -697,10 +742,20 @@ impl<'a> GeometryChecker<'a> {
         let mut items: Vec<Item> = (0..geometry.elements.len()).map(Item::Element).collect();
         items.extend(geometry.self_pairs.iter().map(|&(a, b)| Item::Pair(a, b)));
         let n = items.len();
+        let terms = items
+            .iter()
+            .map(|i| match *i {
+                Item::Element(e) => geometry.element_terms(e),
+                Item::Pair(a, b) => geometry.pair_terms(a, b),
+            })
+            .collect();
         GeometryChecker {
             geometry,
             obstacles,
             items,
+            terms,
+            motion: StepMotion::default(),
+            travels: vec![0.0; n],
             last: vec![f64::NAN; n],
             carried: vec![f64::NEG_INFINITY; n],
             poses: Vec::new(),
@@ -822,17 +877,11 @@ impl<'a> GeometryChecker<'a> {
         )
     }
 
-    fn travel(
-        &self,
-        item: Item,
-        da: &Vector3<f64>,
-        db: &Vector3<f64>,
-        qa: &[f64],
-        qb: &[f64],
-    ) -> f64 {
-        match item {
-            Item::Element(e) => self.geometry.travel(e, da, db, qa, qb),
-            Item::Pair(a, b) => self.geometry.relative_travel(a, b, qa, qb),
+    /// The travel bound of item `k` over the step `m`.
+    fn travel(&self, k: usize, m: &StepMotion) -> f64 {
+        match self.items[k] {
+            Item::Element(e) => self.geometry.element_travel(e, &self.terms[k], m),
+            Item::Pair(..) => self.geometry.pair_motion_bound(&self.terms[k], m),
         }
     }
 
@@ -852,11 +901,18 @@ impl<'a> GeometryChecker<'a> {
         }
         let mut now = vec![0.0; self.items.len()];
         let mut worst_element = (f64::INFINITY, 0usize, 0usize);
+        let mut motion = std::mem::take(&mut self.motion);
+        if let Some((pb, pq)) = &prev {
+            self.geometry.step_motion(pb, base, pq, q, &mut motion);
+        }
         for k in 0..self.items.len() {
             let item = self.items[k];
             // the carried bound: the last exact value less the travel since
             let carried = match &prev {
-                Some((pb, pq)) => self.carried[k] - self.travel(item, pb, base, pq, q),
+                Some(_) => {
+                    self.travels[k] = self.travel(k, &motion);
+                    self.carried[k] - self.travels[k]
+                }
                 None => f64::NEG_INFINITY,
             };
             let (c, o) = if carried > REFRESH {
@@ -884,7 +940,14 @@ impl<'a> GeometryChecker<'a> {
                     .collect();
                 let mut it = keep.iter();
                 self.items.retain(|_| *it.next().expect("one per item"));
-                for v in [&mut now, &mut self.last, &mut self.carried] {
+                let mut it = keep.iter();
+                self.terms.retain(|_| *it.next().expect("one per item"));
+                for v in [
+                    &mut now,
+                    &mut self.last,
+                    &mut self.carried,
+                    &mut self.travels,
+                ] {
                     let mut it = keep.iter();
                     v.retain(|_| *it.next().expect("one per item"));
                 }
@@ -926,7 +989,8 @@ impl<'a> GeometryChecker<'a> {
         if let Some((pb, pq)) = &prev {
             for k in 0..self.items.len() {
                 let item = self.items[k];
-                let bound = self.interval(item, pb, pq, self.last[k], base, q, now[k], 0);
+                let (ends, travel) = ((pb, pq.as_slice(), self.last[k]), (base, q, now[k]));
+                let bound = self.interval(k, &motion, self.travels[k], ends, travel, 0);
                 match item {
                     Item::Element(_) => {
                         self.verdict.min_clearance_continuous =
@@ -941,25 +1005,24 @@ impl<'a> GeometryChecker<'a> {
             // the poses of this sample again (bisection moved them)
             self.geometry.link_poses(base, q, &mut self.poses);
         }
+        self.motion = motion;
         self.last = now;
         self.prev = Some((*base, q.to_vec()));
     }
 
-    /// The certified clearance of `item` over the straight motion from `(ba, qa)` (clearance
-    /// `ca`) to `(bb, qb)` (`cb`), bisecting where the bound is negative.
-    #[allow(clippy::too_many_arguments)]
+    /// The certified clearance of item `k` over the straight motion `m` (its travel bound
+    /// `travel`) from `(ba, qa)` (clearance `ca`) to `(bb, qb)` (`cb`), bisecting where the
+    /// bound is negative.
     fn interval(
         &mut self,
-        item: Item,
-        ba: &Vector3<f64>,
-        qa: &[f64],
-        ca: f64,
-        bb: &Vector3<f64>,
-        qb: &[f64],
-        cb: f64,
+        k: usize,
+        m: &StepMotion,
+        travel: f64,
+        (ba, qa, ca): (&Vector3<f64>, &[f64], f64),
+        (bb, qb, cb): (&Vector3<f64>, &[f64], f64),
         depth: usize,
     ) -> f64 {
-        let bound = 0.5 * (ca + cb - self.travel(item, ba, bb, qa, qb));
+        let bound = 0.5 * (ca + cb - travel);
         let bound = if bound.is_nan() {
             f64::NEG_INFINITY
         } else {
@@ -971,9 +1034,15 @@ impl<'a> GeometryChecker<'a> {
         let bm = self.geometry.base_path(ba, bb, qa, qb).1;
         let qm: Vec<f64> = qa.iter().zip(qb).map(|(a, b)| 0.5 * (a + b)).collect();
         self.geometry.link_poses(&bm, &qm, &mut self.poses);
-        let (cm, _) = self.clearance(item);
-        let l = self.interval(item, ba, qa, ca, &bm, &qm, cm, depth + 1);
-        let r = self.interval(item, &bm, &qm, cm, bb, qb, cb, depth + 1);
+        let (cm, _) = self.clearance(self.items[k]);
+        let mut left = m.clone();
+        self.geometry.step_motion(ba, &bm, qa, &qm, &mut left);
+        let mut right = m.clone();
+        self.geometry.step_motion(&bm, bb, &qm, qb, &mut right);
+        let (tl, tr) = (self.travel(k, &left), self.travel(k, &right));
+        let mid = (&bm, qm.as_slice(), cm);
+        let l = self.interval(k, &left, tl, (ba, qa, ca), mid, depth + 1);
+        let r = self.interval(k, &right, tr, mid, (bb, qb, cb), depth + 1);
         l.min(r)
     }
 

@@ -63,7 +63,7 @@ fn fold(p: &Problem<3>, target: &Config<3>, with_rows: bool) -> (usize, f64, f64
         stops += usize::from(out.status != FilterStatus::Optimal);
         u.copy_from_slice(out.u);
         let points = filter.kinematics().points.clone();
-        guard.certify_with(robot, &q, &points, &mut u, &set, &rows, dt);
+        guard.certify_with(robot, &q, &points, &mut u, &set, &mut rows, dt);
         q.copy_from(guard.next());
         checker.check(step, true, &q.base, &q.joints);
     }

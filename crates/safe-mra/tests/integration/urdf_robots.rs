@@ -463,7 +463,7 @@ fn arm_driven_into_the_floor(
             &filter.kinematics().points,
             &mut u,
             &set,
-            &rows,
+            &mut rows,
             p.sim.dt,
         );
         q = guard.next().clone();
