@@ -16,6 +16,10 @@
 //! that puts far-moving bodies together is only slower, never wrong.
 
 use crate::geometry::Vector;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Layouts made so far (each [`PairGroups::new`] is one; a clone shares its original's).
+static LAYOUTS: AtomicU64 = AtomicU64::new(0);
 
 /// Pairs of bodies grouped by their groups' pair; see the module docs.
 #[derive(Clone, Debug)]
@@ -24,6 +28,8 @@ pub(crate) struct PairGroups<const D: usize> {
     group_of: Vec<usize>,
     /// per group: how many bodies it has
     members: Vec<usize>,
+    /// which grouping of which pairs this is ([`layout`](Self::layout))
+    layout: u64,
     /// the pairs' indices, those of one span together
     order: Vec<usize>,
     /// per pair of groups with pairs: (group, group, range in `order`)
@@ -61,6 +67,7 @@ impl<const D: usize> PairGroups<D> {
             }
         }
         PairGroups {
+            layout: LAYOUTS.fetch_add(1, Ordering::Relaxed),
             group_of,
             members,
             order,
@@ -69,6 +76,12 @@ impl<const D: usize> PairGroups<D> {
             balls_before: vec![(Vector::<D>::zeros(), 0.0); groups],
             speed: vec![0.0; groups],
         }
+    }
+
+    /// Equal for two values only when one is a clone of the other (the same groups of the
+    /// same pairs): scratch made for one serves the other.
+    pub(crate) fn layout(&self) -> u64 {
+        self.layout
     }
 
     /// Each body its own group: the pairs in their own order.

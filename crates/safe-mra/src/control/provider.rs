@@ -445,7 +445,7 @@ impl<const D: usize> SelfCollision<D> {
     /// The smallest pair barrier at `points`, or `cap` if every pair's is at least that: a pair
     /// whose bounding spheres are `cap` apart is passed on their distance alone, and the pairs
     /// of two groups whose balls are, on theirs. NaN stays NaN. `scratch` holds the balls
-    /// (made for this `SelfCollision` at the first call; keep one per instance).
+    /// (made for this `SelfCollision` at its first call, and again after one of another).
     pub fn min_barrier_capped(
         &self,
         points: &[Vector<D>],
@@ -455,7 +455,11 @@ impl<const D: usize> SelfCollision<D> {
         let balls = &mut scratch.balls;
         balls.resize(self.bodies.len(), (Vector::<D>::zeros(), 0.0));
         body_balls(&self.bodies, points, balls);
-        let groups = scratch.groups.get_or_insert_with(|| self.groups.clone());
+        // scratch made for another instance (another layout of groups) is made afresh
+        if scratch.groups.as_ref().map(PairGroups::layout) != Some(self.groups.layout()) {
+            scratch.groups = Some(self.groups.clone());
+        }
+        let groups = scratch.groups.as_mut().expect("made above");
         groups.update(balls);
         let mut h = cap;
         for s in groups.spans() {
@@ -800,5 +804,32 @@ mod tests {
             by_group > 100 && passed > by_group,
             "{by_group} of {passed}"
         );
+    }
+
+    /// One scratch serving two instances in turn: each call is the exact capped minimum.
+    #[test]
+    fn capped_minimum_is_exact_with_scratch_shared_between_instances() {
+        let mut rng = SplitMix::new(6);
+        let sphere = |a: usize, radius: f64| Capsule { a, b: a, radius };
+        let bodies: Vec<Capsule> = (0..8).map(|i| sphere(i, 0.05)).collect();
+        let all: Vec<(usize, usize)> = (0..8)
+            .flat_map(|i| (i + 1..8).map(move |j| (i, j)))
+            .collect();
+        let one = SelfCollision::<3>::new(bodies.clone(), all.clone())
+            .with_groups(vec![0, 0, 0, 0, 1, 1, 1, 1]);
+        let other = SelfCollision::<3>::new(bodies, all[..9].to_vec())
+            .with_groups(vec![0, 1, 1, 2, 2, 3, 3, 3]);
+        let mut scratch = PairScratch::default();
+        for _ in 0..500 {
+            let pts: Vec<Vector3<f64>> = (0..8)
+                .map(|_| Vector3::from_fn(|_, _| rng.range(-0.6, 0.6)))
+                .collect();
+            for sc in [&one, &other] {
+                let cap = rng.range(0.0, 0.3);
+                let got = sc.min_barrier_capped(&pts, cap, &mut scratch);
+                let want = sc.min_barrier(&pts).min(cap);
+                assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+            }
+        }
     }
 }
