@@ -130,8 +130,16 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
     /// Cholesky factor of the leading k x k Gram block into `chol`; false if not positive
     /// definite.
     fn factor(&mut self) -> bool {
+        self.factor_from(0)
+    }
+
+    /// [`factor`](Self::factor) with rows `0..from` of the factor kept: row `i` of a Cholesky
+    /// factor depends only on the Gram matrix's first `i + 1` rows and the factor's rows
+    /// before it, so after appending a constraint only the last row is new, and after
+    /// removing one only the rows from it on (the same numbers as factoring afresh).
+    fn factor_from(&mut self, from: usize) -> bool {
         let (n, k) = (self.n, self.k);
-        for i in 0..k {
+        for i in from..k {
             for j in 0..=i {
                 let mut s = self.gram[i * n + j];
                 for l in 0..j {
@@ -148,6 +156,11 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             }
         }
         true
+    }
+
+    /// The factor after [`push`](Self::push): its last row only.
+    fn factor_last(&mut self) -> bool {
+        self.factor_from(self.k.saturating_sub(1))
     }
 
     /// `x = G^{-1} x` in place (first k entries) with the Cholesky factor.
@@ -210,7 +223,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         }
         self.k = k - 1;
         self.lam0_valid = false;
-        self.factor()
+        self.factor_from(pos)
     }
 
     /// `u = K + sum_s lambda_s W^{-1} a_s`.
@@ -241,7 +254,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 self.apw[j] = self.ap[j] * self.winv[j];
             }
             self.push(id, b, 0.0);
-            if !self.factor() {
+            if !self.factor_last() {
                 // dependent on the rows before it
                 let last = self.k - 1;
                 if !self.remove(last) {
@@ -423,7 +436,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 let t = t1.min(t2);
                 if t2 <= t1 {
                     self.push(p, bp, mu + t);
-                    if self.factor() {
+                    if self.factor_last() {
                         break;
                     }
                     // numerically dependent after all: undo and take the dual step instead

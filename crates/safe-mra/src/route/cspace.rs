@@ -43,6 +43,8 @@ pub struct CspaceSettings {
     /// Random samples at most before giving up: a sample whose extension is blocked adds no
     /// node, so without this cap a start boxed in on every side would be sampled forever.
     pub max_samples: usize,
+    /// Searches started afresh (another seed) after one reaches a cap; each has the caps above.
+    pub restarts: usize,
     /// Longest extension of a tree per sample (configuration-space distance).
     pub step: f64,
     /// Largest motion of an edge point between two checked configurations of a segment (m):
@@ -65,6 +67,7 @@ impl Default for CspaceSettings {
             seed: 0x5eed_c5ace,
             max_nodes: 20_000,
             max_samples: 400_000,
+            restarts: 2,
             step: 1.0,
             resolution: 0.05,
             clearance: 0.0,
@@ -560,64 +563,41 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
         };
         tail.reverse();
         let (start, goal) = (head.last().expect("start"), tail.first().expect("goal"));
-        let mut rng = SplitMix::new(settings.seed);
         check.wraps = (0..D)
             .map(|_| false)
             .chain((0..start.joints.len()).map(|j| robot.joint_wraps(j)))
             .collect();
-        let mut a = Tree::new(start.clone(), &check.wraps);
-        let mut b = Tree::new(goal.clone(), &check.wraps);
-        let mut a_is_start = true;
-        let direct = check.segment_free(start, goal);
-        if direct {
-            a.push(goal.clone(), 0);
+        // fresh trees from another seed after a failed attempt: RRT's time to a path is
+        // heavy-tailed (trees grown into a dead end rarely get out), and restarts cut the tail
+        let (mut joined, mut samples) = (None, 0);
+        for attempt in 0..=settings.restarts {
+            let seed = if attempt == 0 {
+                settings.seed
+            } else {
+                SplitMix::new(settings.seed ^ attempt as u64).next_u64()
+            };
+            let (path, grown) = rrt_connect(check, start, goal, settings, seed, (&lower, &upper));
+            nodes += grown.0;
+            samples += grown.1;
+            if path.is_some() {
+                joined = path;
+                break;
+            }
         }
-        let mut samples = 0usize;
-        let found = loop {
-            if direct {
-                break Some((1, 0));
-            }
-            if a.nodes.len() + b.nodes.len() >= settings.max_nodes
-                || samples >= settings.max_samples
-            {
-                break None;
-            }
-            samples += 1;
-            let target = sample(robot, start, (&lower, &upper), &mut rng);
-            if let Extend::Advanced(i) | Extend::Reached(i) =
-                extend(check, &mut a, &target, settings.step, None)
-            {
-                let q = a.nodes[i].clone();
-                let mut last = None;
-                let joined = loop {
-                    match extend(check, &mut b, &q, settings.step, last) {
-                        Extend::Reached(j) => break Some(j),
-                        Extend::Advanced(j) => last = Some(j),
-                        Extend::Trapped => break None,
-                    }
-                };
-                if let Some(j) = joined {
-                    break Some(if a_is_start { (i, j) } else { (j, i) });
-                }
-            }
-            std::mem::swap(&mut a, &mut b);
-            a_is_start = !a_is_start;
-        };
-        let (s_tree, g_tree) = if a_is_start { (&a, &b) } else { (&b, &a) };
-        nodes = a.nodes.len() + b.nodes.len();
-        let Some((i, j)) = found else {
+        let Some(trees) = joined else {
             return Err(Error::Plan(PlanError::Cspace(format!(
                 "no configuration-space path from start to goal within {} tree nodes and {} \
-                 samples ({nodes} nodes grown from {samples} samples; RRT-Connect, seed {})",
-                settings.max_nodes, settings.max_samples, settings.seed
+                 samples in each of {} attempts ({nodes} nodes grown from {samples} samples; \
+                 RRT-Connect, seed {})",
+                settings.max_nodes,
+                settings.max_samples,
+                settings.restarts + 1,
+                settings.seed
             ))));
         };
         let mut p = head[..head.len() - 1].to_vec();
-        p.extend(s_tree.path_to(i));
-        let mut back = g_tree.path_to(j);
-        back.reverse();
-        // the connecting node is in both halves, the escaped goal in the tree and the tail
-        p.extend(back.into_iter().skip(1));
+        // the escaped start and goal are the trees' roots, also in the head and the tail
+        p.extend(trees);
         p.extend(tail.into_iter().skip(1));
         shortcut(check, &mut p, settings);
         p
@@ -630,6 +610,68 @@ pub fn plan_path<const D: usize, R: Kinematics<D>>(
         nodes,
         time_ms: t0.elapsed().as_secs_f64() * 1e3,
     })
+}
+
+/// One RRT-Connect search from `start` to `goal` with the sampler seeded by `seed`: the path
+/// through the two trees (start first), or `None` at the node or sample cap; and the nodes
+/// grown and the samples drawn.
+fn rrt_connect<const D: usize, R: Kinematics<D>>(
+    check: &mut BodyChecker<'_, D, R>,
+    start: &Config<D>,
+    goal: &Config<D>,
+    settings: &CspaceSettings,
+    seed: u64,
+    bounds: (&Vector<D>, &Vector<D>),
+) -> (Option<Vec<Config<D>>>, (usize, usize)) {
+    let robot = check.robot;
+    let mut rng = SplitMix::new(seed);
+    let mut a = Tree::new(start.clone(), &check.wraps);
+    let mut b = Tree::new(goal.clone(), &check.wraps);
+    let mut a_is_start = true;
+    let direct = check.segment_free(start, goal);
+    if direct {
+        a.push(goal.clone(), 0);
+    }
+    let mut samples = 0usize;
+    let found = loop {
+        if direct {
+            break Some((1, 0));
+        }
+        if a.nodes.len() + b.nodes.len() >= settings.max_nodes || samples >= settings.max_samples {
+            break None;
+        }
+        samples += 1;
+        let target = sample(robot, start, bounds, &mut rng);
+        if let Extend::Advanced(i) | Extend::Reached(i) =
+            extend(check, &mut a, &target, settings.step, None)
+        {
+            let q = a.nodes[i].clone();
+            let mut last = None;
+            let joined = loop {
+                match extend(check, &mut b, &q, settings.step, last) {
+                    Extend::Reached(j) => break Some(j),
+                    Extend::Advanced(j) => last = Some(j),
+                    Extend::Trapped => break None,
+                }
+            };
+            if let Some(j) = joined {
+                break Some(if a_is_start { (i, j) } else { (j, i) });
+            }
+        }
+        std::mem::swap(&mut a, &mut b);
+        a_is_start = !a_is_start;
+    };
+    let grown = (a.nodes.len() + b.nodes.len(), samples);
+    let (s_tree, g_tree) = if a_is_start { (&a, &b) } else { (&b, &a) };
+    let path = found.map(|(i, j)| {
+        let mut p = s_tree.path_to(i);
+        let mut back = g_tree.path_to(j);
+        back.reverse();
+        // the connecting node is in both halves
+        p.extend(back.into_iter().skip(1));
+        p
+    });
+    (path, grown)
 }
 
 /// Random shortcuts: configurations `i < j - 1` joined straight where that is free.
@@ -743,6 +785,8 @@ mod tests {
             ..CspaceSettings::default()
         };
         let e = plan_path(&mut check, &start, &goal, &settings).unwrap_err();
-        assert!(e.to_string().contains("3000 samples"), "{e}");
+        // each of the three searches (two restarts) has the cap to itself
+        assert!(e.to_string().contains("3000 samples in each of 3 attempts"), "{e}");
+        assert!(e.to_string().contains("from 9000 samples"), "{e}");
     }
 }
