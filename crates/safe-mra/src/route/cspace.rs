@@ -786,7 +786,10 @@ mod tests {
         };
         let e = plan_path(&mut check, &start, &goal, &settings).unwrap_err();
         // each of the three searches (two restarts) has the cap to itself
-        assert!(e.to_string().contains("3000 samples in each of 3 attempts"), "{e}");
+        assert!(
+            e.to_string().contains("3000 samples in each of 3 attempts"),
+            "{e}"
+        );
         assert!(e.to_string().contains("from 9000 samples"), "{e}");
     }
 }
