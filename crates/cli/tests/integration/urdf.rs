@@ -203,15 +203,10 @@ fn poses_reads_a_trajectory_and_names_what_is_wrong() {
     let dir = std::env::temp_dir().join(format!("safe-mra-poses-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let out = bin()
-        .args(["run", "mobile_arm", "--no-figures", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    crate::run_ok(
+        bin()
+            .args(["run", "mobile_arm", "--no-figures", "--out"])
+            .arg(&dir),
     );
     let traj = dir.join("trajectory.csv");
     let (code, text, err) = poses(&traj);

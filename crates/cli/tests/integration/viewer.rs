@@ -36,26 +36,21 @@ fn browser(exe: &Path, profile: &Path, args: &[&str], url: &str) -> String {
 
 /// Chromium headless with a virtual-time budget of `budget_ms`.
 fn browser_for(exe: &Path, profile: &Path, args: &[&str], url: &str, budget_ms: u32) -> String {
-    let out = Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu-sandbox",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            "--hide-scrollbars",
-            "--window-size=900,700",
-        ])
-        .arg(format!("--virtual-time-budget={budget_ms}"))
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .args(args)
-        .arg(url)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = crate::run_ok(
+        Command::new(exe)
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu-sandbox",
+                "--use-angle=swiftshader",
+                "--enable-unsafe-swiftshader",
+                "--hide-scrollbars",
+                "--window-size=900,700",
+            ])
+            .arg(format!("--virtual-time-budget={budget_ms}"))
+            .arg(format!("--user-data-dir={}", profile.display()))
+            .args(args)
+            .arg(url),
     );
     String::from_utf8_lossy(&out.stdout).into()
 }
@@ -117,17 +112,12 @@ struct View {
 impl View {
     fn of(scenario: &Path, tag: &str) -> View {
         let dir = std::env::temp_dir().join(format!("safe-mra-view-{}-{tag}", std::process::id()));
-        let out = Command::new(env!("CARGO_BIN_EXE_safe-mra"))
-            .arg("run")
-            .arg(scenario)
-            .args(["--no-figures", "--out"])
-            .arg(&dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        crate::run_ok(
+            Command::new(env!("CARGO_BIN_EXE_safe-mra"))
+                .arg("run")
+                .arg(scenario)
+                .args(["--no-figures", "--out"])
+                .arg(&dir),
         );
         let url = format!("file://{}", dir.join("view.html").display());
         let profile = dir.join("profile");

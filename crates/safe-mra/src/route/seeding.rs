@@ -204,12 +204,21 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
                 .iter()
                 .copied()
                 .fold(f64::INFINITY, f64::min);
-            let connected = grid
-                .path(from, to, min_clear + loosest * reach + 1e-9)
-                .is_some();
-            // paths with room for the arm first; tighter ones add to the same graph
-            for frac in s.path_clearances.into_iter().filter(|_| connected) {
-                let Some(mut path) = grid.path(from, to, min_clear + frac * reach + 1e-9) else {
+            let loosest_path = grid.path(from, to, min_clear + loosest * reach + 1e-9);
+            // paths with room for the arm first; tighter ones add to the same graph. None at
+            // all without the least demanding path
+            let clearances: &[f64] = if loosest_path.is_some() {
+                &s.path_clearances
+            } else {
+                &[]
+            };
+            for &frac in clearances {
+                let found = if frac == loosest {
+                    loosest_path.clone()
+                } else {
+                    grid.path(from, to, min_clear + frac * reach + 1e-9)
+                };
+                let Some(mut path) = found else {
                     continue;
                 };
                 // cell centres sit mid-span on the collapsed axes: put the base back at its height
