@@ -17,7 +17,11 @@ fuzz_target!(|data: &[u8]| {
             f64::from_le_bytes(b)
         })
         .collect();
-    let take = |k: usize, off: usize| -> Vec<f64> { (0..k).map(|i| nums.get(off + i).copied().unwrap_or(0.5)).collect() };
+    let take = |k: usize, off: usize| -> Vec<f64> {
+        (0..k)
+            .map(|i| nums.get(off + i).copied().unwrap_or(0.5))
+            .collect()
+    };
     let k = take(n, 0);
     let a = take(n * m, n);
     let b = take(m, n + n * m);
