@@ -63,6 +63,11 @@ pub(crate) struct ActiveSet<I> {
     lam0: Vec<f64>,
     gram: Vec<f64>,
     chol: Vec<f64>,
+    /// `1 / chol[i][i]`: the substitutions multiply by it (a division's latency, chained
+    /// through every row of a substitution, was most of its time)
+    inv_diag: Vec<f64>,
+    /// `sqrt(G_ss) = |a_s|_W` per active row (the multiplier bound's force scale)
+    norms: Vec<f64>,
     c: Vec<f64>,
     r: Vec<f64>,
     z: Vec<f64>,
@@ -90,6 +95,8 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             lam0: vec![0.0; n],
             gram: vec![0.0; n * n],
             chol: vec![0.0; n * n],
+            inv_diag: vec![0.0; n],
+            norms: vec![0.0; n],
             c: vec![0.0; n],
             r: vec![0.0; n],
             z: vec![0.0; n],
@@ -149,9 +156,11 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     if !(s > 0.0) {
                         return false;
                     }
-                    self.chol[i * n + i] = s.sqrt();
+                    let d = s.sqrt();
+                    self.chol[i * n + i] = d;
+                    self.inv_diag[i] = 1.0 / d;
                 } else {
-                    self.chol[i * n + j] = s / self.chol[j * n + j];
+                    self.chol[i * n + j] = s * self.inv_diag[j];
                 }
             }
         }
@@ -163,21 +172,22 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         self.factor_from(self.k.saturating_sub(1))
     }
 
-    /// `x = G^{-1} x` in place (first k entries) with the Cholesky factor.
-    fn chol_solve(chol: &[f64], n: usize, k: usize, x: &mut [f64]) {
+    /// `x = G^{-1} x` in place (first k entries) with the Cholesky factor and its inverse
+    /// diagonal.
+    fn chol_solve(chol: &[f64], inv_diag: &[f64], n: usize, k: usize, x: &mut [f64]) {
         for i in 0..k {
             let mut s = x[i];
             for l in 0..i {
                 s -= chol[i * n + l] * x[l];
             }
-            x[i] = s / chol[i * n + i];
+            x[i] = s * inv_diag[i];
         }
         for i in (0..k).rev() {
             let mut s = x[i];
             for l in i + 1..k {
                 s -= chol[l * n + i] * x[l];
             }
-            x[i] = s / chol[i * n + i];
+            x[i] = s * inv_diag[i];
         }
     }
 
@@ -192,7 +202,9 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             self.gram[k * n + s] = g;
             self.gram[s * n + k] = g;
         }
-        self.gram[k * n + k] = Self::dot(&self.ap[..n], &self.apw[..n]);
+        let g = Self::dot(&self.ap[..n], &self.apw[..n]);
+        self.gram[k * n + k] = g;
+        self.norms[k] = g.sqrt();
         self.ids.push(id);
         self.rhs[k] = b;
         self.lam[k] = mu;
@@ -209,6 +221,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             self.wrows.copy_within((s + 1) * n..(s + 2) * n, s * n);
             self.rhs[s] = self.rhs[s + 1];
             self.lam[s] = self.lam[s + 1];
+            self.norms[s] = self.norms[s + 1];
         }
         // delete row and column `pos` of the Gram matrix
         for i in 0..k {
@@ -331,7 +344,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         for s in 0..k {
             self.lam0[s] = self.rhs[s] - Self::dot(&self.rows[s * n..(s + 1) * n], &target[..n]);
         }
-        Self::chol_solve(&self.chol, n, k, &mut self.lam0);
+        Self::chol_solve(&self.chol, &self.inv_diag, n, k, &mut self.lam0);
     }
 
     /// The Goldfarb-Idnani iteration. Every primal point is recomputed from the active set and
@@ -368,8 +381,9 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 // a zero row that is violated: 0 >= b > 0
                 return Outcome::Infeasible(p);
             }
+            let app_norm = app.sqrt();
             // a constraint far from K legitimately needs a large force
-            scale = scale.max(MULTIPLIER_BOUND * bp.abs() / app.sqrt());
+            scale = scale.max(MULTIPLIER_BOUND * bp.abs() / app_norm);
             let mut mu = 0.0; // multiplier of p so far
             let mut u_on_face = true; // u is the primal point of the current face
             let mut force_dependent = false; // the Gram factor rejected p as numerically dependent
@@ -385,15 +399,13 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     self.c[s] = Self::dot(&self.rows[s * n..(s + 1) * n], &self.apw[..n]);
                     self.r[s] = self.c[s];
                 }
-                Self::chol_solve(&self.chol, n, k, &mut self.r);
+                Self::chol_solve(&self.chol, &self.inv_diag, n, k, &mut self.r);
                 for s in 0..k {
                     self.lam[s] = self.lam0[s] - mu * self.r[s];
                 }
                 // a multiplier beyond any force the data can explain: the dual is running off to
                 // infinity, i.e. the problem is infeasible (rounding hides the exact dependence)
-                if (0..k).any(|s| self.lam[s] * self.gram[s * n + s].sqrt() > scale)
-                    || mu * app.sqrt() > scale
-                {
+                if (0..k).any(|s| self.lam[s] * self.norms[s] > scale) || mu * app_norm > scale {
                     return Outcome::Infeasible(p);
                 }
                 self.z[..n].copy_from_slice(&self.apw[..n]);
