@@ -7,9 +7,13 @@
 //!
 //! # More pieces where one would be wasteful
 //! A long or bent link in one capsule carries a lot of empty space. [`pieces`] also cuts the
-//! shape into 2, 3 or 4 slabs across its principal axis and covers each slab with its own
-//! capsule (parallel to that axis, through the slab's centroid), keeping the cut with the
-//! smallest total volume (an extra piece must save at least [`PIECE_GAIN`] of it). The pieces
+//! shape into 1 to 4 slabs across an axis and covers each slab with its own capsule (parallel
+//! to that axis, through the best of three centres of the slab's cross-section), keeping the
+//! cut with the smallest total volume (an extra piece must save at least [`PIECE_GAIN`] of it).
+//! Six axes are tried: the vertices' covariance's three eigenvectors and the link frame's three
+//! (the principal axis alone follows where a mesh has many vertices, not always where it is
+//! long: the fitted volume of the Fetch went from 2.04x its hulls' to 1.81x, the Panda's from
+//! 3.56x to 2.53x, `tests/integration/fitted_bodies.rs`). The pieces
 //! cover the shape's convex hull, so cutting pays off where the hull itself narrows; a
 //! non-convex mesh (a gripper on a bar) would need its faces clipped instead, not done here. A slab must cover the part of the hull between its two planes, not
 //! only the vertices there: the hull's intersection with a slab is the hull of the vertices
@@ -120,6 +124,11 @@ pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
 }
 
 /// The best covering of `items` by 1 to [`MAX_PIECES`] capsules or spheres (module docs).
+///
+/// Every candidate axis is tried ([`candidate_axes`]: the covariance's three eigenvectors and
+/// the frame's three axes): the covariance follows where a mesh has many vertices (a cylinder's
+/// finely cut caps), not always the direction the shape is long in, and meshes are mostly drawn
+/// along their link frame's axes.
 pub fn pieces(items: &Items) -> Vec<Piece> {
     let one = single(items);
     let mut best = vec![one];
@@ -127,7 +136,50 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     if items.len() < 8 {
         return best;
     }
-    let (mean, axis) = principal_axis(items);
+    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / items.len() as f64;
+    for axis in candidate_axes(items) {
+        let (fitted, vol) = pieces_along(items, &mean, &axis);
+        if vol < best_vol {
+            best_vol = vol;
+            best = fitted;
+        }
+    }
+    best
+}
+
+/// The directions [`pieces`] tries: the covariance's eigenvectors, then the frame's axes.
+fn candidate_axes(items: &Items) -> Vec<Vector3<f64>> {
+    let n = items.len() as f64;
+    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
+    let cov = items
+        .iter()
+        .map(|(c, _)| (c - mean) * (c - mean).transpose())
+        .sum::<Matrix3<f64>>()
+        / n;
+    let eig = cov.symmetric_eigen();
+    let mut axes: Vec<Vector3<f64>> = Vec::with_capacity(6);
+    for a in (0..3)
+        .map(|i| eig.eigenvectors.column(i).into_owned())
+        .chain([Vector3::x(), Vector3::y(), Vector3::z()])
+    {
+        let a = if a.norm() > 0.0 && a.iter().all(|v| v.is_finite()) {
+            a.normalize()
+        } else {
+            continue;
+        };
+        if axes.iter().all(|b| b.dot(&a).abs() < 1.0 - 1e-9) {
+            axes.push(a);
+        }
+    }
+    axes
+}
+
+/// The best covering of `items` by 1 to [`MAX_PIECES`] capsules parallel to `axis` (slabs
+/// across it), with its total volume; each extra piece must save [`PIECE_GAIN`].
+fn pieces_along(items: &Items, mean: &Vector3<f64>, axis: &Vector3<f64>) -> (Vec<Piece>, f64) {
+    let (mean, axis) = (*mean, *axis);
+    let mut best: Vec<Piece> = Vec::new();
+    let mut best_vol = f64::INFINITY;
     let ts: Vec<f64> = items.iter().map(|(c, _)| (c - mean).dot(&axis)).collect();
     let (tmin, tmax) = ts
         .iter()
@@ -135,14 +187,14 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
             (a.min(*t), b.max(*t))
         });
     if !(tmax > tmin) {
-        return best;
+        return (best, best_vol);
     }
     let perp: Vec<Vector3<f64>> = items
         .iter()
         .zip(&ts)
         .map(|((c, _), t)| c - mean - axis * *t)
         .collect();
-    for k in 2..=MAX_PIECES {
+    for k in 1..=MAX_PIECES {
         let bounds: Vec<f64> = (0..=k)
             .map(|i| tmin + (tmax - tmin) * i as f64 / k as f64)
             .collect();
@@ -150,18 +202,10 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
         for s in 0..k {
             let (lo, hi) = (bounds[s], bounds[s + 1]);
             let inside = |t: f64| (s == 0 || t > lo) && (s + 1 == k || t <= hi);
-            // the slab's axis: parallel to the principal one, through its items' centroid
-            let (sum, count) = perp
-                .iter()
-                .zip(&ts)
-                .filter(|(_, t)| inside(**t))
-                .fold((Vector3::zeros(), 0usize), |(a, n), (p, _)| (a + p, n + 1));
-            // a slab with no item still holds the hull between its two sections
-            let offset = if count == 0 {
-                Vector3::zeros()
-            } else {
-                sum / count as f64
-            };
+            // the slab's axis: parallel to the principal one, through the point of the cross
+            // section that is the best of a few centres (any parallel axis covers, the radius
+            // is taken for it below; only the volume depends on the choice)
+            let offset = slab_offset(&perp, &ts, items, &inside);
             let at = |t: f64| mean + offset + axis * t;
             let d_s: Vec<f64> = perp
                 .iter()
@@ -216,7 +260,61 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
             best = fitted;
         }
     }
-    best
+    (best, best_vol)
+}
+
+/// Where the axis of a slab crosses its cross-section (relative to the principal axis), for
+/// the items with `inside(t)`: of their centroid, their bounding box's centre and their
+/// smallest enclosing circle's centre (approximated by Badoiu and Clarkson's iteration: step
+/// towards the farthest item by `1/(i+1)`), the one whose farthest item (distance plus
+/// radius) is nearest. The centroid is pulled off-centre by a dense cluster of vertices; the
+/// circle's centre is what a capsule's radius depends on.
+fn slab_offset(
+    perp: &[Vector3<f64>],
+    ts: &[f64],
+    items: &Items,
+    inside: &dyn Fn(f64) -> bool,
+) -> Vector3<f64> {
+    let members: Vec<(Vector3<f64>, f64)> = perp
+        .iter()
+        .zip(ts)
+        .zip(items)
+        .filter(|((_, t), _)| inside(**t))
+        .map(|((p, _), (_, r))| (*p, *r))
+        .collect();
+    // a slab with no item still holds the hull between its two sections
+    if members.is_empty() {
+        return Vector3::zeros();
+    }
+    let farthest = |c: &Vector3<f64>| {
+        members.iter().map(|(p, r)| ((p - c).norm() + r, p)).fold(
+            (f64::NEG_INFINITY, &members[0].0),
+            |a, b| {
+                if b.0 > a.0 { b } else { a }
+            },
+        )
+    };
+    let centroid = members.iter().fold(Vector3::zeros(), |a, (p, _)| a + p) / members.len() as f64;
+    let (lo, hi) = members.iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), (p, _)| (lo.inf(p), hi.sup(p)),
+    );
+    let mut circle = centroid;
+    for i in 1..=64 {
+        let (_, p) = farthest(&circle);
+        circle += (p - circle) / (i as f64 + 1.0);
+    }
+    [centroid, (lo + hi) * 0.5, circle]
+        .into_iter()
+        .filter(|c| c.iter().all(|v| v.is_finite()))
+        .map(|c| (farthest(&c).0, c))
+        .fold((f64::INFINITY, Vector3::zeros()), |a, b| {
+            if b.0 < a.0 { b } else { a }
+        })
+        .1
 }
 
 /// The upper concave envelope of the points `(t_i, d_i)`, as its vertices by increasing `t`
@@ -372,6 +470,29 @@ mod tests {
     }
 
     /// The envelope's value is the largest interpolation over straddling pairs (brute force).
+    /// A cone drawn as a finely cut base disk and a few vertices at its tip: the vertices'
+    /// principal axis lies across the disk, where the shape is short. The fit must still lie
+    /// along the cone (a frame axis): with the principal axis alone its volume was 4 times
+    /// this bound.
+    #[test]
+    fn a_mesh_with_a_dense_cap_is_fitted_along_its_length() {
+        let mut items: Items = (0..1000)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 1000.0;
+                (Vector3::new(0.0, 0.3 * a.cos(), 0.3 * a.sin()), 1e-6)
+            })
+            .collect();
+        for (y, z) in [(0.01, 0.01), (-0.01, 0.01), (0.01, -0.01), (-0.01, -0.01)] {
+            items.push((Vector3::new(1.5, y, z), 1e-6));
+        }
+        let fitted = pieces(&items);
+        for (c, r) in &items {
+            assert!(covered(&fitted, c, *r), "an item is outside");
+        }
+        let vol: f64 = fitted.iter().map(Piece::volume).sum();
+        assert!(vol < 0.5, "fitted volume {vol} m^3 for a cone of 0.14 m^3");
+    }
+
     #[test]
     fn envelope_is_the_largest_interpolation() {
         let mut rng = SplitMix::new(9);
