@@ -125,7 +125,7 @@ pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
 
 /// The best covering of `items` by 1 to [`MAX_PIECES`] capsules or spheres (module docs).
 ///
-/// Every candidate axis is tried ([`candidate_axes`]: the covariance's three eigenvectors and
+/// Every candidate axis is tried (the covariance's three eigenvectors and
 /// the frame's three axes): the covariance follows where a mesh has many vertices (a cylinder's
 /// finely cut caps), not always the direction the shape is long in, and meshes are mostly drawn
 /// along their link frame's axes.
