@@ -149,13 +149,7 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
 
 /// The directions [`pieces`] tries: the covariance's eigenvectors, then the frame's axes.
 fn candidate_axes(items: &Items) -> Vec<Vector3<f64>> {
-    let n = items.len() as f64;
-    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
-    let cov = items
-        .iter()
-        .map(|(c, _)| (c - mean) * (c - mean).transpose())
-        .sum::<Matrix3<f64>>()
-        / n;
+    let (_, cov) = mean_and_covariance(items);
     let eig = cov.symmetric_eigen();
     let mut axes: Vec<Vector3<f64>> = Vec::with_capacity(6);
     for a in (0..3)
@@ -378,8 +372,8 @@ fn single(items: &Items) -> Piece {
     }
 }
 
-/// The centres' mean and the principal axis of their covariance.
-fn principal_axis(items: &Items) -> (Vector3<f64>, Vector3<f64>) {
+/// The centres' mean and covariance.
+fn mean_and_covariance(items: &Items) -> (Vector3<f64>, Matrix3<f64>) {
     let n = items.len() as f64;
     let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
     let cov = items
@@ -387,6 +381,12 @@ fn principal_axis(items: &Items) -> (Vector3<f64>, Vector3<f64>) {
         .map(|(c, _)| (c - mean) * (c - mean).transpose())
         .sum::<Matrix3<f64>>()
         / n;
+    (mean, cov)
+}
+
+/// The centres' mean and the principal axis of their covariance.
+fn principal_axis(items: &Items) -> (Vector3<f64>, Vector3<f64>) {
+    let (mean, cov) = mean_and_covariance(items);
     let eig = cov.symmetric_eigen();
     let axis = eig.eigenvectors.column(eig.eigenvalues.imax()).into_owned();
     let axis = if axis.norm() > 0.0 {
