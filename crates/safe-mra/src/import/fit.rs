@@ -136,8 +136,8 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     if items.len() < 8 {
         return best;
     }
-    let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / items.len() as f64;
-    for axis in candidate_axes(items) {
+    let (mean, cov) = mean_and_covariance(items);
+    for axis in candidate_axes(&cov) {
         let (fitted, vol) = pieces_along(items, &mean, &axis);
         if vol < best_vol {
             best_vol = vol;
@@ -147,9 +147,9 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     best
 }
 
-/// The directions [`pieces`] tries: the covariance's eigenvectors, then the frame's axes.
-fn candidate_axes(items: &Items) -> Vec<Vector3<f64>> {
-    let (_, cov) = mean_and_covariance(items);
+/// The directions [`pieces`] tries: the eigenvectors of the items' covariance `cov`, then
+/// the frame's axes.
+fn candidate_axes(cov: &Matrix3<f64>) -> Vec<Vector3<f64>> {
     let eig = cov.symmetric_eigen();
     let mut axes: Vec<Vector3<f64>> = Vec::with_capacity(6);
     for a in (0..3)
@@ -196,8 +196,8 @@ fn pieces_along(items: &Items, mean: &Vector3<f64>, axis: &Vector3<f64>) -> (Vec
         for s in 0..k {
             let (lo, hi) = (bounds[s], bounds[s + 1]);
             let inside = |t: f64| (s == 0 || t > lo) && (s + 1 == k || t <= hi);
-            // the slab's axis: parallel to the principal one, through the point of the cross
-            // section that is the best of a few centres (any parallel axis covers, the radius
+            // the slab's axis: parallel to `axis`, through the point of the cross section
+            // that is the best of a few centres (any parallel axis covers, the radius
             // is taken for it below; only the volume depends on the choice)
             let offset = slab_offset(&perp, &ts, items, &inside);
             let at = |t: f64| mean + offset + axis * t;
@@ -257,7 +257,8 @@ fn pieces_along(items: &Items, mean: &Vector3<f64>, axis: &Vector3<f64>) -> (Vec
     (best, best_vol)
 }
 
-/// Where the axis of a slab crosses its cross-section (relative to the principal axis), for
+/// Where the axis of a slab crosses its cross-section (relative to the line through the
+/// items' mean along the slabs' axis), for
 /// the items with `inside(t)`: of their centroid, their bounding box's centre and their
 /// smallest enclosing circle's centre (approximated by Badoiu and Clarkson's iteration: step
 /// towards the farthest item by `1/(i+1)`), the one whose farthest item (distance plus
