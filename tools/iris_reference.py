@@ -8,7 +8,13 @@ Each field: `--boxes` random axis-aligned boxes (sides 0.4-1.6 m, clipped) in th
 `--seeds` free seeds (at least 0.05 m from every box). For each seed, Drake's IRIS with its
 default options (domain: the cube) and the volume of its final ellipsoid
 (`MaximumVolumeInscribedEllipsoid` of the returned polytope), whether that ellipsoid holds the
-seed (Drake does not keep it: its region may grow away from the seed), and the wall time.
+seed (Drake does not keep it: its region may grow away from the seed), whether its polytope
+does, and the wall time. Then the same with `require_sample_point_is_contained` (Drake's
+option that keeps the seed in the polytope, as ours does): that region's ellipsoid volume is
+`drake_contained_volume`, the like-for-like reference for every seed. Last,
+`drake_blocked_from_seed`: whether some point on a segment from the seed to a point of Drake's
+default ellipsoid lies inside a box (4,000 seeded random segments; a point found is a
+certificate that no convex free set holds both the seed and that ellipsoid).
 The field and seed generator is a small LCG written out here so the JSON fully describes the
 input (the Rust test reads boxes and seeds from it, not from a generator).
 """
@@ -49,6 +55,21 @@ def free(p, boxes, clearance=0.05):
     return True
 
 
+def blocked_from_seed(p, ellipsoid, boxes, samples=4000):
+    """Whether a sampled point between `p` and a point of `ellipsoid` lies inside a box."""
+    rng = np.random.default_rng(12345)
+    a_inv = np.linalg.inv(ellipsoid.A())
+    c = ellipsoid.center()
+    lo = np.array([b[0] for b in boxes])
+    hi = np.array([b[1] for b in boxes])
+    u = rng.normal(size=(samples, 3))
+    u *= (rng.uniform(size=(samples, 1)) ** (1.0 / 3.0)) / np.linalg.norm(u, axis=1, keepdims=True)
+    x = c + u @ a_inv.T
+    y = p + rng.uniform(size=(samples, 1)) * (x - p)
+    inside = np.all((y[:, None, :] > lo[None]) & (y[:, None, :] < hi[None]), axis=2)
+    return bool(inside.any())
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
@@ -60,11 +81,13 @@ def main():
     rng = Lcg(args.seed)
     domain = HPolyhedron.MakeBox(np.zeros(3), np.full(3, 10.0))
     options = IrisOptions()
+    contained_options = IrisOptions()
+    contained_options.require_sample_point_is_contained = True
     fields = []
     for f in range(args.fields):
         boxes = field(rng, args.boxes)
         obstacles = [HPolyhedron.MakeBox(np.array(lo), np.array(hi)) for lo, hi in boxes]
-        seeds, volumes, times, holds = [], [], [], []
+        seeds, volumes, times, holds, poly_holds, contained, blocked = [], [], [], [], [], [], []
         while len(seeds) < args.seeds:
             p = [rng.uniform(0.2, 9.8) for _ in range(3)]
             if not free(p, boxes):
@@ -76,8 +99,14 @@ def main():
             seeds.append(p)
             volumes.append(e.CalcVolume())
             holds.append(bool(e.PointInSet(np.array(p))))
+            poly_holds.append(bool(region.PointInSet(np.array(p))))
+            blocked.append(blocked_from_seed(np.array(p), e, boxes))
+            kept = Iris(obstacles, np.array(p), domain, contained_options)
+            contained.append(kept.MaximumVolumeInscribedEllipsoid().CalcVolume())
         fields.append({"boxes": boxes, "seeds": seeds, "drake_volume": volumes,
-                       "drake_holds_seed": holds, "drake_ms": times})
+                       "drake_holds_seed": holds, "drake_polytope_holds_seed": poly_holds,
+                       "drake_contained_volume": contained,
+                       "drake_blocked_from_seed": blocked, "drake_ms": times})
         print("field %d: median Drake time %.1f ms" % (f, float(np.median(times))), file=sys.stderr)
     from importlib.metadata import version
     out = {

@@ -11,11 +11,15 @@
 //!    ellipsoid at the closest point. Its offset is `min over the obstacle's vertices of a.v - margin`, so the
 //!    obstacle inflated by the margin (the link radius) lies exactly outside. Workspace faces
 //!    (moved in by the margin) are added too. If a tangent plane would cut the seed, a maximum-
-//!    margin plane between the seed points and the obstacle's vertices (a small QP) replaces it.
+//!    margin plane between the seed points and the obstacle's vertices (a small QP) replaces it
+//!    (route planning); IRIS on its own takes FIRI's plane instead (of the planes that keep the
+//!    seed in and the obstacle out, the one farthest from the ellipsoid's centre), turned
+//!    toward the max-margin plane only as far as the margins need.
 //! 2. **MVIE** of the resulting polytope ([`mvie`](super::mvie)).
 //!
-//! until the ellipsoid's volume grows by less than `growth_tol` (relative). The region returned
-//! pairs the last polytope with its own MVIE.
+//! until the ellipsoid's volume grows by less than `growth_tol` (relative; a growth below it
+//! on an inner iteration's loose MVIE is confirmed on the refined one first). The region
+//! returned pairs the last polytope with its own MVIE.
 //!
 //! The seed is always kept inside the polytope (every separating plane keeps it on the inner
 //! side, as FIRI does). IRIS on its own ([`IrisSettings::default`]) returns the largest
@@ -256,7 +260,16 @@ impl<const D: usize> Inflator<D> {
             iterations = it + 1;
             let poly = self.separate(scene, seed, radii, &l, &d, settings)?;
             let interior = if poly.contains(&d, -1e-12) { d } else { center };
-            let sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
+            let mut sol = mvie(&poly, &interior, Some((&l, &d)), &loose)?;
+            let mut grown = (sol.log_det - prev_logdet).exp() - 1.0; // relative volume growth
+            if grown < settings.growth_tol && sol.gap > settings.growth_tol {
+                // the loose log-det may be off by up to its gap: a growth below the tolerance
+                // is confirmed on the refined ellipsoid before it stops the growth (an
+                // ellipsoid that slides along a wall grows a little at every iteration, and
+                // stopping on the loose value's noise left such a region at 0.81 of Drake's)
+                sol = refine(&poly, &sol, &settings.mvie)?;
+                grown = (sol.log_det - prev_logdet).exp() - 1.0;
+            }
             let logdet = sol.log_det;
             // the polytope holds the seed by construction (every plane keeps its balls on the
             // inner side); the ellipsoid too, where asked
@@ -277,7 +290,6 @@ impl<const D: usize> Inflator<D> {
             } else if best.is_some() && !settings.keep_growing {
                 break;
             }
-            let grown = (logdet - prev_logdet).exp() - 1.0; // relative volume growth
             if grown < settings.growth_tol {
                 break;
             }
@@ -403,7 +415,16 @@ impl<const D: usize> Inflator<D> {
                 }
             }
             if !ok {
-                let tangent = a;
+                // IRIS on its own: the plane farthest from the ellipsoid's centre (in its
+                // metric) that keeps the seed on the inner side, where there is one, else the
+                // tangent plane; either is then turned toward the max-margin plane as far as
+                // the margins need (below)
+                let tangent = if settings.seed_in_ellipsoid {
+                    a
+                } else {
+                    self.seed_keeping_plane(seed, &ob.vertices, &linv_t, d)
+                        .unwrap_or(a)
+                };
                 a = self.max_margin_plane(seed, &ob.vertices).ok_or_else(|| {
                     Error::Plan(PlanError::SeedNotFree {
                         index: None,
@@ -485,6 +506,48 @@ impl<const D: usize> Inflator<D> {
             .into());
         }
         Ok(Vector::<D>::from_column_slice(&w[..D]))
+    }
+
+    /// FIRI's restrictive inflation (Wang et al. 2023, eq. 12): the unit normal of the plane
+    /// that keeps the `seed` points on its inner side and the obstacle `verts` beyond and, of
+    /// all such planes, is farthest from the ellipsoid `{L w + d}`'s centre in its metric, so
+    /// it cuts the ellipsoid's growth least. In the ellipsoid's coordinates `w = L^-1 (x - d)`
+    /// a plane `y.w <= 1` lies `1 / |y|` from the centre, so it is the QP
+    /// `min 1/2 |y|^2` s.t. `y.w_v >= 1` (each vertex) and `y.w_s <= 1` (each seed point); the
+    /// world normal is `L^-T y`. `None` where no plane keeps the centre, the seed and not the
+    /// obstacle on one side (the QP is infeasible). Margins are left to the caller: the plane
+    /// goes through the obstacle's vertices and may touch the seed.
+    fn seed_keeping_plane(
+        &mut self,
+        seed: &[Vector<D>],
+        verts: &[Vector<D>],
+        linv_t: &Matrix<D>,
+        d: &Vector<D>,
+    ) -> Option<Vector<D>> {
+        let linv = linv_t.transpose();
+        self.a.clear();
+        self.b.clear();
+        for v in verts {
+            self.a.extend((linv * (v - d)).iter().copied());
+            self.b.push(1.0);
+        }
+        for s in seed {
+            self.a.extend((linv * (s - d)).iter().map(|x| -x));
+            self.b.push(-1.0);
+        }
+        let zero = [0.0; 3];
+        let mut y = [0.0; 3];
+        self.qp.reset_warm_start();
+        let st = self
+            .qp
+            .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut y[..D])
+            .ok()?;
+        if st != Status::Optimal {
+            return None;
+        }
+        let a = linv_t * Vector::<D>::from_column_slice(&y[..D]);
+        let n = a.norm();
+        (n > 0.0 && n.is_finite()).then(|| a / n)
     }
 
     /// Unit normal `a` of the maximum-margin plane with `seed` on the side `a.x < b` and the
