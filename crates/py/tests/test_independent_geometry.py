@@ -1,7 +1,8 @@
 """The verifier against an independent collision checker: coal through pinocchio (PyPI `pin`).
 
 - Self-collision on 1,000 random configurations of the benchmark Fetch (its collision meshes as
-  convex hulls, the verifier's own model of them; its SRDF's pairs removed): `safe-mra poses`
+  convex hulls, the verifier's own model of them; its SRDF's pairs removed) and of the TIAGo
+  (no SRDF: joined links and pairs touching at the start exempt): `safe-mra poses`
   and coal agree on which configurations touch, and the verifier's smallest distance between
   two parts that may touch is coal's (or a lower bound of it, never above).
 - The two-wheel runs (TIAGo, Stretch, Fetch) replayed through coal with the real (non-convex) meshes:
@@ -125,9 +126,13 @@ def pair_distance(geom, gdata, a, b):
     )
 
 
-def test_self_collision_agrees_with_coal_on_1000_fetch_configurations():
+@pytest.mark.parametrize("name", ["fetch_diff_drive.toml", "tiago_diff_drive.toml"])
+def test_self_collision_agrees_with_coal_on_1000_configurations(name):
+    """The Fetch with its SRDF's pairs removed; the TIAGo (no SRDF ships with it) with the
+    verifier's rule: links joined by a joint, and pairs touching in the first row (the run's
+    start), are exempt."""
     setup()
-    spec = tomllib.loads(scenario_text("fetch_diff_drive.toml"))
+    spec = tomllib.loads(scenario_text(name))
     model, geom = load(spec, planar=False)
     # the verifier holds each mesh as its convex hull: so does coal here
     for g in geom.geometryObjects:
@@ -137,25 +142,30 @@ def test_self_collision_agrees_with_coal_on_1000_fetch_configurations():
             g.geometry = g.geometry.convex
     disabled = srdf_pairs(spec)
     links = [link_of(model, g) for g in geom.geometryObjects]
+    exempt = disabled if disabled is not None else joined_links(robot_files(spec)[0])
     pairs = [
         (a, b)
         for a in range(len(links))
         for b in range(a + 1, len(links))
-        if links[a] != links[b] and frozenset((links[a], links[b])) not in disabled
+        if links[a] != links[b] and frozenset((links[a], links[b])) not in exempt
     ]
     assert len(pairs) > 20
-    # 1,000 random configurations of the chain's joints within their limits
+    data, gdata = model.createData(), geom.createData()
+    # 1,000 random configurations of the chain's joints within their limits, after the start
     with tempfile.TemporaryDirectory() as d:
         scen = pathlib.Path(d, "s.toml")
-        scen.write_text(scenario_text("fetch_diff_drive.toml"))
+        scen.write_text(scenario_text(name))
         out = subprocess.run([CLI, "run", str(scen), "--no-figures", "--out", d], capture_output=True, text=True)
         assert out.returncode == 0, out.stderr
-        header = next(csv.reader(open(pathlib.Path(d, "trajectory.csv"))))
-        cols = [c for c in header if c.startswith("q_")]
+        reader = csv.DictReader(open(pathlib.Path(d, "trajectory.csv")))
+        cols = [c for c in reader.fieldnames if c.startswith("q_")]
+        first = next(reader)
+        start = {"base_x": 1.0, "base_y": 2.5, "base_z": 0.0, "base_yaw": 0.0}
+        start.update({c: float(first[c]) for c in cols})
         rng = np.random.default_rng(19)
         rows = []
         for _ in range(1000):
-            row = {"base_x": 1.0, "base_y": 2.5, "base_z": 0.0, "base_yaw": 0.0}
+            row = dict(start)
             for c in cols:
                 j = model.getJointId(c[2:])
                 jm = model.joints[j]
@@ -168,12 +178,15 @@ def test_self_collision_agrees_with_coal_on_1000_fetch_configurations():
         with open(poses, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=names)
             w.writeheader()
-            w.writerows(rows)
+            w.writerows([start] + rows)
         out = subprocess.run([CLI, "poses", str(scen), str(poses)], capture_output=True, text=True)
         assert out.returncode == 0, out.stderr
-        verifier = [float(r["self_clearance"]) for r in csv.DictReader(out.stdout.splitlines())]
+        verifier = [float(r["self_clearance"]) for r in csv.DictReader(out.stdout.splitlines())][1:]
     assert len(verifier) == 1000
-    data, gdata = model.createData(), geom.createData()
+    if disabled is None:
+        # pairs touching at the start are exempt from then on (the verifier's rule without an SRDF)
+        pin.updateGeometryPlacements(model, data, geom, gdata, configuration(model, start, cols, None))
+        pairs = [(a, b) for a, b in pairs if pair_distance(geom, gdata, a, b) > 1e-6]
     above, disagree, touching, close = 0.0, 0, 0, 0
     for row, v in zip(rows, verifier):
         q = configuration(model, row, cols, None)
@@ -189,7 +202,7 @@ def test_self_collision_agrees_with_coal_on_1000_fetch_configurations():
             above = max(above, v - c)
             close += abs(c - v) < 1e-4
     apart = 1000 - touching
-    print(f"fetch self-collision: {touching} of 1000 configurations touching by coal, the "
+    print(f"{name} self-collision: {touching} of 1000 configurations touching by coal, the "
           f"verifier agrees on all but {disagree}; apart, its distance is within 0.1 mm of "
           f"coal's in {close} of {apart} and at most {above:.1e} m above it")
     assert touching > 50, "random configurations should often fold the arm into the robot"

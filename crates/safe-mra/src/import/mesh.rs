@@ -1,7 +1,7 @@
 //! Mesh vertices for fitting collision bodies: binary and ASCII STL (`stl_io`), Wavefront OBJ
-//! (`tobj`) and COLLADA (`.dae`, XML through `roxmltree`). Only the vertices matter (the bodies
-//! cover their convex hull), so faces, normals and materials are ignored. Every file is read
-//! through [`input`] (a regular file, size-capped; XML depth-checked).
+//! (`tobj`) and COLLADA (`.dae`, XML through `roxmltree`). Only the vertices the faces use
+//! matter (the bodies cover their convex hull), so normals and materials are ignored. Every
+//! file is read through [`input`] (a regular file, size-capped; XML depth-checked).
 //!
 //! # COLLADA
 //! As the 1.4/1.5 spec says, not a subset silently: the scene is `<scene><instance_visual_scene>`
@@ -245,6 +245,7 @@ fn geometry_positions<'a>(
     let unit = unit_at(g)?;
     let mut pts = Vec::new();
     for v in mesh.children().filter(|n| n.has_tag_name("vertices")) {
+        let start = pts.len();
         for input in v.children().filter(|n| n.has_tag_name("input")) {
             if input.attribute("semantic") != Some("POSITION") {
                 continue;
@@ -290,8 +291,91 @@ fn geometry_positions<'a>(
                 Vector3::new(v[s], v[s + 1], v[s + 2]) * unit
             }));
         }
+        if let Some(used) = used_vertices(mesh, v, pts.len() - start)? {
+            let mut i = 0;
+            pts.retain(|_| {
+                let keep = i < start || used[i - start];
+                i += 1;
+                keep
+            });
+        }
     }
     Ok(pts)
+}
+
+/// The primitives of a `<mesh>` that index its `<vertices>`.
+const PRIMITIVES: [&str; 7] = [
+    "triangles",
+    "polylist",
+    "polygons",
+    "tristrips",
+    "trifans",
+    "lines",
+    "linestrips",
+];
+
+/// Which of the `n` points of `<vertices>` element `v` the mesh's primitives (`<triangles>`,
+/// `<polylist>`, ...) use through their `VERTEX` input, read from every `<p>` (and a polygon's
+/// hole `<h>`) at that input's offset. A position array may hold more points than the
+/// primitives use: the TIAGo's three torso collision meshes share one array of 154 points, each
+/// using its own 16-74 of them, and taking them all made the three bodies one box's size. `None`
+/// when no primitive indexes `v` (a mesh of positions only: every point counts). An index past
+/// the points or not a number is an error.
+fn used_vertices(mesh: XNode<'_>, v: XNode<'_>, n: usize) -> Result<Option<Vec<bool>>, String> {
+    let vid = v.attribute("id").unwrap_or("");
+    let mut used: Option<Vec<bool>> = None;
+    for prim in mesh
+        .children()
+        .filter(|c| c.is_element() && PRIMITIVES.contains(&c.tag_name().name()))
+    {
+        let name = prim.tag_name().name();
+        let inputs: Vec<XNode<'_>> = prim
+            .children()
+            .filter(|c| c.has_tag_name("input"))
+            .collect();
+        let offset_of = |i: &XNode<'_>| -> Result<usize, String> {
+            let o = i.attribute("offset").unwrap_or("0");
+            o.parse()
+                .map_err(|_| format!("<{name}>: input offset {o:?} is not a count"))
+        };
+        let mut stride = 1;
+        for i in &inputs {
+            stride = stride.max(offset_of(i)? + 1);
+        }
+        let Some(vertex) = inputs
+            .iter()
+            .find(|i| i.attribute("semantic") == Some("VERTEX"))
+        else {
+            continue;
+        };
+        if vertex.attribute("source").and_then(|s| s.strip_prefix('#')) != Some(vid) {
+            continue;
+        }
+        let at = offset_of(vertex)?;
+        let marks = used.get_or_insert_with(|| vec![false; n]);
+        for list in prim
+            .descendants()
+            .filter(|c| c.has_tag_name("p") || c.has_tag_name("h"))
+        {
+            for (k, t) in list
+                .text()
+                .unwrap_or("")
+                .split_ascii_whitespace()
+                .enumerate()
+            {
+                if k % stride != at {
+                    continue;
+                }
+                let idx: usize = t
+                    .parse()
+                    .map_err(|_| format!("<{name}> <p>: {t:?} is not an index"))?;
+                *marks.get_mut(idx).ok_or_else(|| {
+                    format!("<{name}> <p>: index {idx} is past the {n} points of vertices {vid:?}")
+                })? = true;
+            }
+        }
+    }
+    Ok(used)
 }
 
 /// Walks the children of a scene node (or visual scene) `n` under transform `m`, placing
@@ -441,6 +525,40 @@ mod tests {
         // the instanced arm: 100 cm along x, then turned 90 degrees about z
         assert!(near(&v[2], [0.0, 1.01, 0.0]), "{:?}", v[2]);
         assert!(near(&v[3], [-0.02, 1.0, 0.0]), "{:?}", v[3]);
+    }
+
+    /// A position array with more points than the faces use (the TIAGo's torso meshes share
+    /// one array): only the points a `<triangles>` or `<polylist>` indexes are the shape, at
+    /// the `VERTEX` input's offset; an index past the array is an error.
+    #[test]
+    fn collada_points_no_face_uses_are_not_the_shape() {
+        let doc = |prims: &str| {
+            format!(
+                r##"<COLLADA><library_geometries><geometry id="g"><mesh><source id="pos"><float_array id="pa" count="15">0 0 0 1 0 0 0 1 0 5 5 5 0 0 1</float_array>
+<technique_common><accessor source="#pa" count="5" stride="3"/></technique_common></source>
+<source id="nrm"><float_array id="na" count="3">0 0 1</float_array></source>
+<vertices id="v"><input semantic="POSITION" source="#pos"/></vertices>{prims}</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes></COLLADA>"##
+            )
+        };
+        // normals at offset 0, vertices at offset 1: the indices 3 in the normal slots are not points
+        let v = parse(
+            doc(r##"<triangles count="1"><input semantic="NORMAL" source="#nrm" offset="0"/><input semantic="VERTEX" source="#v" offset="1"/><p>0 0 0 1 0 2</p></triangles>
+<polylist count="1"><input semantic="VERTEX" source="#v" offset="0"/><vcount>3</vcount><p>0 1 4</p></polylist>"##)
+            .as_bytes(),
+            "dae",
+        )
+        .unwrap();
+        assert_eq!(v.len(), 4, "{v:?}");
+        assert!(!v.iter().any(|p| near(p, [5.0, 5.0, 5.0])), "{v:?}");
+        assert!(v.iter().any(|p| near(p, [0.0, 0.0, 1.0])));
+        let e = parse(
+            doc(r##"<triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 7</p></triangles>"##)
+                .as_bytes(),
+            "dae",
+        )
+        .unwrap_err();
+        assert!(e.contains("index 7 is past the 5 points"), "{e}");
     }
 
     #[test]

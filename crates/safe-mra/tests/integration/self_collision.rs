@@ -144,3 +144,22 @@ fn fetch_folding_into_itself_is_stopped() {
     );
     check_robot(&text, "Fetch");
 }
+
+/// The TIAGo (no SRDF ships with it: adjacent links and pairs touching at the start are
+/// exempt), its arm folded into its torso and base from a pose beside the torso.
+#[test]
+fn tiago_folding_into_itself_is_stopped() {
+    let Some(root) = crate::urdf_robots::robots_root() else {
+        return;
+    };
+    let urdf = root.join("example-robot-data/tiago_description/robots/tiago_no_hand.urdf");
+    let text = format!(
+        "name = \"tiago_fold\"\n[workspace]\nmin = [-2.0, -2.0, -0.5]\nmax = [2.0, 2.0, 2.5]\n\
+         [robot]\nmodel = \"urdf\"\nfile = \"{}\"\nbase_link = \"base_footprint\"\ntip_link = \"arm_7_link\"\n\
+         base = \"fixed\"\n[start]\nbase = [0.0, 0.0, 0.0]\n\
+         joints = {{ torso_lift_joint = 0.2, arm_1_joint = 1.5, arm_2_joint = 0.5, arm_4_joint = 0.5 }}\n[goal]\nbase = [0.0, 0.0, 0.0]\n\
+         joints = {{ torso_lift_joint = 0.2, arm_1_joint = 1.5, arm_2_joint = 0.6, arm_4_joint = 0.5 }}\n",
+        urdf.display()
+    );
+    check_robot(&text, "TIAGo");
+}
