@@ -119,6 +119,14 @@ def configuration(model, row, names, base):
     return q
 
 
+def convex_hull(bvh):
+    """coal's convex hull (qhull) of a mesh's vertices."""
+    pts = coal.StdVec_Vec3s()
+    for k in range(bvh.num_vertices):
+        pts.append(np.array(bvh.vertices(k), dtype=float))
+    return coal.Convex.convexHull(pts, False, "")
+
+
 def pair_distance(geom, gdata, a, b):
     req, res = coal.DistanceRequest(), coal.DistanceResult()
     return coal.distance(
@@ -134,12 +142,13 @@ def test_self_collision_agrees_with_coal_on_1000_configurations(name):
     setup()
     spec = tomllib.loads(scenario_text(name))
     model, geom = load(spec, planar=False)
-    # the verifier holds each mesh as its convex hull: so does coal here
+    # the verifier holds each mesh as its convex hull: so does coal here (qhull's hull of the
+    # mesh's vertices; `buildConvexRepresentation` keeps the mesh's own faces, and coal's
+    # support search climbs along them, which a non-convex mesh such as the TIAGo's base
+    # traps: it reported 16 mm between hulls that overlap by 10 mm)
     for g in geom.geometryObjects:
         if isinstance(g.geometry, coal.BVHModelBase):
-            # a convex over the mesh's vertices: GJK on its support function is the hull's
-            g.geometry.buildConvexRepresentation(False)
-            g.geometry = g.geometry.convex
+            g.geometry = convex_hull(g.geometry)
     disabled = srdf_pairs(spec)
     links = [link_of(model, g) for g in geom.geometryObjects]
     exempt = disabled if disabled is not None else joined_links(robot_files(spec)[0])

@@ -1,10 +1,10 @@
 //! A nominal that folds the arm into the robot's own body is stopped by the self-collision
-//! rows: the MotionBenchMaker Fetch (its meshes and SRDF). The judge is the independent
-//! verifier's self-collision check of the true geometry (own FK, meshes), over the samples and
-//! between them; the same nominal without the rows does meet itself, so the test can fail.
-//! (TIAGo is not here: its fitted shoulder capsules overlap its torso's by up to 0.17 m where
-//! the links are apart, so those pairs are only kept from overlapping deeper, and a fold can
-//! still bring the true links together; it needs tighter fitted bodies.)
+//! rows: the MotionBenchMaker Fetch (its meshes and SRDF) and the TIAGo (no SRDF). The judge is
+//! the independent verifier's self-collision check of the true geometry (own FK, meshes), over
+//! the samples and between them; the same nominal without the rows does meet itself, so the
+//! test can fail. (The TIAGo's fold failed with 585 self-contacts in 600 steps while its COLLADA
+//! torso meshes were read with every point of their shared position array: its three torso
+//! bodies were one box's size, overlapping the shoulder's where the links are apart.)
 
 use nalgebra::Vector3;
 use safe_mra::control::{
