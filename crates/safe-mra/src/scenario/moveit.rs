@@ -289,11 +289,22 @@ pub const BENCHMARK_PAD: f64 = 0.3;
 /// The nominal controller's gain there (1/s): the benchmark's motions are long in joint
 /// space, and the joints' rate limits bound the speed anyway.
 pub const BENCHMARK_GAIN: f64 = 4.0;
+/// The CBF gain there (`alpha(h) = alpha h`, 1/s). A body's per-body set hugs its sweep, a few
+/// centimetres from it, and with the default 1 a body may close on a face at only `h` per
+/// second: on 20 benchmark problems (`--count 3`) the median run took 2,515 steps at 1 and
+/// 1,606 at 4, all 20 still reached and verified. The step guard certifies every step
+/// whatever alpha is.
+pub const BENCHMARK_ALPHA: f64 = 10.0;
+/// The nominal's least speed there ([`crate::sim::SimSettings::min_speed_fraction`]): the
+/// joints' rate limits, so it does not crawl into each of the route's waypoints (with alpha
+/// 10, the median run went from 1,603 steps to 749, all 20 still reached and verified).
+pub const BENCHMARK_MIN_SPEED: f64 = 1.0;
 
 /// The scenario of a MotionBenchMaker problem (`safe-mra mbm`): `robot` (its paths as the
 /// caller resolves them), the planning scene `scene` as `[[obstacles]] moveit`, the request's
 /// start and goal as `[start] moveit` and `[goal] moveit`, per-body safe sets
-/// (`[regions] safe_sets = "per_body"`), `[controller] gain` [`BENCHMARK_GAIN`], and as
+/// (`[regions] safe_sets = "per_body"`), `[controller]` `gain` [`BENCHMARK_GAIN`], `alpha`
+/// [`BENCHMARK_ALPHA`] and `min_speed_fraction` [`BENCHMARK_MIN_SPEED`], and as
 /// workspace the box around the scene's obstacles and [`BENCHMARK_REACH`] around the base,
 /// [`BENCHMARK_PAD`] larger on every side; its lower face is the floor (z = 0, or below the
 /// lowest obstacle if one reaches lower).
@@ -344,6 +355,8 @@ pub fn benchmark_scenario(
         },
         controller: crate::sim::SimSettings {
             gain: BENCHMARK_GAIN,
+            alpha: BENCHMARK_ALPHA,
+            min_speed_fraction: BENCHMARK_MIN_SPEED,
             ..Default::default()
         },
         regions: RegionsSpec {

@@ -73,6 +73,14 @@ pub struct SimSettings {
     /// them). `None`: the edge points alone, as the paper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub goal_joint_tolerance: Option<f64>,
+    /// The nominal moves at least this fraction of the input box's speed (its fastest input at
+    /// that fraction of its bound, the direction kept) until it would land on the waypoint
+    /// within one step: a proportional controller's exponential tail near each waypoint is
+    /// most of a run with many waypoints (MotionBenchMaker's: a third of the steps below 0.1
+    /// rad/s). `0` (the default): the paper's proportional controller. Only inputs with a
+    /// finite bound are raised; the filter and the step guard still have the last word.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub min_speed_fraction: f64,
     /// Scale the nominal input uniformly into the input box (instead of leaving the clipping
     /// to the QP, which clips each component on its own and so bends a straight joint-space
     /// path): set for a configuration-space route, whose per-body sets hold its straight
@@ -108,6 +116,7 @@ impl Default for SimSettings {
             barrier_margin: 0.002,
             goal_joint_tolerance: None,
             nominal_in_box: false,
+            min_speed_fraction: 0.0,
             regrow_after: 1.0,
             start_time: 0.0,
             start_step: 0,
@@ -157,6 +166,12 @@ impl SimSettings {
         }
         if let Some(v) = self.goal_joint_tolerance {
             positive(v, "controller.goal_joint_tolerance")?;
+        }
+        if !(0.0..=1.0).contains(&self.min_speed_fraction) {
+            return Err(Error::invalid(
+                "controller.min_speed_fraction",
+                format!("must be within [0, 1], got {}", self.min_speed_fraction),
+            ));
         }
         positive(self.regrow_after, "controller.regrow_after")?;
         if !self.start_time.is_finite() {
@@ -642,6 +657,11 @@ pub fn simulate_with<const D: usize, R: Kinematics<D>, S: SafeSet<D>>(
         if settings.nominal_in_box {
             scale_into_box(&mut nominal, &lo, &hi);
         }
+        if settings.min_speed_fraction > 0.0 {
+            // at most landing on the aim in one step: `gain * s * dt <= 1`
+            let landing = 1.0 / (settings.gain * settings.dt);
+            raise_toward_box(&mut nominal, &lo, &hi, settings.min_speed_fraction, landing);
+        }
         for pr in providers.iter_mut() {
             pr.at_time(t);
         }
@@ -739,6 +759,26 @@ fn joints_within<const D: usize, R: Kinematics<D>>(
     })
 }
 
+/// Scales `u` up by one factor, at most `cap`, so that its fastest component (relative to its
+/// bound in the box `[lo, hi]` around 0) is at `fraction` of its bound; never down. Inputs
+/// whose bound on their side is infinite do not count; if all are, `u` is left as it is.
+pub fn raise_toward_box(u: &mut [f64], lo: &[f64], hi: &[f64], fraction: f64, cap: f64) {
+    let mut room = f64::INFINITY; // the factor that puts the fastest component on its bound
+    for ((v, l), h) in u.iter().zip(lo).zip(hi) {
+        let bound = if *v > 0.0 { *h } else { -*l };
+        if *v != 0.0 && bound.is_finite() && bound > 0.0 {
+            room = room.min(bound / v.abs());
+        }
+    }
+    if !room.is_finite() {
+        return;
+    }
+    let s = (fraction * room).min(cap);
+    if s > 1.0 {
+        u.iter_mut().for_each(|v| *v *= s);
+    }
+}
+
 /// Scales `u` by one factor in `(0, 1]` so that it lies in the box `[lo, hi]` (a box around
 /// 0): its direction is kept.
 pub fn scale_into_box(u: &mut [f64], lo: &[f64], hi: &[f64]) {
@@ -809,5 +849,35 @@ pub fn simulate_plan_with<const D: usize, R: Kinematics<D>>(
                 observer,
             )
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::raise_toward_box;
+
+    /// The fastest component relative to its bound lands on `fraction` of it, the direction
+    /// kept; the landing cap wins when it is lower; a nominal already as fast is left alone;
+    /// unbounded inputs do not count.
+    #[test]
+    fn the_nominal_is_raised_toward_the_box_and_never_lowered() {
+        let (lo, hi) = ([-1.0, -2.0, f64::NEG_INFINITY], [1.0, 2.0, f64::INFINITY]);
+        let mut u = [0.1, -0.1, 5.0];
+        raise_toward_box(&mut u, &lo, &hi, 0.5, 1e9);
+        // the first component is the fastest relative to its bound: 0.1 of 1 -> 0.5
+        assert!(
+            (u[0] - 0.5).abs() < 1e-12 && (u[1] + 0.5).abs() < 1e-12,
+            "{u:?}"
+        );
+        assert!((u[2] - 25.0).abs() < 1e-12, "{u:?}");
+        let mut capped = [0.1, 0.0, 0.0];
+        raise_toward_box(&mut capped, &lo, &hi, 1.0, 2.0);
+        assert!((capped[0] - 0.2).abs() < 1e-12, "{capped:?}");
+        let mut fast = [0.9, 0.0, 0.0];
+        raise_toward_box(&mut fast, &lo, &hi, 0.5, 1e9);
+        assert_eq!(fast, [0.9, 0.0, 0.0]);
+        let mut free = [0.0, 0.0, 1.0];
+        raise_toward_box(&mut free, &lo, &hi, 1.0, 1e9);
+        assert_eq!(free, [0.0, 0.0, 1.0]);
     }
 }
