@@ -40,8 +40,11 @@ use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-/// Bisections of one step at most (64 sub-intervals).
-pub const MAX_BISECTIONS: usize = 6;
+/// Bisections of one step at most (1,024 sub-intervals). Only an item whose bound is negative
+/// is bisected, and each level halves its travel: a body passing 0.1 mm from a shelf at a
+/// centimetre a step needs about 50 sub-intervals (at 64, two of the 700 Panda runs with the
+/// benchmark's speeds were not certified).
+pub const MAX_BISECTIONS: usize = 10;
 
 /// The clearance reported for an element that touches or overlaps an obstacle (m, negated):
 /// a certified distance of 0 is a contact, and its depth is not measured.
