@@ -338,9 +338,12 @@ fn used_vertices(mesh: XNode<'_>, v: XNode<'_>, n: usize) -> Result<Option<Vec<b
             o.parse()
                 .map_err(|_| format!("<{name}>: input offset {o:?} is not a count"))
         };
-        let mut stride = 1;
+        let mut stride = 1usize;
         for i in &inputs {
-            stride = stride.max(offset_of(i)? + 1);
+            let past = offset_of(i)?
+                .checked_add(1)
+                .ok_or_else(|| format!("<{name}>: an input offset is out of range"))?;
+            stride = stride.max(past);
         }
         let Some(vertex) = inputs
             .iter()

@@ -508,7 +508,7 @@ impl<const D: usize> Inflator<D> {
         Ok(Vector::<D>::from_column_slice(&w[..D]))
     }
 
-    /// FIRI's restrictive inflation (Wang et al. 2023, eq. 12): the unit normal of the plane
+    /// The plane of FIRI's restrictive inflation (Wang et al. 2023): the unit normal of the plane
     /// that keeps the `seed` points on its inner side and the obstacle `verts` beyond and, of
     /// all such planes, is farthest from the ellipsoid `{L w + d}`'s centre in its metric, so
     /// it cuts the ellipsoid's growth least. In the ellipsoid's coordinates `w = L^-1 (x - d)`

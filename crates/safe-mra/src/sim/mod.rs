@@ -77,8 +77,9 @@ pub struct SimSettings {
     /// that fraction of its bound, the direction kept) until it would land on the waypoint
     /// within one step: a proportional controller's exponential tail near each waypoint is
     /// most of a run with many waypoints (MotionBenchMaker's: a third of the steps below 0.1
-    /// rad/s). `0` (the default): the paper's proportional controller. Only inputs with a
-    /// finite bound are raised; the filter and the step guard still have the last word.
+    /// rad/s). `0` (the default): the paper's proportional controller. The inputs with a
+    /// finite bound set how far (all are scaled alike; with none bounded the nominal stays as
+    /// it is); the filter and the step guard still have the last word.
     #[serde(skip_serializing_if = "is_zero")]
     pub min_speed_fraction: f64,
     /// Scale the nominal input uniformly into the input box (instead of leaving the clipping
