@@ -40,6 +40,22 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// Legend entries for edge points at most: a robot of 42 points listed one by one ran the
+/// legend off the plot, over the axis labels.
+const LEGEND_POINTS: usize = 12;
+
+/// The legend label of edge point `i` of `n`: each of the first ones, then one entry for the
+/// rest (in the colour of the first of them); `None` for the points that entry stands for.
+fn point_label(i: usize, n: usize) -> Option<String> {
+    if n <= LEGEND_POINTS || i + 1 < LEGEND_POINTS {
+        Some(format!("edge point {}", i + 1))
+    } else if i + 1 == LEGEND_POINTS {
+        Some(format!("edge points {} to {n}", i + 1))
+    } else {
+        None
+    }
+}
+
 /// The colour of edge point `i`: the palette, then hues spaced by the golden angle, so every
 /// edge point of a long arm has its own colour.
 fn color(i: usize) -> RGBColor {
@@ -533,8 +549,12 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
     for w in waypoints {
         s.draw_arm(&mut chart, &positions(s.problem, w), 0.8, 4)?;
     }
-    for i in 0..Kinematics::<D>::edge_points(&s.problem.robot) {
+    let n = Kinematics::<D>::edge_points(&s.problem.robot);
+    for i in 0..n {
         let c = color(i);
+        let Some(label) = point_label(i, n) else {
+            continue;
+        };
         chart
             .draw_series(std::iter::once(Circle::new(
                 (f64::NAN, f64::NAN),
@@ -542,7 +562,7 @@ fn scene_regions<DB: DrawingBackend, const D: usize>(
                 c.filled(),
             )))
             .map_err(chart_err)?
-            .label(format!("edge point {}", i + 1))
+            .label(label)
             .legend(move |(x, y)| Circle::new((x + 7, y), 4, c.filled()));
     }
     legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
@@ -576,11 +596,14 @@ fn motion<DB: DrawingBackend, const D: usize>(
             .map(|st| s.view.proj(&traj.points_at(st)[i]))
             .collect();
         let c = color(i);
-        chart
+        let series = chart
             .draw_series(std::iter::once(PathElement::new(path, c.stroke_width(2))))
-            .map_err(chart_err)?
-            .label(format!("edge point {}", i + 1))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
+            .map_err(chart_err)?;
+        if let Some(label) = point_label(i, n) {
+            series.label(label).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2))
+            });
+        }
     }
     if steps > 0 {
         s.draw_moving(&mut chart, traj.t[steps - 1], 0.6, true)?;
@@ -681,11 +704,14 @@ fn barrier_distance<DB: DrawingBackend, const D: usize>(
             tmax,
             ENVELOPE_COLUMNS,
         );
-        chart
+        let series = chart
             .draw_series(LineSeries::new(pts, c.stroke_width(width)))
-            .map_err(chart_err)?
-            .label(format!("edge point {}", i + 1))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2)));
+            .map_err(chart_err)?;
+        if let Some(label) = point_label(i, n) {
+            series.label(label).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 15, y)], c.stroke_width(2))
+            });
+        }
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     // the pixel rows of the data's largest and smallest distance (for the raster test)
@@ -764,6 +790,19 @@ pub fn write_all<const D: usize>(
 
 #[cfg(test)]
 mod tests {
+
+    /// Up to LEGEND_POINTS edge points one entry each; beyond, the first eleven and one entry
+    /// for the rest, so a 42-point robot's legend fits.
+    #[test]
+    fn long_arms_get_a_legend_that_fits() {
+        let labels = |n| (0..n).filter_map(|i| point_label(i, n)).collect::<Vec<_>>();
+        assert_eq!(labels(12).len(), 12);
+        assert_eq!(labels(12)[11], "edge point 12");
+        let long = labels(42);
+        assert_eq!(long.len(), LEGEND_POINTS);
+        assert_eq!(long[10], "edge point 11");
+        assert_eq!(long[11], "edge points 12 to 42");
+    }
     use super::*;
     use crate::sim::Trajectory;
 
