@@ -492,20 +492,26 @@ impl<const D: usize> Inflator<D> {
             self.a.extend(la.iter().map(|v| -v));
             self.b.push(af.dot(d) - bf);
         }
+        match self.min_norm_point() {
+            Ok((Status::Optimal, w)) => Ok(w),
+            Ok((st, _)) => Err(PlanError::Inflation(format!(
+                "closest-point QP for obstacle {i} failed: {st:?}"
+            ))
+            .into()),
+            Err(e) => Err(PlanError::Inflation(format!("closest-point QP: {e}")).into()),
+        }
+    }
+
+    /// `min 1/2 |w|^2  s.t.  A w >= b` over the rows in `self.a` (`D` columns) and `self.b`,
+    /// solved cold: the status and `w`.
+    fn min_norm_point(&mut self) -> std::result::Result<(Status, Vector<D>), mra_qp::QpError> {
         let zero = [0.0; 3];
         let mut w = [0.0; 3];
         self.qp.reset_warm_start();
         let st = self
             .qp
-            .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])
-            .map_err(|e| PlanError::Inflation(format!("closest-point QP: {e}")))?;
-        if st != Status::Optimal {
-            return Err(PlanError::Inflation(format!(
-                "closest-point QP for obstacle {i} failed: {st:?}"
-            ))
-            .into());
-        }
-        Ok(Vector::<D>::from_column_slice(&w[..D]))
+            .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut w[..D])?;
+        Ok((st, Vector::<D>::from_column_slice(&w[..D])))
     }
 
     /// The plane of FIRI's restrictive inflation (Wang et al. 2023): the unit normal of the plane
@@ -535,17 +541,11 @@ impl<const D: usize> Inflator<D> {
             self.a.extend((linv * (s - d)).iter().map(|x| -x));
             self.b.push(-1.0);
         }
-        let zero = [0.0; 3];
-        let mut y = [0.0; 3];
-        self.qp.reset_warm_start();
-        let st = self
-            .qp
-            .solve(&Problem::new(&zero[..D], &self.a, &self.b), &mut y[..D])
-            .ok()?;
+        let (st, y) = self.min_norm_point().ok()?;
         if st != Status::Optimal {
             return None;
         }
-        let a = linv_t * Vector::<D>::from_column_slice(&y[..D]);
+        let a = linv_t * y;
         let n = a.norm();
         (n > 0.0 && n.is_finite()).then(|| a / n)
     }

@@ -76,12 +76,13 @@ fn fold(p: &Problem<3>, target: &Config<3>, with_rows: bool) -> (usize, f64, f64
     )
 }
 
-/// A configuration the verifier finds well inside the robot itself (seeded search).
-fn folded(p: &Problem<3>, seed: u64) -> Config<3> {
+/// A configuration the verifier finds well inside the robot itself (seeded search of `tries`
+/// random configurations).
+fn folded(p: &Problem<3>, seed: u64, tries: usize) -> Config<3> {
     let (g, obstacles) = p.geometry.as_ref().unwrap();
     let mut rng = SplitMix::new(seed);
     let mut best: Option<(f64, Config<3>)> = None;
-    for _ in 0..3000 {
+    for _ in 0..tries {
         let mut q = p.start.clone();
         for (j, v) in q.joints.iter_mut().enumerate() {
             let [lo, hi] = p.robot.joint_limits(j);
@@ -108,7 +109,7 @@ fn folded(p: &Problem<3>, seed: u64) -> Config<3> {
     q
 }
 
-fn check_robot(text: &str, name: &str) {
+fn check_robot(text: &str, name: &str, tries: usize) {
     let p = problem(text);
     assert!(
         p.self_collision
@@ -116,7 +117,7 @@ fn check_robot(text: &str, name: &str) {
             .is_some_and(|s| !s.pairs().is_empty()),
         "{name}"
     );
-    let target = folded(&p, 7);
+    let target = folded(&p, 7, tries);
     let (without, _, _) = fold(&p, &target, false);
     assert!(
         without > 0,
@@ -142,7 +143,7 @@ fn fetch_folding_into_itself_is_stopped() {
         data.join("fetch.urdf").display(),
         data.join("fetch.srdf").display()
     );
-    check_robot(&text, "Fetch");
+    check_robot(&text, "Fetch", 3000);
 }
 
 /// The TIAGo (no SRDF ships with it: adjacent links and pairs touching at the start are
@@ -161,5 +162,6 @@ fn tiago_folding_into_itself_is_stopped() {
          joints = {{ torso_lift_joint = 0.2, arm_1_joint = 1.5, arm_2_joint = 0.6, arm_4_joint = 0.5 }}\n",
         urdf.display()
     );
-    check_robot(&text, "TIAGo");
+    // its meshes (812 vertices for the head alone) make each try dearer than the Fetch's
+    check_robot(&text, "TIAGo", 500);
 }
