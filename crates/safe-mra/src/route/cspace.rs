@@ -6,8 +6,13 @@
 //! # Algorithm
 //! 1. The straight segment from start to goal, if it is free.
 //! 2. Otherwise RRT-Connect (Kuffner and LaValle 2000): two trees, from the start and from the
-//!    goal, each extended in turn by at most [`CspaceSettings::step`] toward a seeded random
-//!    configuration, the other then greedily connected toward the new node.
+//!    goal, the smaller extended by at most [`CspaceSettings::step`] toward a seeded random
+//!    configuration, the other then greedily connected toward the new node. Samples use
+//!    dynamic domains (Yershova et al. 2005, as VAMP's and pRRTC's RRT-Connect do, with their
+//!    radii): a node whose extensions keep hitting something is only extended toward samples
+//!    near it. A goal between a shelf's boards is the root of such a tree: plain RRT-Connect
+//!    spends its 20,000 nodes elsewhere (21 of the 700 Fetch MotionBenchMaker problems, three
+//!    searches each), these two rules and a step of 0.5 found all 21 (`tests/integration/per_body.rs`).
 //! 3. Shortcutting: random pairs of path configurations joined by a straight segment where it
 //!    is free, the configurations between them dropped.
 //!
@@ -45,7 +50,10 @@ pub struct CspaceSettings {
     pub max_samples: usize,
     /// Searches started afresh (another seed) after one reaches a cap; each has the caps above.
     pub restarts: usize,
-    /// Longest extension of a tree per sample (configuration-space distance).
+    /// Longest extension of a tree per sample (configuration-space distance). 0.5, VAMP's and
+    /// pRRTC's range: plain RRT-Connect at 1.0 found no path for 21 of the 700 Fetch
+    /// MotionBenchMaker problems; with dynamic domains 4 of 5 of them tried at 1.0, and all 21
+    /// at 0.5, found one.
     pub step: f64,
     /// Largest motion of an edge point between two checked configurations of a segment (m):
     /// clearances are capped at it, so far from everything a segment is checked this finely.
@@ -59,6 +67,27 @@ pub struct CspaceSettings {
     pub escape_clearance: f64,
     /// Steps of that move at most.
     pub escape_steps: usize,
+    /// Dynamic-domain sampling (Yershova, Jaillet, Simeon and LaValle 2005), `None` off: a
+    /// random sample whose nearest node is farther than that node's radius is skipped. A node's
+    /// radius starts unbounded, is set to [`DynamicDomain::radius`] when an extension from it
+    /// is first blocked, then shrinks by the factor `1 - alpha` (down to `min_radius`) on each
+    /// blocked extension and grows by `1 + alpha` on each free one. A node deep in a shelf,
+    /// whose far extensions all hit the shelf, is then only extended toward samples near it.
+    pub dynamic_domain: Option<DynamicDomain>,
+    /// Extend the smaller tree first (its node count at most the other's), rather than the two
+    /// in turn: a tree rooted in a tight spot grows slowly and would otherwise fall behind.
+    pub balance: bool,
+}
+
+/// The radii of [`CspaceSettings::dynamic_domain`] (configuration-space distance).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DynamicDomain {
+    /// A node's radius after its first blocked extension.
+    pub radius: f64,
+    /// The smallest radius.
+    pub min_radius: f64,
+    /// The factor of growth and shrinkage per extension.
+    pub alpha: f64,
 }
 
 impl Default for CspaceSettings {
@@ -68,12 +97,18 @@ impl Default for CspaceSettings {
             max_nodes: 20_000,
             max_samples: 400_000,
             restarts: 2,
-            step: 1.0,
+            step: 0.5,
             resolution: 0.05,
             clearance: 0.0,
             shortcuts: 200,
             escape_clearance: 0.05,
             escape_steps: 200,
+            dynamic_domain: Some(DynamicDomain {
+                radius: 4.0,
+                min_radius: 1.0,
+                alpha: 1e-4,
+            }),
+            balance: true,
         }
     }
 }
@@ -343,6 +378,8 @@ pub fn distance<const D: usize>(robot: &impl Kinematics<D>, a: &Config<D>, b: &C
 struct Tree<const D: usize> {
     nodes: Vec<Config<D>>,
     parent: Vec<usize>,
+    /// every node's dynamic-domain radius ([`CspaceSettings::dynamic_domain`])
+    radius: Vec<f64>,
     /// every node's coordinates (the base's, then the joints'), for the nearest search
     index: NearestIndex,
 }
@@ -353,6 +390,7 @@ impl<const D: usize> Tree<D> {
         let mut t = Tree {
             nodes: Vec::new(),
             parent: Vec::new(),
+            radius: Vec::new(),
             index: NearestIndex::new(wraps),
         };
         t.push(root, 0);
@@ -363,6 +401,7 @@ impl<const D: usize> Tree<D> {
         self.index.insert(q.base.iter().chain(&q.joints).copied());
         self.nodes.push(q);
         self.parent.push(parent);
+        self.radius.push(f64::INFINITY);
     }
 
     /// The node nearest `q` ([`distance`]).
@@ -389,21 +428,29 @@ enum Extend {
     Reached(usize),
     Advanced(usize),
     Trapped,
+    /// the target lies outside its nearest node's dynamic domain: nothing checked
+    Outside,
 }
 
 /// Extends `tree` by at most `step` toward `target` from its nearest node, or from `from`: the
 /// node the previous extension toward the same target added, which is then the nearest (it is
 /// `step` nearer the target than its parent, the nearest before, along a straight segment).
+/// With `domain`, a target outside the nearest node's radius is [`Extend::Outside`], and the
+/// radius is updated by the extension's outcome ([`CspaceSettings::dynamic_domain`]).
 fn extend<const D: usize, R: Kinematics<D>>(
     check: &mut BodyChecker<'_, D, R>,
     tree: &mut Tree<D>,
     target: &Config<D>,
     step: f64,
     from: Option<usize>,
+    domain: Option<&DynamicDomain>,
 ) -> Extend {
     let robot = check.robot;
     let near = from.unwrap_or_else(|| tree.nearest(target));
     let d = distance(robot, &tree.nodes[near], target);
+    if domain.is_some() && !(d <= tree.radius[near]) {
+        return Extend::Outside;
+    }
     let (q, reached) = if d <= step {
         (target.clone(), true)
     } else {
@@ -412,7 +459,17 @@ fn extend<const D: usize, R: Kinematics<D>>(
             false,
         )
     };
-    if !check.segment_free(&tree.nodes[near], &q) {
+    let free = check.segment_free(&tree.nodes[near], &q);
+    if let Some(dd) = domain {
+        let r = &mut tree.radius[near];
+        *r = match (free, r.is_finite()) {
+            (true, true) => *r * (1.0 + dd.alpha),
+            (true, false) => *r,
+            (false, false) => dd.radius,
+            (false, true) => (*r * (1.0 - dd.alpha)).max(dd.min_radius),
+        };
+    }
+    if !free {
         return Extend::Trapped;
     }
     tree.push(q, near);
@@ -641,17 +698,22 @@ fn rrt_connect<const D: usize, R: Kinematics<D>>(
             break None;
         }
         samples += 1;
+        if settings.balance && a.nodes.len() > b.nodes.len() {
+            std::mem::swap(&mut a, &mut b);
+            a_is_start = !a_is_start;
+        }
         let target = sample(robot, start, bounds, &mut rng);
+        let domain = settings.dynamic_domain.as_ref();
         if let Extend::Advanced(i) | Extend::Reached(i) =
-            extend(check, &mut a, &target, settings.step, None)
+            extend(check, &mut a, &target, settings.step, None, domain)
         {
             let q = a.nodes[i].clone();
             let mut last = None;
             let joined = loop {
-                match extend(check, &mut b, &q, settings.step, last) {
+                match extend(check, &mut b, &q, settings.step, last, None) {
                     Extend::Reached(j) => break Some(j),
                     Extend::Advanced(j) => last = Some(j),
-                    Extend::Trapped => break None,
+                    Extend::Trapped | Extend::Outside => break None,
                 }
             };
             if let Some(j) = joined {

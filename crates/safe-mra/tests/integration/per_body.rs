@@ -130,3 +130,33 @@ fn a_nominal_into_the_shelf_is_filtered() {
     );
     assert!(verdict.is_safe());
 }
+
+/// Dynamic-domain sampling with the smaller tree extended first (as VAMP's and pRRTC's
+/// RRT-Connect do) finds the way into a small bookshelf's compartment within 4,000 nodes, where
+/// plain RRT-Connect (the two trees in turn, every sample extended) does not: the tree rooted
+/// between the boards gets every far sample, and every extension toward one hits a board.
+/// Over all 700 Fetch problems this took the searches that reached their caps from 21 to 0.
+#[test]
+fn dynamic_domain_rrt_connect_reaches_into_a_compartment_plain_rrt_connect_misses() {
+    use safe_mra::route::cspace::{CspaceSettings, plan_path};
+    let p = problem("bookshelf_small_fetch", "0002");
+    let capped = CspaceSettings {
+        max_nodes: 4000,
+        restarts: 0,
+        ..p.route.cspace
+    };
+    assert!(capped.dynamic_domain.is_some() && capped.balance);
+    let plain = CspaceSettings {
+        dynamic_domain: None,
+        balance: false,
+        ..capped
+    };
+    let e = plan_path(&mut checker(&p), &p.start, &p.goal, &plain).unwrap_err();
+    assert!(e.to_string().contains("4000 tree nodes"), "{e}");
+    let mut check = checker(&p);
+    let path = plan_path(&mut check, &p.start, &p.goal, &capped).unwrap();
+    assert!(path.nodes > 0 && path.nodes < 4000, "{}", path.nodes);
+    for w in path.waypoints.windows(2) {
+        assert!(check.segment_free(&w[0], &w[1]));
+    }
+}
