@@ -76,6 +76,10 @@ pub struct CspaceSettings {
     pub dynamic_domain: Option<DynamicDomain>,
     /// Extend the smaller tree first (its node count at most the other's), rather than the two
     /// in turn: a tree rooted in a tight spot grows slowly and would otherwise fall behind.
+    /// A tree that cannot grow at all then gets every sample until the sample cap ends the
+    /// search (the meshed Fetch's bookshelf_small 0002: 50 nodes from 1.2 million samples);
+    /// letting the other tree grow after each failed extension did not solve that one and lost
+    /// another, so it is not done.
     pub balance: bool,
 }
 
@@ -690,6 +694,7 @@ fn rrt_connect<const D: usize, R: Kinematics<D>>(
         a.push(goal.clone(), 0);
     }
     let mut samples = 0usize;
+    let domain = settings.dynamic_domain.as_ref();
     let found = loop {
         if direct {
             break Some((1, 0));
@@ -703,7 +708,6 @@ fn rrt_connect<const D: usize, R: Kinematics<D>>(
             a_is_start = !a_is_start;
         }
         let target = sample(robot, start, bounds, &mut rng);
-        let domain = settings.dynamic_domain.as_ref();
         if let Extend::Advanced(i) | Extend::Reached(i) =
             extend(check, &mut a, &target, settings.step, None, domain)
         {
