@@ -790,6 +790,8 @@ pub fn write_all<const D: usize>(
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+    use crate::sim::Trajectory;
 
     /// Up to LEGEND_POINTS edge points one entry each; beyond, the first eleven and one entry
     /// for the rest, so a 42-point robot's legend fits.
@@ -803,8 +805,6 @@ mod tests {
         assert_eq!(long[10], "edge point 11");
         assert_eq!(long[11], "edge points 12 to 42");
     }
-    use super::*;
-    use crate::sim::Trajectory;
 
     #[test]
     fn the_envelope_keeps_every_extreme() {

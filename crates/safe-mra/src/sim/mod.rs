@@ -764,13 +764,7 @@ fn joints_within<const D: usize, R: Kinematics<D>>(
 /// bound in the box `[lo, hi]` around 0) is at `fraction` of its bound; never down. Inputs
 /// whose bound on their side is infinite do not count; if all are, `u` is left as it is.
 pub fn raise_toward_box(u: &mut [f64], lo: &[f64], hi: &[f64], fraction: f64, cap: f64) {
-    let mut room = f64::INFINITY; // the factor that puts the fastest component on its bound
-    for ((v, l), h) in u.iter().zip(lo).zip(hi) {
-        let bound = if *v > 0.0 { *h } else { -*l };
-        if *v != 0.0 && bound.is_finite() && bound > 0.0 {
-            room = room.min(bound / v.abs());
-        }
-    }
+    let room = box_room(u, lo, hi);
     if !room.is_finite() {
         return;
     }
@@ -783,17 +777,24 @@ pub fn raise_toward_box(u: &mut [f64], lo: &[f64], hi: &[f64], fraction: f64, ca
 /// Scales `u` by one factor in `(0, 1]` so that it lies in the box `[lo, hi]` (a box around
 /// 0): its direction is kept.
 pub fn scale_into_box(u: &mut [f64], lo: &[f64], hi: &[f64]) {
-    let mut s: f64 = 1.0;
-    for ((v, l), h) in u.iter().zip(lo).zip(hi) {
-        if *v > *h && *h > 0.0 {
-            s = s.min(h / v);
-        } else if *v < *l && *l < 0.0 {
-            s = s.min(l / v);
-        }
-    }
+    let s = box_room(u, lo, hi);
     if s < 1.0 {
         u.iter_mut().for_each(|v| *v *= s);
     }
+}
+
+/// The factor that puts `u`'s fastest component (relative to its bound in the box `[lo, hi]`
+/// around 0) on its bound; components whose bound on their side is infinite or not beyond 0
+/// do not count (infinite when none does).
+fn box_room(u: &[f64], lo: &[f64], hi: &[f64]) -> f64 {
+    let mut room = f64::INFINITY;
+    for ((v, l), h) in u.iter().zip(lo).zip(hi) {
+        let bound = if *v > 0.0 { *h } else { -*l };
+        if *v != 0.0 && bound.is_finite() && bound > 0.0 {
+            room = room.min(bound / v.abs());
+        }
+    }
+    room
 }
 
 /// Runs Algorithm 1 along a planned route, in the safe sets it was planned for (the regions'
