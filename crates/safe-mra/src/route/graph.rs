@@ -1,8 +1,18 @@
 //! The ellipsoid graph: regions as nodes, an edge wherever a transition state (a whole-arm
 //! configuration inside both safe sets with a margin) exists, kept as the edge's witness, and
 //! the shortest route by distance between ellipsoid centres (a proxy for base travel).
+//!
+//! **Edges are checked lazily** (as lazy PRM does with its collision checks): a region added
+//! only finds which regions its safe set overlaps with room to spare (a deepest point, cheap),
+//! and the transition state of such a candidate edge, an SQP solve that was 91 % of planning
+//! in 3D, is sought only when a route search needs the edge: [`Graph::found`] takes the
+//! shortest route over the edges not known to fail, solves the unknown ones along it (failed
+//! ones drop out and it searches again), and [`Graph::reachable`] solves only the edges that
+//! reach a region not reached yet. Both give what the eager graph gave (the shortest route
+//! over edges with a transition state; the regions those edges reach), with fewer solves.
 
 use super::intersect::{deepest_point, deepest_polytope_point};
+use super::rigid_fit::RigidFit;
 use super::{Plan, RouteSettings, SafeSetKind};
 use crate::error::{PlanError, Result};
 use crate::geometry::Vector;
@@ -31,8 +41,27 @@ pub(crate) struct Graph<'a, const D: usize, R: Kinematics<D>> {
     pub inflator: Inflator<D>,
     pub(crate) solver: TransitionSolver<D>,
     pub regions: Vec<Region<D>>,
+    /// candidate edges: regions whose safe sets overlap with room to spare, and the distance
+    /// between their ellipsoid centres
     adj: Vec<Vec<(usize, f64)>>,
-    witness: HashMap<(usize, usize), Config<D>>,
+    /// each candidate edge's state, keyed by `(smaller, larger)` index
+    edges: HashMap<(usize, usize), Edge<D>>,
+    /// whether the robot's rigid part fits where two regions overlap, asked before the SQP
+    rigid: RigidFit<D>,
+}
+
+/// What is known about a candidate edge.
+enum Edge<const D: usize> {
+    /// Not solved yet: the deepest point of the overlap, where the search starts.
+    Unknown(Vector<D>),
+    /// A transition state exists: one found.
+    Valid(Config<D>),
+    /// No transition state was found.
+    Failed,
+}
+
+fn key(i: usize, j: usize) -> (usize, usize) {
+    (i.min(j), i.max(j))
 }
 
 impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
@@ -55,26 +84,56 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             solver: TransitionSolver::new(robot),
             regions: Vec::new(),
             adj: Vec::new(),
-            witness: HashMap::new(),
+            edges: HashMap::new(),
+            rigid: RigidFit::new(robot, start, &scene.lower, &scene.upper),
         }
     }
 
-    /// Adds a region and every edge it has to the regions before it; returns its index.
+    /// Adds a region and a candidate edge to every region before it whose safe set overlaps
+    /// its own with room to spare (solved when a search needs it, module docs); returns its
+    /// index.
     pub fn add_region(&mut self, r: Region<D>) -> usize {
         let idx = self.regions.len();
         self.regions.push(r);
         self.adj.push(Vec::new());
         for j in 0..idx {
-            if let Some(w) = self.connect(j, idx) {
+            if let Some(p) = self.overlap(j, idx) {
                 let d = (self.regions[j].ellipsoid.center() - self.regions[idx].ellipsoid.center())
                     .norm();
                 self.adj[j].push((idx, d));
                 self.adj[idx].push((j, d));
-                self.witness.insert((j, idx), w.clone());
-                self.witness.insert((idx, j), w);
+                self.edges.insert(key(j, idx), Edge::Unknown(p));
             }
         }
         idx
+    }
+
+    /// Whether the candidate edge `(i, j)` has a transition state, solving it the first time
+    /// it is asked.
+    fn valid(&mut self, i: usize, j: usize) -> bool {
+        match self.edges.get(&key(i, j)) {
+            Some(Edge::Valid(_)) => true,
+            Some(Edge::Failed) | None => false,
+            Some(Edge::Unknown(p)) => {
+                let p = *p;
+                let c = self.connect(i, j, &p);
+                let state = match c {
+                    Some(w) => Edge::Valid(w),
+                    None => Edge::Failed,
+                };
+                let ok = matches!(state, Edge::Valid(_));
+                self.edges.insert(key(i, j), state);
+                ok
+            }
+        }
+    }
+
+    /// An edge's transition state, if it was found.
+    fn witness(&self, i: usize, j: usize) -> Option<&Config<D>> {
+        match self.edges.get(&key(i, j)) {
+            Some(Edge::Valid(w)) => Some(w),
+            _ => None,
+        }
     }
 
     /// The deepest point of the two regions' safe sets, if they overlap with room to spare.
@@ -98,19 +157,29 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
     }
 
     /// A transition state between regions `i` and `j`, if one is found: the solver starts from
-    /// pose templates moved to the deepest point of the overlap (the start and goal poses, the
-    /// witnesses of edges already found at either region, and a few seeded random poses so the
-    /// first phase is not stuck in one basin).
-    fn connect(&mut self, i: usize, j: usize) -> Option<Config<D>> {
-        let p = self.overlap(i, j)?;
+    /// pose templates moved to `p`, the deepest point of the overlap (the start and goal poses,
+    /// the witnesses of edges already found at either region, and a few seeded random poses so
+    /// the first phase is not stuck in one basin).
+    fn connect(&mut self, i: usize, j: usize, p: &Vector<D>) -> Option<Config<D>> {
+        let margin = self.settings.transition.margin;
+        let fits = match self.kind {
+            SafeSetKind::Polytope => {
+                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
+                self.rigid.fits(&sets, margin)
+            }
+            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
+                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
+                self.rigid.fits(&sets, margin)
+            }
+        };
+        if !fits {
+            return None;
+        }
         let s = &self.settings;
         let mut templates: Vec<Config<D>> = vec![self.start.clone(), self.goal.clone()];
         for &r in &[i, j] {
-            for &(o, _) in self.adj[r].iter().take(s.witness_templates) {
-                if let Some(w) = self.witness.get(&(r, o)) {
-                    templates.push(w.clone());
-                }
-            }
+            let found = self.adj[r].iter().filter_map(|&(o, _)| self.witness(r, o));
+            templates.extend(found.take(s.witness_templates).cloned());
         }
         let mut rng = SplitMix::new((i * 7919 + j) as u64);
         for _ in 0..s.random_templates {
@@ -165,8 +234,9 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
         self.regions[r].ellipsoid.barrier(p) >= self.settings.covered_barrier
     }
 
-    /// Dijkstra from region 0 (the start's) to region 1 (the goal's).
-    pub fn shortest(&self) -> Option<Vec<usize>> {
+    /// Dijkstra from region 0 (the start's) to region 1 (the goal's) over the candidate edges
+    /// not known to fail.
+    fn shortest(&self) -> Option<Vec<usize>> {
         let n = self.regions.len();
         let mut dist = vec![f64::INFINITY; n];
         let mut prev = vec![usize::MAX; n];
@@ -184,6 +254,9 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             }
             done[u] = true;
             for &(v, w) in &self.adj[u] {
+                if matches!(self.edges.get(&key(u, v)), Some(Edge::Failed)) {
+                    continue;
+                }
                 if dist[u] + w < dist[v] {
                     dist[v] = dist[u] + w;
                     prev[v] = u;
@@ -203,14 +276,16 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
         Some(route)
     }
 
-    /// Which regions the start's region reaches.
-    pub fn reachable(&self) -> Vec<bool> {
+    /// Which regions the start's region reaches over edges with a transition state (an edge
+    /// is solved only when it would reach a region not reached yet).
+    pub fn reachable(&mut self) -> Vec<bool> {
         let mut seen = vec![false; self.regions.len()];
         let mut stack = vec![0];
         seen[0] = true;
         while let Some(u) = stack.pop() {
-            for &(v, _) in &self.adj[u] {
-                if !seen[v] {
+            for k in 0..self.adj[u].len() {
+                let v = self.adj[u][k].0;
+                if !seen[v] && self.valid(u, v) {
                     seen[v] = true;
                     stack.push(v);
                 }
@@ -229,7 +304,10 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             let w = match self.transition(a, b, &prev.clone(), &prev.clone()) {
                 Some(w) => w,
                 None => {
-                    let init = self.witness[&(a, b)].clone();
+                    let init = self
+                        .witness(a, b)
+                        .ok_or(PlanError::NoTransition { from: a, to: b })?
+                        .clone();
                     self.transition(a, b, &prev.clone(), &init)
                         .ok_or(PlanError::NoTransition { from: a, to: b })?
                 }
@@ -241,22 +319,33 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
         Ok(out)
     }
 
-    /// The shortest route, if one exists.
+    /// The shortest route over edges with a transition state, if one exists: the shortest
+    /// over the edges not known to fail, its unknown edges solved in order, again without
+    /// any that failed, until every edge of the route has its state (each edge is solved at
+    /// most once, so this ends).
     pub fn found(&mut self) -> Option<Vec<usize>> {
-        self.shortest()
+        'search: loop {
+            let route = self.shortest()?;
+            for w in route.windows(2) {
+                if !self.valid(w[0], w[1]) {
+                    continue 'search;
+                }
+            }
+            return Some(route);
+        }
     }
 
     /// The plan along `route`, which [`found`](Self::found) returned.
     pub fn finish(mut self, route: Vec<usize>) -> Result<Plan<D>> {
         let waypoints = self.waypoints(&route)?;
-        let mut edges = Vec::new();
-        for (i, list) in self.adj.iter().enumerate() {
-            for &(j, _) in list {
-                if i < j {
-                    edges.push((i, j));
-                }
-            }
-        }
+        // the edges whose transition state was found (the others were not needed)
+        let mut edges: Vec<(usize, usize)> = self
+            .edges
+            .iter()
+            .filter(|(_, e)| matches!(e, Edge::Valid(_)))
+            .map(|(k, _)| *k)
+            .collect();
+        edges.sort_unstable();
         Ok(Plan {
             safe_set: self.kind,
             regions: self.regions,

@@ -82,30 +82,56 @@ impl<const D: usize> Grid<D> {
             origin,
             clearance: vec![0.0; total],
         };
+        // the samples' bounding box (a column's extent about its centre)
+        let (s_lo, s_hi) = samples.iter().fold(
+            (
+                Vector::<D>::repeat(f64::INFINITY),
+                Vector::<D>::repeat(f64::NEG_INFINITY),
+            ),
+            |(lo, hi), o| (lo.inf(o), hi.sup(o)),
+        );
         for idx in 0..total {
             let c0 = g.center(idx);
-            let c = samples
-                .iter()
-                .map(|o| g.point_clearance(scene, &(c0 + o)))
-                .fold(f64::INFINITY, f64::min);
+            let c = g.column_clearance(scene, &c0, &samples, &(c0 + s_lo), &(c0 + s_hi));
             g.clearance[idx] = c - slack;
         }
         g
     }
 
-    /// Lower bound on the distance from `p` to every obstacle and workspace face.
-    fn point_clearance(&self, scene: &Scene<D>, p: &Vector<D>) -> f64 {
-        {
-            let p = *p;
-            let mut c = f64::INFINITY;
-            // workspace faces across the axes the path moves along (a collapsed axis is the
-            // base's fixed coordinate: its distance to the floor is not room to move in)
-            for k in 0..D {
-                if self.dims[k] > 1 {
-                    c = c.min(p[k] - scene.lower[k]).min(scene.upper[k] - p[k]);
-                }
+    /// The smallest lower bound on the distance to every obstacle and workspace face over
+    /// the column of points `c0 + samples` (whose bounding box is `[lo, hi]`): for each
+    /// obstacle, the largest facet violation, never less than the gap to its bounding box.
+    /// Obstacles whose bounding box is no nearer the column's box than the clearance found so
+    /// far are passed for the whole column at once (the same minimum as asking every point
+    /// about every obstacle: 20 obstacles a point had their facets asked in
+    /// `mra3d_cloud`, a third of planning there).
+    fn column_clearance(
+        &self,
+        scene: &Scene<D>,
+        c0: &Vector<D>,
+        samples: &[Vector<D>],
+        lo: &Vector<D>,
+        hi: &Vector<D>,
+    ) -> f64 {
+        let mut c = f64::INFINITY;
+        // workspace faces across the axes the path moves along (a collapsed axis is the
+        // base's fixed coordinate: its distance to the floor is not room to move in); the
+        // samples differ only along collapsed axes, so this is the column's
+        for k in 0..D {
+            if self.dims[k] > 1 {
+                c = c.min(c0[k] - scene.lower[k]).min(scene.upper[k] - c0[k]);
             }
-            for ob in &scene.obstacles {
+        }
+        for ob in &scene.obstacles {
+            let mut gap: f64 = 0.0;
+            for k in 0..D {
+                gap = gap.max(ob.lower[k] - hi[k]).max(lo[k] - ob.upper[k]);
+            }
+            if gap >= c {
+                continue;
+            }
+            for o in samples {
+                let p = c0 + o;
                 // quick bound from the bounding box first
                 let mut bb: f64 = 0.0;
                 for k in 0..D {
@@ -116,8 +142,8 @@ impl<const D: usize> Grid<D> {
                 }
                 c = c.min(ob.polytope.max_violation(&p).max(bb));
             }
-            c
         }
+        c
     }
 
     fn coords(&self, idx: usize) -> [usize; 3] {
@@ -319,5 +345,49 @@ mod tests {
         assert!(g.clearance.iter().all(|c| !c.is_nan()));
         let flat = [(0.5e-3, 0.5e-3), (0.5e-3, 0.5e-3), (50.0, 50.0)];
         assert_eq!(Grid::new(&s, 40, &[], &flat).clearance.len(), 1);
+    }
+
+    /// Random box fields and columns of points: the column's clearance, with whole obstacles
+    /// passed on their bounding boxes, is exactly the smallest over every point and obstacle
+    /// of the facet violation (never below the box gap) and the free axes' workspace faces.
+    #[test]
+    fn column_clearance_is_the_smallest_over_every_point_and_obstacle() {
+        let mut rng = crate::rng::SplitMix::new(31);
+        let (lo, hi) = (Vector::<3>::zeros(), Vector::<3>::new(10.0, 6.0, 4.0));
+        for case in 0..20 {
+            let mut s = Scene::<3>::new(lo, hi).unwrap();
+            for _ in 0..(case * 5) {
+                let c = Vector::<3>::from_fn(|k, _| rng.range(0.0, hi[k]));
+                let h = Vector::<3>::from_fn(|_, _| rng.range(0.05, 1.0));
+                let (a, b) = ((c - h).sup(&lo), (c + h).inf(&hi));
+                if (0..3).all(|k| a[k] < b[k]) {
+                    s.add_box(a, b, "box").unwrap();
+                }
+            }
+            let spans = [(0.0, 10.0), (0.0, 6.0), (0.2, 1.4)];
+            let g = Grid::new(&s, 20, &[0, 1], &spans);
+            for _ in 0..200 {
+                let c0 = Vector::<3>::new(rng.range(0.0, 10.0), rng.range(0.0, 6.0), 0.8);
+                let samples: Vec<Vector<3>> = (0..7)
+                    .map(|i| Vector::<3>::new(0.0, 0.0, -0.6 + 0.2 * i as f64))
+                    .collect();
+                let (slo, shi) = (c0 + samples[0], c0 + samples[6]);
+                let got = g.column_clearance(&s, &c0, &samples, &slo, &shi);
+                let mut want = (c0[0] - lo[0])
+                    .min(hi[0] - c0[0])
+                    .min(c0[1] - lo[1])
+                    .min(hi[1] - c0[1]);
+                for o in &samples {
+                    let p = c0 + o;
+                    for ob in &s.obstacles {
+                        let bb = (0..3)
+                            .map(|k| (ob.lower[k] - p[k]).max(p[k] - ob.upper[k]))
+                            .fold(0.0f64, f64::max);
+                        want = want.min(ob.polytope.max_violation(&p).max(bb));
+                    }
+                }
+                assert_eq!(got, want, "case {case} at {c0:?}");
+            }
+        }
     }
 }

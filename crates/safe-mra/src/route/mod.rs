@@ -21,6 +21,7 @@ mod grid;
 mod intersect;
 mod nearest;
 pub mod per_body;
+pub mod rigid_fit;
 pub mod seeding;
 
 pub use arm_region::arm_region;

@@ -56,32 +56,14 @@ pub fn body_seed<const D: usize>(
     robot: &impl Kinematics<D>,
     q: &Config<D>,
 ) -> (Vec<Vector<D>>, Vec<f64>) {
-    let n = robot.edge_points();
-    let mut rng = SplitMix::new(0xb0d1);
-    let mut reference = vec![Vector::<D>::zeros(); n];
+    let mut reference = vec![Vector::<D>::zeros(); robot.edge_points()];
     robot.positions(q, &mut reference);
-    let mut fixed = vec![true; n];
-    let mut pts = vec![Vector::<D>::zeros(); n];
     let tol = 1e-9 * robot.reach().max(1.0);
-    let mut sample = q.clone();
-    for _ in 0..16 {
-        for (j, v) in sample.joints.iter_mut().enumerate() {
-            let [lo, hi] = robot.joint_limits(j);
-            let (lo, hi) = (lo.max(-4.0), hi.min(4.0));
-            *v = rng.range(lo, hi.max(lo));
-        }
-        robot.positions(&sample, &mut pts);
-        for i in 0..n {
-            if ((pts[i] - sample.base) - (reference[i] - q.base)).norm() > tol {
-                fixed[i] = false;
-            }
-        }
-    }
     let mut out = vec![Vector::<D>::zeros()];
     let mut radii = vec![robot.point_radius(0)];
-    for i in 0..n {
+    for i in super::rigid_fit::rigid_edge_points(robot, q) {
         let off = reference[i] - q.base;
-        if fixed[i] && off.norm() > tol {
+        if off.norm() > tol {
             out.push(off);
             radii.push(robot.point_radius(i));
         }
