@@ -267,10 +267,14 @@ pub fn regrow_plan<const D: usize>(
         route.sort_unstable();
         route.dedup();
         let (mut warm, mut regrown) = (Vec::new(), 0);
-        for r in route.iter().map(|&i| &plan.regions[i]) {
+        // where each old region went among the warm ones, if it was kept as it was
+        let mut kept_as = vec![None; plan.regions.len()];
+        for &i in &route {
+            let r = &plan.regions[i];
             if crate::regions::saved::check_region(r, &only_new, iris.margin, "region", &mut qp)
                 .is_ok()
             {
+                kept_as[i] = Some(warm.len());
                 warm.push(r.clone());
                 continue;
             }
@@ -282,6 +286,14 @@ pub fn regrow_plan<const D: usize>(
                 regrown += 1;
             }
         }
+        // the old route's transition states between two kept regions (the planner checks
+        // each against both sets again before it takes it)
+        let witnesses: Vec<(usize, usize, Config<D>)> = plan
+            .route
+            .windows(2)
+            .zip(&plan.waypoints)
+            .filter_map(|(w, q)| Some((kept_as[w[0]]?, kept_as[w[1]]?, q.clone())))
+            .collect();
         let kept = warm.len() - regrown;
         let keep = crate::route::KeepRows {
             self_pairs: fresh.self_collision.clone(),
@@ -296,6 +308,7 @@ pub fn regrow_plan<const D: usize>(
             &fresh.start,
             &fresh.goal,
             &warm,
+            &witnesses,
             &settings,
             &keep,
         ) {

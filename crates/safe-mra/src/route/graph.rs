@@ -60,6 +60,11 @@ enum Edge<const D: usize> {
     Failed,
 }
 
+/// Whether two configurations are the same (every coordinate equal).
+fn same_config<const D: usize>(a: &Config<D>, b: &Config<D>) -> bool {
+    a.base == b.base && a.joints == b.joints
+}
+
 fn key(i: usize, j: usize) -> (usize, usize) {
     (i.min(j), i.max(j))
 }
@@ -106,6 +111,38 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             }
         }
         idx
+    }
+
+    /// Makes `w` the transition state of the edge `(i, j)` if it is one: every edge point in
+    /// both safe sets by the margin, the self pairs and the floor kept (the solver's own
+    /// test). Returns whether it was.
+    pub fn add_witness(&mut self, i: usize, j: usize, w: &Config<D>) -> bool {
+        let n = self.regions.len();
+        if i == j || i >= n || j >= n || w.joints.len() != self.robot.joint_count() {
+            return false;
+        }
+        let margin = self.settings.transition.margin;
+        let h = match self.kind {
+            SafeSetKind::Polytope => {
+                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
+                self.solver.min_barrier(self.robot, w, &sets)
+            }
+            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
+                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
+                self.solver.min_barrier(self.robot, w, &sets)
+            }
+        };
+        if !(h >= margin) {
+            return false;
+        }
+        if !self.edges.contains_key(&key(i, j)) {
+            let d =
+                (self.regions[i].ellipsoid.center() - self.regions[j].ellipsoid.center()).norm();
+            self.adj[i].push((j, d));
+            self.adj[j].push((i, d));
+        }
+        self.edges.insert(key(i, j), Edge::Valid(w.clone()));
+        true
     }
 
     /// Whether the candidate edge `(i, j)` has a transition state, solving it the first time
@@ -191,15 +228,23 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             }
             templates.push(t);
         }
+        let mut tried: Vec<Config<D>> = Vec::with_capacity(templates.len());
         for template in &templates {
             let mut guess = template.clone();
             let c = centroid(self.robot, template);
             for &ax in self.robot.base_axes() {
                 guess.base[ax] += p[ax] - c[ax];
             }
+            // the solver is deterministic: a guess tried already fails the same way (the start
+            // and goal poses moved to the overlap are one guess when they differ only by the
+            // base)
+            if tried.iter().any(|t| same_config(t, &guess)) {
+                continue;
+            }
             if let Some(q) = self.transition(i, j, &guess, &guess) {
                 return Some(q);
             }
+            tried.push(guess);
         }
         None
     }

@@ -270,6 +270,9 @@ pub fn plan_through<const D: usize, R: Kinematics<D>>(
 /// [`plan_keeping`] starting from `warm` regions (a regrowth's repair, issue 24): the route
 /// runs through them (and the start's and goal's, grown anew) when it can; where it cannot,
 /// automatic seeding fills the gaps, reusing every warm region that holds a seed.
+/// `witnesses` are transition states known between warm regions `(a, b)` (indices into
+/// `warm`; the old route's, where both its regions were kept): each one still inside both
+/// regions' safe sets by the margin (checked) is that edge's, so its SQP is not solved again.
 #[allow(clippy::too_many_arguments)]
 pub fn plan_warm<const D: usize, R: Kinematics<D>>(
     scene: &Scene<D>,
@@ -277,6 +280,7 @@ pub fn plan_warm<const D: usize, R: Kinematics<D>>(
     start: &Config<D>,
     goal: &Config<D>,
     warm: &[Region<D>],
+    witnesses: &[(usize, usize, Config<D>)],
     settings: &RouteSettings,
     keep: &KeepRows<D>,
 ) -> Result<Plan<D>> {
@@ -285,7 +289,7 @@ pub fn plan_warm<const D: usize, R: Kinematics<D>>(
         robot,
         start,
         goal,
-        Between::Warm(warm),
+        Between::Warm(warm, witnesses),
         settings,
         Some(keep),
     )
@@ -297,8 +301,9 @@ enum Between<'a, const D: usize> {
     Automatic,
     Seeds(&'a [Vec<Vector<D>>]),
     Regions(&'a [Region<D>]),
-    /// Regions to start from, automatic seeding after.
-    Warm(&'a [Region<D>]),
+    /// Regions to start from (and transition states known between them), automatic seeding
+    /// after.
+    Warm(&'a [Region<D>], &'a [(usize, usize, Config<D>)]),
 }
 
 fn plan_between<const D: usize, R: Kinematics<D>>(
@@ -391,12 +396,18 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
         let r = arm_region(&mut g.inflator, scene, robot, q, &iris, ell_margin, what)?;
         g.add_region(r);
     }
-    if let Between::Regions(given) | Between::Warm(given) = between {
+    if let Between::Regions(given) | Between::Warm(given, _) = between {
         for r in given {
             g.add_region(r.clone());
         }
     }
-    if let (Between::Warm(_), Some(route)) = (between, g.found()) {
+    if let Between::Warm(_, witnesses) = between {
+        // the warm regions follow the start's and the goal's
+        for (a, b, w) in witnesses {
+            g.add_witness(2 + a, 2 + b, w);
+        }
+    }
+    if let (Between::Warm(..), Some(route)) = (between, g.found()) {
         return g.finish(route);
     }
     if let Between::Seeds(seeds) = between {
@@ -413,7 +424,7 @@ fn plan_with<const D: usize, R: Kinematics<D>>(
             g.add_region(r);
         }
     }
-    if !matches!(between, Between::Automatic | Between::Warm(_)) {
+    if !matches!(between, Between::Automatic | Between::Warm(..)) {
         let route = g.found().ok_or_else(|| {
             let reached = g.reachable().iter().filter(|r| **r).count();
             PlanError::NoRoute {

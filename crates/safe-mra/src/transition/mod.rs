@@ -77,6 +77,9 @@ const SELF_ACTIVATION: f64 = 0.1;
 /// What transition states keep between self-collision pairs (m), instead of the safe sets'
 /// margin: pairs start close (an arm folded at its side), and the filter only needs room.
 const SELF_MARGIN: f64 = 0.001;
+/// The first phase stops when its linearized step promises less than this rise of the
+/// smallest barrier (m): a stationary point, from which shrinking the trust box finds nothing.
+const STATIONARY: f64 = 1e-9;
 
 impl<const D: usize> TransitionSolver<D> {
     /// Buffers for `robot`.
@@ -317,11 +320,18 @@ impl<const D: usize> TransitionSolver<D> {
                 Ok(Status::Optimal) => {}
                 _ => return Err(NoTransition { best_barrier: h }),
             }
+            // the linearized model offers no ascent inside the trust box: a stationary point
+            // of the smallest barrier, below the margin (the iterations that shrank the trust
+            // box to nothing after it were two thirds of a failed search, `bench --regrow
+            // mobile_arm`)
+            let predicted = self.step[m] - h;
+            if !(predicted > STATIONARY) {
+                return Err(NoTransition { best_barrier: h });
+            }
             trial.copy_from(&q);
             robot.integrate(&mut trial, &self.step[..m], 1.0);
             let h_new = self.min_barrier(robot, &trial, ells);
             if h_new > h + 1e-12 {
-                let predicted = self.step[m] - h;
                 q.copy_from(&trial);
                 if h_new - h > 0.5 * predicted {
                     trust = (trust * 2.0).min(10.0 * settings.trust);
