@@ -120,6 +120,9 @@ pub fn arm_region<const D: usize>(
     })
 }
 
+/// Compass-search rounds at most in [`containing_ball`].
+const COMPASS_ROUNDS: usize = 20_000;
+
 /// In `y = S^{-1} x` coordinates: the best ball center, its radius, as `(score, L, d)` of the
 /// ellipsoid `{L w + d}` in `x`, or `None` if the points do not fit.
 fn containing_ball<const D: usize>(
@@ -154,7 +157,12 @@ fn containing_ball<const D: usize>(
         .map(|y| (y - c).norm())
         .fold(0.0, f64::max)
         .max(1e-3);
-    while h > 1e-10 {
+    // a compass search creeps along a diagonal ridge of this nonsmooth score one axis step
+    // at a time, d / h steps to move d (a field of the seed-1000 suite spent 4.9 s here); any
+    // centre with a positive score gives a valid ball, so the search is cut off
+    let mut rounds = 0;
+    while h > 1e-10 && rounds < COMPASS_ROUNDS {
+        rounds += 1;
         let mut improved = false;
         for k in 0..D {
             for sgn in [1.0, -1.0] {

@@ -11,7 +11,7 @@
 //! reach a region not reached yet. Both give what the eager graph gave (the shortest route
 //! over edges with a transition state; the regions those edges reach), with fewer solves.
 
-use super::intersect::{deepest_point, deepest_polytope_point};
+use super::intersect::{OverlapWorkspace, deepest_point, deepest_polytope_point_with};
 use super::rigid_fit::RigidFit;
 use super::{Plan, RouteSettings, SafeSetKind};
 use crate::error::{PlanError, Result};
@@ -48,6 +48,8 @@ pub(crate) struct Graph<'a, const D: usize, R: Kinematics<D>> {
     edges: HashMap<(usize, usize), Edge<D>>,
     /// whether the robot's rigid part fits where two regions overlap, asked before the SQP
     rigid: RigidFit<D>,
+    /// the overlap search's buffers
+    overlap_ws: OverlapWorkspace,
 }
 
 /// What is known about a candidate edge.
@@ -91,6 +93,7 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             adj: Vec::new(),
             edges: HashMap::new(),
             rigid: RigidFit::new(robot, start, &scene.lower, &scene.upper),
+            overlap_ws: OverlapWorkspace::default(),
         }
     }
 
@@ -174,12 +177,17 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
     }
 
     /// The deepest point of the two regions' safe sets, if they overlap with room to spare.
-    fn overlap(&self, i: usize, j: usize) -> Option<Vector<D>> {
+    fn overlap(&mut self, i: usize, j: usize) -> Option<Vector<D>> {
         let (ri, rj) = (&self.regions[i], &self.regions[j]);
         match self.kind {
             SafeSetKind::Polytope => {
                 let mid = (ri.ellipsoid.center() + rj.ellipsoid.center()) * 0.5;
-                let (p, depth) = deepest_polytope_point(&ri.polytope, &rj.polytope, &mid)?;
+                let (p, depth) = deepest_polytope_point_with(
+                    &ri.polytope,
+                    &rj.polytope,
+                    &mid,
+                    &mut self.overlap_ws,
+                )?;
                 (depth > self.settings.transition.margin).then_some(p)
             }
             SafeSetKind::Ellipsoid | SafeSetKind::Auto => {

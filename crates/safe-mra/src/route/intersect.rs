@@ -11,15 +11,44 @@ pub fn deepest_polytope_point<const D: usize>(
     pj: &crate::geometry::Polytope<D>,
     near: &Vector<D>,
 ) -> Option<(Vector<D>, f64)> {
-    use mra_qp::{Problem, QpWorkspace, Status};
-    let mut a = Vec::with_capacity((pi.len() + pj.len()) * (D + 1));
-    let mut b = Vec::with_capacity(pi.len() + pj.len());
+    deepest_polytope_point_with(pi, pj, near, &mut OverlapWorkspace::default())
+}
+
+/// Buffers [`deepest_polytope_point_with`] reuses from call to call (a graph asks it for every
+/// pair of regions).
+#[derive(Debug)]
+pub struct OverlapWorkspace {
+    a: Vec<f64>,
+    b: Vec<f64>,
+    qp: mra_qp::QpWorkspace,
+}
+
+impl Default for OverlapWorkspace {
+    fn default() -> Self {
+        OverlapWorkspace {
+            a: Vec::new(),
+            b: Vec::new(),
+            qp: mra_qp::QpWorkspace::new(4, 64),
+        }
+    }
+}
+
+/// [`deepest_polytope_point`] in `ws`'s buffers.
+pub fn deepest_polytope_point_with<const D: usize>(
+    pi: &crate::geometry::Polytope<D>,
+    pj: &crate::geometry::Polytope<D>,
+    near: &Vector<D>,
+    ws: &mut OverlapWorkspace,
+) -> Option<(Vector<D>, f64)> {
+    use mra_qp::{Problem, Status};
+    ws.a.clear();
+    ws.b.clear();
     for p in [pi, pj] {
         for (n, off) in p.normals.iter().zip(&p.offsets) {
             // off - n.(near + y) - t >= 0
-            a.extend(n.iter().map(|v| -v));
-            a.push(-1.0);
-            b.push(n.dot(near) - off);
+            ws.a.extend(n.iter().map(|v| -v));
+            ws.a.push(-1.0);
+            ws.b.push(n.dot(near) - off);
         }
     }
     let mut target = [0.0; 4];
@@ -27,10 +56,11 @@ pub fn deepest_polytope_point<const D: usize>(
     let mut w = [1e-6; 4];
     w[D] = 1.0;
     let mut x = [0.0; 4];
-    let mut qp = QpWorkspace::new(D + 1, b.len());
-    let st = qp
+    ws.qp.reset_warm_start();
+    let st = ws
+        .qp
         .solve(
-            &Problem::new(&target[..D + 1], &a, &b).with_weights(&w[..D + 1]),
+            &Problem::new(&target[..D + 1], &ws.a, &ws.b).with_weights(&w[..D + 1]),
             &mut x[..D + 1],
         )
         .ok()?;

@@ -146,7 +146,8 @@ impl Default for RouteSettings {
 pub struct Plan<const D: usize> {
     /// Every region built (index 0 holds the start, index 1 the goal).
     pub regions: Vec<Region<D>>,
-    /// Edges of the ellipsoid graph.
+    /// Edges of the region graph whose transition state was found. Edges are checked lazily
+    /// (`route/graph.rs`): two overlapping regions no route search needed are not listed.
     pub edges: Vec<(usize, usize)>,
     /// Region indices from start to goal.
     pub route: Vec<usize>,
