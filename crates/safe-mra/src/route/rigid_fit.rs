@@ -211,6 +211,17 @@ mod tests {
         best
     }
 
+    /// The margin the tests ask for.
+    const MARGIN: f64 = 0.02;
+
+    /// Random rigid points free to translate in `[-1.5, 1.5]^2`: the grid's best `F` for
+    /// `sets` and the test's answer.
+    fn decide<S: SafeSet<2>>(sets: &[&S], rng: &mut SplitMix) -> (f64, bool) {
+        let (lo, hi) = (Vector2::repeat(-1.5), Vector2::repeat(1.5));
+        let mut fit = RigidFit::from_points(random_points(rng), vec![0, 1], &lo, &hi);
+        (grid_max(&fit, sets), fit.fits(sets, MARGIN))
+    }
+
     fn random_points(rng: &mut SplitMix) -> Vec<(Vector2<f64>, f64)> {
         let n = 1 + (rng.range(0.0, 3.0) as usize).min(2);
         (0..n)
@@ -241,22 +252,17 @@ mod tests {
                 sets.push(p);
             }
             let refs: Vec<&Polytope<2>> = sets.iter().collect();
-            let lo = Vector2::repeat(-1.5);
-            let hi = Vector2::repeat(1.5);
-            let mut fit = RigidFit::from_points(random_points(&mut rng), vec![0, 1], &lo, &hi);
-            let margin = 0.02;
-            let best = grid_max(&fit, &refs);
-            let fits = fit.fits(&refs, margin);
+            let (best, fits) = decide(&refs, &mut rng);
             if fits {
                 fitted += 1;
                 assert!(
-                    best >= margin - 0.008,
+                    best >= MARGIN - 0.008,
                     "case {case}: fits, but the grid's best is {best}"
                 );
             } else {
                 refused += 1;
                 assert!(
-                    best < margin,
+                    best < MARGIN,
                     "case {case}: refused, but the grid finds {best}"
                 );
             }
@@ -285,20 +291,15 @@ mod tests {
                 })
                 .collect();
             let refs: Vec<&Ellipsoid<2>> = sets.iter().collect();
-            let lo = Vector2::repeat(-1.5);
-            let hi = Vector2::repeat(1.5);
-            let mut fit = RigidFit::from_points(random_points(&mut rng), vec![0, 1], &lo, &hi);
-            let margin = 0.02;
-            let best = grid_max(&fit, &refs);
-            let fits = fit.fits(&refs, margin);
+            let (best, fits) = decide(&refs, &mut rng);
             if !fits {
                 refused += 1;
                 assert!(
-                    best < margin,
+                    best < MARGIN,
                     "case {case}: refused, but the grid finds {best}"
                 );
             }
-            if best < margin - 0.1 {
+            if best < MARGIN - 0.1 {
                 clearly_out += 1;
                 assert!(
                     !fits,
