@@ -52,6 +52,23 @@ pub(crate) struct Graph<'a, const D: usize, R: Kinematics<D>> {
     overlap_ws: OverlapWorkspace,
 }
 
+/// `$body` with `$sets` the safe sets in force of regions `$i` and `$j` (their polytopes or
+/// their ellipsoids: one generic call for either kind).
+macro_rules! with_sets {
+    ($g:ident, $i:expr, $j:expr, |$sets:ident| $body:expr) => {
+        match $g.kind {
+            SafeSetKind::Polytope => {
+                let $sets = [&$g.regions[$i].polytope, &$g.regions[$j].polytope];
+                $body
+            }
+            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
+                let $sets = [&$g.regions[$i].ellipsoid, &$g.regions[$j].ellipsoid];
+                $body
+            }
+        }
+    };
+}
+
 /// What is known about a candidate edge.
 enum Edge<const D: usize> {
     /// Not solved yet: the deepest point of the overlap, where the search starts.
@@ -125,16 +142,9 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             return false;
         }
         let margin = self.settings.transition.margin;
-        let h = match self.kind {
-            SafeSetKind::Polytope => {
-                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
-                self.solver.min_barrier(self.robot, w, &sets)
-            }
-            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
-                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
-                self.solver.min_barrier(self.robot, w, &sets)
-            }
-        };
+        let h = with_sets!(self, i, j, |sets| self
+            .solver
+            .min_barrier(self.robot, w, &sets));
         if !(h >= margin) {
             return false;
         }
@@ -207,16 +217,7 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
     /// the first phase is not stuck in one basin).
     fn connect(&mut self, i: usize, j: usize, p: &Vector<D>) -> Option<Config<D>> {
         let margin = self.settings.transition.margin;
-        let fits = match self.kind {
-            SafeSetKind::Polytope => {
-                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
-                self.rigid.fits(&sets, margin)
-            }
-            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
-                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
-                self.rigid.fits(&sets, margin)
-            }
-        };
+        let fits = with_sets!(self, i, j, |sets| self.rigid.fits(&sets, margin));
         if !fits {
             return None;
         }
@@ -266,20 +267,10 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
         init: &Config<D>,
     ) -> Option<Config<D>> {
         let t = self.settings.transition;
-        match self.kind {
-            SafeSetKind::Polytope => {
-                let sets = [&self.regions[i].polytope, &self.regions[j].polytope];
-                self.solver
-                    .solve(self.robot, &sets, reference, init, &t)
-                    .ok()
-            }
-            SafeSetKind::Ellipsoid | SafeSetKind::Auto => {
-                let sets = [&self.regions[i].ellipsoid, &self.regions[j].ellipsoid];
-                self.solver
-                    .solve(self.robot, &sets, reference, init, &t)
-                    .ok()
-            }
-        }
+        with_sets!(self, i, j, |sets| self
+            .solver
+            .solve(self.robot, &sets, reference, init, &t)
+            .ok())
     }
 
     /// Whether `p` lies deep inside region `r`'s ellipsoid (a seed there adds nothing).
