@@ -1,6 +1,6 @@
 //! `safe-mra mbm --check` on the committed MotionBenchMaker slice (`data/mbm/fetch/slice`, 3
 //! problems per class): VAMP's sphere model accepts all 21, the fitted mesh model accepts the
-//! tucked start with its self overlap named (torso and forearm capsules), refuses goals whose
+//! tucked start with its self overlap named (torso and palm capsules), refuses goals whose
 //! fitted capsules meet the table; without `--check` the problems are solved (per-body sets).
 
 use std::path::PathBuf;
@@ -40,7 +40,7 @@ fn refusals_name_the_bodies_that_meet() {
     assert!(
         text.contains(
             "self-overlap (accepted, kept from deepening): table_pick_fetch 0001 start: \
-             torso_lift_link meets forearm_roll_link"
+             torso_lift_link meets gripper_link"
         ),
         "{text}"
     );
@@ -48,7 +48,7 @@ fn refusals_name_the_bodies_that_meet() {
         text.contains("0001 goal: forearm_roll_link meets table_top"),
         "{text}"
     );
-    assert!(text.contains("1 accepted, 2 refused"), "{text}");
+    assert!(text.contains("2 accepted, 1 refused"), "{text}");
 }
 
 /// Without `--check` the problems are solved: planned with per-body sets, executed and

@@ -5,6 +5,20 @@
 //! f32 rounding, a box's corners, a sphere, a capsule's two end balls); a convex body covering
 //! every item covers their convex hull, so it covers the shape.
 //!
+//! # One capsule, its axis free
+//! Where the best fit below is one capsule (of a bounding sphere, the capsule along the items'
+//! principal axis and the slabs' single pieces), a simplex search then moves its two axis ends
+//! freely to shrink its volume, the radius always the farthest item's distance
+//! ([`free_capsule`]). The principal axis follows where a mesh has many vertices; a bent link
+//! (the Panda's forearm, a cylinder below and its wrist housing offset above) wants an axis
+//! along the bend: the Panda's fitted volume went from 2.53x its hulls' to 1.71x
+//! (`tests/integration/fitted_bodies.rs`), its MotionBenchMaker problems accepted with its OBJ
+//! meshes from 429 to 600 of 700, the Fetch's from 491 to 562. The free capsule may be no
+//! fatter than the one it starts from and reach no farther along that one's axis
+//! ([`Piece::within_reach_of`]): without the first bound bodies got shorter and fatter (the
+//! built-in `mobile_arm`'s box base no longer passed its door), without the second the Panda's
+//! forearm grew into its wrist and RRT-Connect failed on problems it had solved.
+//!
 //! # More pieces where one would be wasteful
 //! A long or bent link in one capsule carries a lot of empty space. [`pieces`] also cuts the
 //! shape into 1 to 4 slabs across an axis and covers each slab with its own capsule (parallel
@@ -45,6 +59,23 @@ pub struct Piece {
 }
 
 impl Piece {
+    /// Whether this capsule is no fatter than `other` (radius) and reaches no farther along
+    /// `other`'s axis at either end (support values along it): what [`free_capsule`] may
+    /// trade for volume without growing a body where the chain's next link is.
+    pub fn within_reach_of(&self, other: &Piece) -> bool {
+        if self.radius > other.radius {
+            return false;
+        }
+        let axis = other.q - other.p;
+        let len = axis.norm();
+        if !(len > 0.0) {
+            return true;
+        }
+        let d = axis / len;
+        let reach = |c: &Piece, d: &Vector3<f64>| c.p.dot(d).max(c.q.dot(d)) + c.radius;
+        reach(self, &d) <= reach(other, &d) && reach(self, &-d) <= reach(other, &-d)
+    }
+
     /// The volume of the capsule.
     pub fn volume(&self) -> f64 {
         use std::f64::consts::PI;
@@ -128,7 +159,7 @@ pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
 /// Every candidate axis is tried (the covariance's three eigenvectors and
 /// the frame's three axes): the covariance follows where a mesh has many vertices (a cylinder's
 /// finely cut caps), not always the direction the shape is long in, and meshes are mostly drawn
-/// along their link frame's axes.
+/// along their link frame's axes. Where the best is one capsule, its axis is then freed ([`free_capsule`]).
 pub fn pieces(items: &Items) -> Vec<Piece> {
     let one = single(items);
     let mut best = vec![one];
@@ -142,6 +173,12 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
         if vol < best_vol {
             best_vol = vol;
             best = fitted;
+        }
+    }
+    if let [one] = best[..] {
+        let free = free_capsule(items, &one);
+        if free.volume() < one.volume() {
+            return vec![free];
         }
     }
     best
@@ -356,7 +393,8 @@ fn envelope_at(env: &[(f64, f64)], c: f64) -> f64 {
     }
 }
 
-/// One capsule or sphere around `items`, whichever is smaller.
+/// One capsule or sphere around `items`, whichever is smaller: the bounding sphere or the
+/// principal capsule ([`pieces`] then frees the axis of the best one-piece fit).
 fn single(items: &Items) -> Piece {
     let (c, rs) = bounding_sphere(items);
     let (p, q, rc) = principal_capsule(items);
@@ -371,6 +409,182 @@ fn single(items: &Items) -> Piece {
     } else {
         sphere
     }
+}
+
+/// Directions (a Fibonacci lattice on the sphere) along which [`extreme_items`] keeps the
+/// farthest item.
+const EXTREME_DIRECTIONS: usize = 96;
+
+/// Simplex moves of each [`free_capsule`] search (two searches: the second restarts from the
+/// first's best with a smaller simplex, the usual cure for a Nelder-Mead simplex that
+/// collapsed early).
+const SIMPLEX_MOVES: usize = 1500;
+
+/// [`EXTREME_DIRECTIONS`] unit vectors spread evenly over the sphere (a Fibonacci lattice).
+fn directions() -> Vec<Vector3<f64>> {
+    let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
+    (0..EXTREME_DIRECTIONS)
+        .map(|k| {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / EXTREME_DIRECTIONS as f64;
+            let rho = (1.0 - z * z).sqrt();
+            let a = golden * k as f64;
+            Vector3::new(rho * a.cos(), rho * a.sin(), z)
+        })
+        .collect()
+}
+
+/// The items farthest along each of [`directions`] (`c . d + r` largest): a few dozen of a
+/// mesh's hundreds of vertices, nearly its hull. The search's objective uses them only; the
+/// radius it returns is taken over every item.
+fn extreme_items(items: &Items) -> Items {
+    let mut keep = vec![false; items.len()];
+    for d in directions() {
+        let (_, i) = items
+            .iter()
+            .enumerate()
+            .map(|(i, (c, r))| (c.dot(&d) + r, i))
+            .fold((f64::NEG_INFINITY, 0), |a, b| if b.0 > a.0 { b } else { a });
+        keep[i] = true;
+    }
+    items
+        .iter()
+        .zip(&keep)
+        .filter(|(_, k)| **k)
+        .map(|(it, _)| *it)
+        .collect()
+}
+
+/// The radius that covers every item from the segment `[p, q]`.
+fn covering_radius(items: &Items, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
+    items
+        .iter()
+        .map(|(c, r)| seg_dist(c, p, q) + r)
+        .fold(0.0, f64::max)
+}
+
+/// A capsule around `items` whose axis ends move freely (six numbers), from `start`: a
+/// Nelder-Mead search for the smallest volume (the radius the farthest item's distance from
+/// the axis) [`within_reach_of`](Piece::within_reach_of) `start` (module docs); `start` itself
+/// when no such capsule is smaller. Any axis is valid (its radius covers
+/// every item, so the capsule covers their hull: it is convex); the search only makes it small.
+/// Hand-written: six unknowns, a nonsmooth objective, called at load time only.
+fn free_capsule(items: &Items, start: &Piece) -> Piece {
+    if items.len() < 8 {
+        return *start;
+    }
+    let reps = extreme_items(items);
+    let volume = |x: &[f64; 6]| {
+        let (p, q) = (
+            Vector3::new(x[0], x[1], x[2]),
+            Vector3::new(x[3], x[4], x[5]),
+        );
+        let piece = Piece {
+            p,
+            q,
+            radius: covering_radius(&reps, &p, &q),
+        };
+        if piece.within_reach_of(start) {
+            piece.volume()
+        } else {
+            f64::INFINITY
+        }
+    };
+    let (_, extent) = bounding_sphere(items);
+    let mut x = [
+        start.p.x, start.p.y, start.p.z, start.q.x, start.q.y, start.q.z,
+    ];
+    for step in [0.1, 0.02] {
+        x = nelder_mead(&volume, x, step * extent, SIMPLEX_MOVES);
+    }
+    let (p, q) = (
+        Vector3::new(x[0], x[1], x[2]),
+        Vector3::new(x[3], x[4], x[5]),
+    );
+    let free = Piece {
+        p,
+        q,
+        radius: covering_radius(items, &p, &q),
+    };
+    // the radius over every item may exceed the one over the extreme items a little
+    if free.within_reach_of(start) {
+        free
+    } else {
+        *start
+    }
+}
+
+/// The Nelder-Mead simplex search (reflection 1, expansion 2, contraction 1/2, shrink 1/2)
+/// for a minimum of `f` from `x0`, the first simplex `x0` and `x0 + step e_i`, for `moves`
+/// moves; returns the best vertex.
+fn nelder_mead<const N: usize>(
+    f: &dyn Fn(&[f64; N]) -> f64,
+    x0: [f64; N],
+    step: f64,
+    moves: usize,
+) -> [f64; N] {
+    let mut simplex: Vec<([f64; N], f64)> = (0..=N)
+        .map(|i| {
+            let mut x = x0;
+            if i > 0 {
+                x[i - 1] += step;
+            }
+            (x, f(&x))
+        })
+        .collect();
+    let along = |a: &[f64; N], b: &[f64; N], t: f64| {
+        let mut x = *a;
+        for k in 0..N {
+            x[k] = a[k] + t * (b[k] - a[k]);
+        }
+        x
+    };
+    for _ in 0..moves {
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let (best, worst) = (simplex[0].1, simplex[N].1);
+        if !(worst - best > 1e-15 * best.abs()) {
+            break;
+        }
+        let mut centroid = [0.0; N];
+        for (x, _) in &simplex[..N] {
+            for k in 0..N {
+                centroid[k] += x[k] / N as f64;
+            }
+        }
+        let xw = simplex[N].0;
+        let xr = along(&centroid, &xw, -1.0);
+        let fr = f(&xr);
+        if fr < best {
+            let xe = along(&centroid, &xw, -2.0);
+            let fe = f(&xe);
+            simplex[N] = if fe < fr { (xe, fe) } else { (xr, fr) };
+        } else if fr < simplex[N - 1].1 {
+            simplex[N] = (xr, fr);
+        } else {
+            let (xc, fc) = if fr < worst {
+                let xc = along(&centroid, &xr, 0.5);
+                (xc, f(&xc))
+            } else {
+                let xc = along(&centroid, &xw, 0.5);
+                (xc, f(&xc))
+            };
+            if fc < worst.min(fr) {
+                simplex[N] = (xc, fc);
+            } else {
+                let x0 = simplex[0].0;
+                for v in simplex.iter_mut().skip(1) {
+                    v.0 = along(&x0, &v.0, 0.5);
+                    v.1 = f(&v.0);
+                }
+            }
+        }
+    }
+    simplex
+        .into_iter()
+        .fold(
+            ([0.0; N], f64::INFINITY),
+            |a, b| if b.1 < a.1 { b } else { a },
+        )
+        .0
 }
 
 /// The centres' mean and covariance.
@@ -431,36 +645,47 @@ mod tests {
                     (c, rng.range(0.0, 0.02))
                 })
                 .collect();
-            let fitted = pieces(&items);
-            several += usize::from(fitted.len() > 1);
-            let total: f64 = fitted.iter().map(Piece::volume).sum();
+            let chosen = pieces(&items);
+            let total: f64 = chosen.iter().map(Piece::volume).sum();
             assert!(
                 total <= single(&items).volume() + 1e-15,
                 "case {case}: cutting grew the volume"
             );
-            for (c, r) in &items {
-                assert!(covered(&fitted, c, *r), "case {case}: an item is outside");
-            }
-            for _ in 0..2000 {
-                // a random convex combination of three items (radii combined the same way)
-                let (i, j, k) = (
-                    (rng.range(0.0, n as f64) as usize).min(n - 1),
-                    (rng.range(0.0, n as f64) as usize).min(n - 1),
-                    (rng.range(0.0, n as f64) as usize).min(n - 1),
-                );
-                let (a, b) = (rng.range(0.0, 1.0), rng.range(0.0, 1.0));
-                let (a, b) = if a + b > 1.0 {
-                    (1.0 - a, 1.0 - b)
-                } else {
-                    (a, b)
-                };
-                let w = [1.0 - a - b, a, b];
-                let x = items[i].0 * w[0] + items[j].0 * w[1] + items[k].0 * w[2];
-                let r = items[i].1 * w[0] + items[j].1 * w[1] + items[k].1 * w[2];
-                assert!(
-                    covered(&fitted, &x, r),
-                    "case {case}: a hull point is outside"
-                );
+            // the free capsule mostly wins now: the best slabs (as `pieces` tries them) are
+            // checked on their own, so the cut path stays covered
+            let (mean, cov) = mean_and_covariance(&items);
+            let cut = candidate_axes(&cov)
+                .iter()
+                .map(|axis| pieces_along(&items, &mean, axis))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap()
+                .0;
+            several += usize::from(cut.len() > 1);
+            for fitted in [&chosen, &cut] {
+                for (c, r) in &items {
+                    assert!(covered(fitted, c, *r), "case {case}: an item is outside");
+                }
+                for _ in 0..2000 {
+                    // a random convex combination of three items (radii combined the same way)
+                    let (i, j, k) = (
+                        (rng.range(0.0, n as f64) as usize).min(n - 1),
+                        (rng.range(0.0, n as f64) as usize).min(n - 1),
+                        (rng.range(0.0, n as f64) as usize).min(n - 1),
+                    );
+                    let (a, b) = (rng.range(0.0, 1.0), rng.range(0.0, 1.0));
+                    let (a, b) = if a + b > 1.0 {
+                        (1.0 - a, 1.0 - b)
+                    } else {
+                        (a, b)
+                    };
+                    let w = [1.0 - a - b, a, b];
+                    let x = items[i].0 * w[0] + items[j].0 * w[1] + items[k].0 * w[2];
+                    let r = items[i].1 * w[0] + items[j].1 * w[1] + items[k].1 * w[2];
+                    assert!(
+                        covered(fitted, &x, r),
+                        "case {case}: a hull point is outside"
+                    );
+                }
             }
         }
         // the cuts cover the items' convex hull, so they pay off where the hull itself narrows
@@ -492,6 +717,97 @@ mod tests {
         }
         let vol: f64 = fitted.iter().map(Piece::volume).sum();
         assert!(vol < 0.5, "fitted volume {vol} m^3 for a cone of 0.14 m^3");
+    }
+
+    /// A bent forearm (a disk at one end, a block offset to the side at the other, as the
+    /// Panda's `link5`): the free capsule covers every item and is no larger than the best of
+    /// 50,000 random axes (each with its exact covering radius), an independent search; and
+    /// smaller than the principal capsule, whose axis the block's vertices pull off the bend.
+    #[test]
+    fn the_free_capsule_beats_a_random_search_over_axes() {
+        let mut items: Items = Vec::new();
+        for i in 0..64 {
+            let a = i as f64 * std::f64::consts::TAU / 64.0;
+            for z in [-0.265, -0.2] {
+                items.push((Vector3::new(0.055 * a.cos(), 0.055 * a.sin(), z), 1e-6));
+            }
+        }
+        for x in [-0.05, 0.05] {
+            for y in [0.02, 0.13] {
+                for z in [-0.03, 0.05] {
+                    items.push((Vector3::new(x, y, z), 1e-6));
+                }
+            }
+        }
+        let (p, q, r) = principal_capsule(&items);
+        let principal = Piece { p, q, radius: r };
+        let free = free_capsule(&items, &principal);
+        for (c, r) in &items {
+            assert!(covered(&[free], c, *r), "an item is outside");
+        }
+        assert!(
+            free.within_reach_of(&principal),
+            "{free:?} outgrew {principal:?}"
+        );
+        let mut rng = SplitMix::new(21);
+        let mut best = f64::INFINITY;
+        for _ in 0..50_000 {
+            let mut end = || {
+                Vector3::new(
+                    rng.range(-0.06, 0.06),
+                    rng.range(-0.06, 0.14),
+                    rng.range(-0.27, 0.06),
+                )
+            };
+            let (a, b) = (end(), end());
+            let radius = covering_radius(&items, &a, &b);
+            best = best.min(Piece { p: a, q: b, radius }.volume());
+        }
+        let v = free.volume();
+        assert!(v <= best, "free capsule {v} m^3, random search {best} m^3");
+        assert!(
+            v < 0.8 * principal.volume(),
+            "free capsule {v} m^3, principal {} m^3",
+            principal.volume()
+        );
+    }
+
+    /// The bound on a free capsule: no fatter, and no farther along the first's axis at either
+    /// end; a tilted capsule inside those bounds passes, one a hair past either does not.
+    #[test]
+    fn within_reach_bounds_radius_and_both_ends_along_the_axis() {
+        let base = Piece {
+            p: Vector3::new(0.0, 0.0, 0.0),
+            q: Vector3::new(1.0, 0.0, 0.0),
+            radius: 0.2,
+        };
+        let tilted = Piece {
+            p: Vector3::new(0.1, -0.1, 0.05),
+            q: Vector3::new(0.9, 0.1, -0.05),
+            radius: 0.15,
+        };
+        assert!(tilted.within_reach_of(&base));
+        assert!(
+            !Piece {
+                radius: 0.2 + 1e-9,
+                ..base
+            }
+            .within_reach_of(&base)
+        );
+        // reaches 1e-9 past the far end, then past the near end
+        let far = Piece {
+            q: Vector3::new(1.05 + 1e-9, 0.3, 0.0),
+            ..tilted
+        };
+        assert!(!far.within_reach_of(&base));
+        let near = Piece {
+            p: Vector3::new(-0.05 - 1e-9, 0.0, 0.0),
+            ..tilted
+        };
+        assert!(!near.within_reach_of(&base));
+        // a sphere has no axis: the radius alone bounds
+        let ball = Piece { q: base.p, ..base };
+        assert!(tilted.within_reach_of(&ball));
     }
 
     #[test]
