@@ -9,7 +9,7 @@
 //! Where the best fit below is one capsule (of a bounding sphere, the capsule along the items'
 //! principal axis and the slabs' single pieces), a simplex search then moves its two axis ends
 //! freely to shrink its volume, the radius always the farthest item's distance
-//! ([`free_capsule`]). The principal axis follows where a mesh has many vertices; a bent link
+//! (`free_capsule`). The principal axis follows where a mesh has many vertices; a bent link
 //! (the Panda's forearm, a cylinder below and its wrist housing offset above) wants an axis
 //! along the bend: the Panda's fitted volume went from 2.53x its hulls' to 1.71x
 //! (`tests/integration/fitted_bodies.rs`), its MotionBenchMaker problems accepted with its OBJ
@@ -60,7 +60,7 @@ pub struct Piece {
 
 impl Piece {
     /// Whether this capsule is no fatter than `other` (radius) and reaches no farther along
-    /// `other`'s axis at either end (support values along it): what [`free_capsule`] may
+    /// `other`'s axis at either end (support values along it): what the free capsule search may
     /// trade for volume without growing a body where the chain's next link is.
     pub fn within_reach_of(&self, other: &Piece) -> bool {
         if self.radius > other.radius {
@@ -159,7 +159,7 @@ pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
 /// Every candidate axis is tried (the covariance's three eigenvectors and
 /// the frame's three axes): the covariance follows where a mesh has many vertices (a cylinder's
 /// finely cut caps), not always the direction the shape is long in, and meshes are mostly drawn
-/// along their link frame's axes. Where the best is one capsule, its axis is then freed ([`free_capsule`]).
+/// along their link frame's axes. Where the best is one capsule, its axis is then freed (module docs).
 pub fn pieces(items: &Items) -> Vec<Piece> {
     let one = single(items);
     let mut best = vec![one];
