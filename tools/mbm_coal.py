@@ -70,17 +70,25 @@ def request_states(path):
 class Checker:
     """pinocchio + coal: the robot's spheres against the scene and against themselves."""
 
-    def __init__(self, urdf, srdf):
+    def __init__(self, urdf, srdf, joints=JOINTS, package_dirs=None):
+        """`joints`: the actuated joints, in the order `q_of` takes their values;
+        `package_dirs`: folders for `package://` mesh paths (default: the URDF's folder), so
+        a robot with collision meshes (the benchmark Panda's OBJ files) loads them as coal
+        triangle meshes."""
         self.model = pin.buildModelFromUrdf(urdf)
-        self.geom = pin.buildGeomFromUrdf(self.model, urdf, pin.GeometryType.COLLISION)
+        dirs = package_dirs or [os.path.dirname(os.path.abspath(urdf))]
+        self.geom = pin.buildGeomFromUrdf(
+            self.model, urdf, pin.GeometryType.COLLISION, package_dirs=dirs
+        )
         self.robot_geoms = len(self.geom.geometryObjects)
         self.geom.addAllCollisionPairs()
         pin.removeCollisionPairs(self.model, self.geom, srdf)
         self.self_pairs = [
             (p.first, p.second) for p in self.geom.collisionPairs
         ]
+        self.joints = list(joints)
         self.idx = []
-        for n in JOINTS:
+        for n in joints:
             j = self.model.joints[self.model.getJointId(n)]
             self.idx.append((j.idx_q, j.nq))
         lo = self.model.lowerPositionLimit

@@ -1,12 +1,17 @@
 """Replays `safe-mra mbm --out OUT` runs through pinocchio + coal (issue 20): every recorded
 configuration of every problem, and `--sub` configurations between each two (the joints move
 linearly between samples while the input is held), checked against the scene's own primitives
-(boxes, cylinders exact) and the robot's own spheres (self pairs not disabled by the SRDF).
+(boxes, cylinders exact) and the robot's own collision geometry, spheres or meshes (self pairs
+not disabled by the SRDF).
 Shares no code with safe-mra.
 
     /tmp/ov/bin/pip install pin==4.1.0 pyyaml numpy
     target/release/safe-mra mbm data/mbm/fetch/slice --robot examples/robots/fetch_spheres.toml --out target/mbm-out
     /tmp/ov/bin/python tools/mbm_replay.py data/mbm/fetch/slice target/mbm-out
+    # the Panda with its OBJ collision meshes (coal triangle meshes)
+    target/release/safe-mra mbm target/mbm-panda/problems --robot examples/robots/panda_meshes.toml --out target/mbm-panda-out
+    /tmp/ov/bin/python tools/mbm_replay.py target/mbm-panda/problems target/mbm-panda-out \
+        --urdf data/mbm/panda/panda.urdf --srdf data/mbm/panda/panda.srdf
 
 Prints one line per replayed problem (configurations checked, collisions, the smallest distance
 at the recorded samples) and exits 1 if any configuration collides.
@@ -27,7 +32,7 @@ def replay(checker, problems, out, row, sub, distance_every):
     start, _ = request_states(os.path.join(problems, c, f"request{pid}.yaml"))
     with open(os.path.join(out, "trajectories", f"{c}_{pid}.csv")) as f:
         rows = list(csv.DictReader(f))
-    qs = [[float(r[j]) for j in JOINTS] for r in rows]
+    qs = [[float(r[j]) for j in checker.joints] for r in rows]
     checked, collisions, dmin = 0, 0, float("inf")
     for k, q in enumerate(qs):
         nxt = qs[k + 1] if k + 1 < len(qs) else None
@@ -49,12 +54,21 @@ def main():
     ap.add_argument("out", help="safe-mra mbm's --out folder (mbm.jsonl, trajectories/)")
     ap.add_argument("--sub", type=int, default=4, help="configurations per held step")
     ap.add_argument("--distance-every", type=int, default=10)
+    ap.add_argument("--urdf", default=os.path.join(FETCH, "fetch_spherized.urdf"),
+                    help="the robot as coal sees it (default: VAMP's spherized Fetch); meshes "
+                         "load from the URDF's folder")
+    ap.add_argument("--srdf", default=os.path.join(FETCH, "fetch.srdf"))
     a = ap.parse_args()
-    checker = Checker(
-        os.path.join(FETCH, "fetch_spherized.urdf"), os.path.join(FETCH, "fetch.srdf")
-    )
     with open(os.path.join(a.out, "mbm.jsonl")) as f:
         runs = [json.loads(line) for line in f]
+    joints = JOINTS
+    for r in runs:
+        path = os.path.join(a.out, "trajectories", f"{r['class']}_{r['problem']}.csv")
+        if os.path.exists(path):
+            with open(path) as f:
+                joints = next(csv.reader(f))[1:]  # the recorded joints, after `step`
+            break
+    checker = Checker(a.urdf, a.srdf, joints)
     bad, replayed = 0, 0
     for r in runs:
         if not r["planned"] or not os.path.exists(
