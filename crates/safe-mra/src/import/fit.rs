@@ -143,10 +143,7 @@ pub fn principal_capsule(items: &Items) -> (Vector3<f64>, Vector3<f64>, f64) {
             (m, m)
         };
         let (p, q) = (mean + axis * t0, mean + axis * t1);
-        let r = items
-            .iter()
-            .map(|(c, r)| seg_dist(c, &p, &q) + r)
-            .fold(0.0, f64::max);
+        let r = covering_radius(items, &p, &q);
         if r < best.2 {
             best = (p, q, r);
         }
