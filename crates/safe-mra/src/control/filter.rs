@@ -38,6 +38,7 @@
 //! (`s = max |K_j|` when it exceeds 1e8): `1e308` never overflows into a false "infeasible".
 
 use super::active_set::{ActiveSet, Oracle, Outcome};
+use super::candidates::Candidates;
 use super::provider::{ConstraintProvider, Term};
 use crate::error::{FilterError, Result};
 use crate::geometry::{SafeSet, Vector};
@@ -263,9 +264,12 @@ struct Cbf<'a, 'p, const D: usize, R: Kinematics<D>> {
     providers: &'a [&'p mut dyn ConstraintProvider<D>],
     /// one row of length m, for summing a provided row's terms
     scratch: &'a mut [f64],
+    /// the rows the last full pass found most violated, checked first
+    candidates: &'a mut Candidates<FilterConstraint>,
 }
 
-/// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`.
+/// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`
+/// ([`violated`]).
 const TOL: f64 = 1e-11;
 
 impl<const D: usize, R: Kinematics<D>> Cbf<'_, '_, D, R> {
@@ -286,14 +290,21 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
         u: &[f64],
         active: &[FilterConstraint],
     ) -> Option<(FilterConstraint, f64)> {
+        if let Some(hit) = self.candidates.most_violated(u, violated) {
+            return Some(hit);
+        }
+        // none of the kept rows is violated: a full pass, which keeps the most violated rows
+        self.candidates.clear();
+        let candidates = &mut *self.candidates;
         let mut worst: Option<(FilterConstraint, f64)> = None;
         let mut consider = |id: FilterConstraint, au: f64, b: f64| {
             let s = au - b;
-            if s < -TOL * (1.0 + au.abs() + b.abs())
-                && worst.is_none_or(|w| s < w.1)
-                && !active.contains(&id)
-            {
-                worst = Some((id, s));
+            // the most violated row is always among those kept: test that first
+            if violated(au, b) && candidates.would_keep(s) && !active.contains(&id) {
+                candidates.offer(id, s);
+                if worst.is_none_or(|w| s < w.1) {
+                    worst = Some((id, s));
+                }
             }
         };
         self.robot.velocities(self.kin, u, self.vel);
@@ -384,10 +395,33 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
                 consider(FilterConstraint::Provided { provider: pi, key }, au, b);
             }
         }
+        if let Some((id, _)) = worst {
+            let mut kept = std::mem::take(self.candidates);
+            kept.write_rows(|id, a| self.build_row(id, a));
+            kept.take(id);
+            *self.candidates = kept;
+        }
         worst
     }
 
     fn row(&mut self, c: FilterConstraint, row: &mut [f64]) -> Option<f64> {
+        match self.candidates.row(c, row) {
+            Some(b) => Some(b),
+            None => self.build_row(c, row),
+        }
+    }
+}
+
+/// Whether a row with `a . u = au` and right-hand side `b` is violated: its slack is below
+/// `-TOL (1 + |a.u| + |b|)`.
+#[inline]
+fn violated(au: f64, b: f64) -> bool {
+    au - b < -TOL * (1.0 + au.abs() + b.abs())
+}
+
+impl<const D: usize, R: Kinematics<D>> Cbf<'_, '_, D, R> {
+    /// Writes constraint `c`'s row `a` (length m) into `row` and returns its `b`.
+    fn build_row(&mut self, c: FilterConstraint, row: &mut [f64]) -> Option<f64> {
         let unit = |row: &mut [f64], j: usize, v: f64| {
             row.fill(0.0);
             row[j] = v;
@@ -467,6 +501,7 @@ pub struct SafetyFilter<const D: usize> {
     limits: Vec<(usize, f64, f64)>,
     u: Vec<f64>,
     scratch: Vec<f64>,
+    candidates: Candidates<FilterConstraint>,
     active: Vec<usize>,
     qp: ActiveSet<FilterConstraint>,
 }
@@ -486,6 +521,7 @@ impl<const D: usize> SafetyFilter<D> {
             limits: Vec::with_capacity(m),
             u: vec![0.0; m],
             scratch: vec![0.0; m],
+            candidates: Candidates::new(m),
             active: Vec::with_capacity(n),
             qp: ActiveSet::new(m),
         }
@@ -543,6 +579,8 @@ impl<const D: usize> SafetyFilter<D> {
         let n = robot.edge_points();
         let m = robot.inputs();
         robot.prepare(q, &mut self.kin);
+        // rows of the previous call are not this call's
+        self.candidates.clear();
         let mut provided = true;
         for p in providers.iter_mut() {
             provided &= p.update(&self.kin.points);
@@ -610,6 +648,7 @@ impl<const D: usize> SafetyFilter<D> {
             limits: &self.limits,
             providers,
             scratch: &mut self.scratch,
+            candidates: &mut self.candidates,
         };
         let outcome = self
             .qp

@@ -2,6 +2,7 @@
 //! sampled-data step guard. No I/O, no allocation per step.
 
 pub(crate) mod active_set;
+mod candidates;
 mod dense;
 mod filter;
 pub mod floor;

@@ -126,6 +126,9 @@ pub struct Serial {
     rate_limits: Vec<f64>,
     /// The base is a unicycle ([`Serial::with_unicycle`]).
     unicycle: bool,
+    /// `frame_ends[f]`: how many edge points hang on frames `0..=f` (they come in chain order),
+    /// so each frame's points are one index range, not a scan of the points' frames
+    frame_ends: Vec<usize>,
 }
 
 fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -245,9 +248,13 @@ impl Serial {
             })
             .sum();
         reach += points.iter().map(|p| p.offset.norm()).fold(0.0, f64::max);
+        let frame_ends = (0..=out.len())
+            .map(|f| points.partition_point(|p| p.frame <= f))
+            .collect();
         Ok(Serial {
             name,
             base_axes,
+            frame_ends,
             joints: out,
             points,
             outer,
@@ -427,6 +434,13 @@ impl Serial {
         rs * rot
     }
 
+    /// The indices of the edge points on frame `f` (0 = the base, `k` = after joint `k`).
+    #[inline]
+    fn frame_points(&self, f: usize) -> std::ops::Range<usize> {
+        let start = if f == 0 { 0 } else { self.frame_ends[f - 1] };
+        start..self.frame_ends[f]
+    }
+
     /// Walks the chain: `visit_joint(k, w_k, p_k, o_k)` per joint and `visit_point(i, x)` per
     /// edge point.
     #[inline]
@@ -438,11 +452,8 @@ impl Serial {
     ) {
         let mut r = Matrix3::identity();
         let mut o = to3(&q.base);
-        let mut next = 0;
-        let np = self.points.len();
-        while next < np && self.points[next].frame == 0 {
-            visit_point(next, &(o + self.points[next].offset));
-            next += 1;
+        for i in self.frame_points(0) {
+            visit_point(i, &(o + self.points[i].offset));
         }
         for (k, j) in self.joints.iter().enumerate() {
             let p = o + r * j.origin;
@@ -459,9 +470,8 @@ impl Serial {
                 }
             }
             visit_joint(k, &w, &p, &o);
-            while next < np && self.points[next].frame == k + 1 {
-                visit_point(next, &(o + r * self.points[next].offset));
-                next += 1;
+            for i in self.frame_points(k + 1) {
+                visit_point(i, &(o + r * self.points[i].offset));
             }
         }
     }
@@ -567,12 +577,8 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
         let mut omega = Vector3::zeros();
         let mut o_prev = st.col_c[self.joints.len()];
-        let mut next = 0;
-        let np = self.points.len();
-        while next < np && self.points[next].frame == 0 {
-            out[next] = from3(&v);
-            next += 1;
-        }
+        let v0 = from3(&v);
+        out[self.frame_points(0)].fill(v0);
         for (k, j) in self.joints.iter().enumerate() {
             let o = st.col_c[k];
             v += omega.cross(&(o - o_prev));
@@ -582,10 +588,9 @@ impl<const D: usize> AnyDim<D> for Serial {
                 JointKind::Prismatic => v += st.col_a[k] * rate,
             }
             o_prev = o;
-            while next < np && self.points[next].frame == k + 1 {
-                let x = to3(&st.points[next]);
-                out[next] = from3(&(v + omega.cross(&(x - o))));
-                next += 1;
+            let range = self.frame_points(k + 1);
+            for (x, vi) in st.points[range.clone()].iter().zip(&mut out[range]) {
+                *vi = from3(&(v + omega.cross(&(to3(x) - o))));
             }
         }
     }
@@ -622,12 +627,7 @@ impl<const D: usize> AnyDim<D> for Serial {
         } else {
             0.0f64
         };
-        let mut next = 0;
-        let np = self.points.len();
-        while next < np && self.points[next].frame == 0 {
-            out[next] = a;
-            next += 1;
-        }
+        out[self.frame_points(0)].fill(a);
         for (k, j) in self.joints.iter().enumerate() {
             let rate = u[n1 + k];
             a += w * w * j.origin.norm();
@@ -639,9 +639,8 @@ impl<const D: usize> AnyDim<D> for Serial {
                     a += w * w * stroke + 2.0 * w * rate.abs();
                 }
             }
-            while next < np && self.points[next].frame == k + 1 {
-                out[next] = a + w * w * self.points[next].offset.norm();
-                next += 1;
+            for i in self.frame_points(k + 1) {
+                out[i] = a + w * w * self.points[i].offset.norm();
             }
         }
     }
