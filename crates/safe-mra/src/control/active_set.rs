@@ -59,6 +59,8 @@ pub(crate) struct ActiveSet<I> {
     rows: Vec<f64>,
     wrows: Vec<f64>,
     rhs: Vec<f64>,
+    /// `a_s . K` per active row (its part of the face multipliers, fixed while it is active)
+    ak: Vec<f64>,
     lam: Vec<f64>,
     lam0: Vec<f64>,
     gram: Vec<f64>,
@@ -91,6 +93,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             rows: vec![0.0; n * n],
             wrows: vec![0.0; n * n],
             rhs: vec![0.0; n],
+            ak: vec![0.0; n],
             lam: vec![0.0; n],
             lam0: vec![0.0; n],
             gram: vec![0.0; n * n],
@@ -192,13 +195,18 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
     }
 
     /// Appends constraint `id` with row `ap` (already in `self.ap`), `W^{-1} a` in `self.apw`,
-    /// right-hand side `b` and multiplier `mu`, filling its Gram row.
-    fn push(&mut self, id: I, b: f64, mu: f64) {
+    /// right-hand side `b` and multiplier `mu`, filling its Gram row (taken from `self.c`, where
+    /// the iteration has just computed `A_S W^{-1} a_p`, when `c_is_gram_row`).
+    fn push(&mut self, id: I, b: f64, mu: f64, target: &[f64], c_is_gram_row: bool) {
         let (n, k) = (self.n, self.k);
         self.rows[k * n..(k + 1) * n].copy_from_slice(&self.ap[..n]);
         self.wrows[k * n..(k + 1) * n].copy_from_slice(&self.apw[..n]);
         for s in 0..k {
-            let g = Self::dot(&self.wrows[s * n..(s + 1) * n], &self.ap[..n]);
+            let g = if c_is_gram_row {
+                self.c[s]
+            } else {
+                Self::dot(&self.wrows[s * n..(s + 1) * n], &self.ap[..n])
+            };
             self.gram[k * n + s] = g;
             self.gram[s * n + k] = g;
         }
@@ -207,6 +215,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         self.norms[k] = g.sqrt();
         self.ids.push(id);
         self.rhs[k] = b;
+        self.ak[k] = Self::dot(&self.ap[..n], &target[..n]);
         self.lam[k] = mu;
         self.k = k + 1;
         self.lam0_valid = false;
@@ -220,6 +229,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             self.rows.copy_within((s + 1) * n..(s + 2) * n, s * n);
             self.wrows.copy_within((s + 1) * n..(s + 2) * n, s * n);
             self.rhs[s] = self.rhs[s + 1];
+            self.ak[s] = self.ak[s + 1];
             self.lam[s] = self.lam[s + 1];
             self.norms[s] = self.norms[s + 1];
         }
@@ -266,7 +276,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             for j in 0..n {
                 self.apw[j] = self.ap[j] * self.winv[j];
             }
-            self.push(id, b, 0.0);
+            self.push(id, b, 0.0, target, false);
             if !self.factor_last() {
                 // dependent on the rows before it
                 let last = self.k - 1;
@@ -281,7 +291,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             if k == 0 {
                 return true;
             }
-            self.face_multipliers(target);
+            self.face_multipliers();
             self.lam[..k].copy_from_slice(&self.lam0[..k]);
             let (pos, min) = (0..k)
                 .map(|s| (s, self.lam[s]))
@@ -334,15 +344,16 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
     }
 
     /// `lambda0 = G^{-1} (b_S - A_S K)`: the multipliers of the face of the active set, solved
-    /// afresh (no drift from incremental updates).
-    fn face_multipliers(&mut self, target: &[f64]) {
+    /// afresh (no drift from incremental updates; each `a_s . K` is computed once, when `s`
+    /// joins).
+    fn face_multipliers(&mut self) {
         if self.lam0_valid {
             return;
         }
         self.lam0_valid = true;
         let (n, k) = (self.n, self.k);
         for s in 0..k {
-            self.lam0[s] = self.rhs[s] - Self::dot(&self.rows[s * n..(s + 1) * n], &target[..n]);
+            self.lam0[s] = self.rhs[s] - self.ak[s];
         }
         Self::chol_solve(&self.chol, &self.inv_diag, n, k, &mut self.lam0);
     }
@@ -393,7 +404,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     return Outcome::IterationLimit;
                 }
                 let k = self.k;
-                self.face_multipliers(target);
+                self.face_multipliers();
                 // c = A_S W^{-1} a_p, r = G^{-1} c, z = W^{-1} (a_p - A_S^T r)
                 for s in 0..k {
                     self.c[s] = Self::dot(&self.rows[s * n..(s + 1) * n], &self.apw[..n]);
@@ -447,7 +458,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 }
                 let t = t1.min(t2);
                 if t2 <= t1 {
-                    self.push(p, bp, mu + t);
+                    self.push(p, bp, mu + t, target, true);
                     if self.factor_last() {
                         break;
                     }
@@ -468,7 +479,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 }
             }
             // the new face: multipliers and primal point afresh
-            self.face_multipliers(target);
+            self.face_multipliers();
             let k = self.k;
             self.lam[..k].copy_from_slice(&self.lam0[..k]);
             self.primal(target, u);

@@ -258,7 +258,8 @@ struct Cbf<'a, 'p, const D: usize, R: Kinematics<D>> {
     lower: Option<&'a [f64]>,
     upper: Option<&'a [f64]>,
     n1: usize,
-    /// joints with a finite limit: (joint, lower, upper)
+    /// joints with a finite limit: (joint, `b` of the lower limit's row, `b` of the upper's),
+    /// `b = -alpha h / s` (`-inf` for a side without a limit: never violated)
     limits: &'a [(usize, f64, f64)],
     /// rows beyond the safe set's, updated at this step's points
     providers: &'a [&'p mut dyn ConstraintProvider<D>],
@@ -276,9 +277,8 @@ impl<const D: usize, R: Kinematics<D>> Cbf<'_, '_, D, R> {
     /// `b` of joint `j`'s limit row (`-alpha h / s`), if that limit is finite.
     fn joint_rhs(&self, j: usize, upper: bool) -> Option<f64> {
         let &(_, lo, hi) = self.limits.iter().find(|l| l.0 == j)?;
-        let qj = self.q.joints[j];
-        let h = if upper { hi - qj } else { qj - lo };
-        h.is_finite().then_some(-self.alpha * h * self.inv_scale)
+        let b = if upper { hi } else { lo };
+        b.is_finite().then_some(b)
     }
 }
 
@@ -357,16 +357,13 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
                 }
             }
         }
-        for &(j, lo, hi) in self.limits {
+        for &(j, b_lo, b_hi) in self.limits {
             let rate = u[self.n1 + j];
-            let qj = self.q.joints[j];
-            if lo.is_finite() {
-                let b = -self.alpha * (qj - lo) * self.inv_scale;
-                consider(FilterConstraint::JointLower(j), rate, b);
+            if rate < b_lo {
+                consider(FilterConstraint::JointLower(j), rate, b_lo);
             }
-            if hi.is_finite() {
-                let b = -self.alpha * (hi - qj) * self.inv_scale;
-                consider(FilterConstraint::JointUpper(j), -rate, b);
+            if -rate < b_hi {
+                consider(FilterConstraint::JointUpper(j), -rate, b_hi);
             }
         }
         for (pi, p) in self.providers.iter().enumerate() {
@@ -591,11 +588,16 @@ impl<const D: usize> SafetyFilter<D> {
             self.grad.resize(n * k, Vector::<D>::zeros());
         }
         let mut finite = true;
+        // (radius, depth) of the point before: a body's points share its radius
+        let mut last = (0.0, 0.0);
         for i in 0..n {
             let x = self.kin.points[i];
             // each body its own radius: point i stays `point_radius(i)` inside the set
             let r = robot.point_radius(i);
-            let depth = if r == 0.0 { 0.0 } else { set.barrier_margin(r) };
+            if r != last.0 {
+                last = (r, set.barrier_margin(r));
+            }
+            let depth = last.1;
             let mut hmin = f64::INFINITY;
             for j in 0..k {
                 let (h, g) = set.barrier_and_gradient(j, &x);
@@ -628,7 +630,16 @@ impl<const D: usize> SafetyFilter<D> {
         } {
             let [lo, hi] = robot.joint_limits(j);
             if lo.is_finite() || hi.is_finite() {
-                self.limits.push((j, lo, hi));
+                // `-alpha h / s` of each side, once per call (`-inf` where there is no limit)
+                let qj = q.joints[j];
+                let b = |h: f64| {
+                    if h.is_finite() {
+                        -params.alpha * h * inv
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+                };
+                self.limits.push((j, b(qj - lo), b(hi - qj)));
             }
         }
         // bounds and right-hand sides are scaled inside the oracle (b / s)

@@ -118,9 +118,12 @@ pub struct Serial {
     base_axes: Vec<usize>,
     joints: Vec<SerialJoint>,
     points: Vec<SerialPoint>,
-    /// `a a^T` and `[a]x` of each joint's local axis (Rodrigues' formula without recomputation).
-    outer: Vec<Matrix3<f64>>,
-    skew: Vec<Matrix3<f64>>,
+    /// Each revolute joint's `S Rot(a, q) = A + cos(q) B + sin(q) C` (Rodrigues' formula
+    /// `Rot(a, q) = a a^T + cos q (I - a a^T) + sin q [a]x` with the joint's fixed rotation `S`
+    /// multiplied in once): `[A, B, C]` per joint.
+    turns: Vec<[Matrix3<f64>; 3]>,
+    /// `S a`: the joint's axis in its parent's frame.
+    parent_axis: Vec<Vector3<f64>>,
     reach: f64,
     /// `|q_dot_j|` at most (empty: none).
     rate_limits: Vec<f64>,
@@ -165,8 +168,8 @@ impl Serial {
                 "a chain needs at least two edge points",
             ));
         }
-        let mut outer = Vec::with_capacity(joints.len());
-        let mut skews = Vec::with_capacity(joints.len());
+        let mut turns = Vec::with_capacity(joints.len());
+        let mut parent_axis = Vec::with_capacity(joints.len());
         let mut out = Vec::with_capacity(joints.len());
         for (k, mut j) in joints.into_iter().enumerate() {
             let field = format!("robot.joints[{k}] ({})", j.name);
@@ -216,8 +219,13 @@ impl Serial {
                     "a prismatic joint needs finite position limits",
                 ));
             }
-            outer.push(j.axis * j.axis.transpose());
-            skews.push(skew(&j.axis));
+            let outer = j.axis * j.axis.transpose();
+            turns.push([
+                j.rotation * outer,
+                j.rotation * (Matrix3::identity() - outer),
+                j.rotation * skew(&j.axis),
+            ]);
+            parent_axis.push(j.rotation * j.axis);
             out.push(j);
         }
         let mut last = 0;
@@ -257,8 +265,8 @@ impl Serial {
             frame_ends,
             joints: out,
             points,
-            outer,
-            skew: skews,
+            turns,
+            parent_axis,
             reach,
             rate_limits: Vec::new(),
             unicycle: false,
@@ -426,12 +434,13 @@ impl Serial {
             && self.points.iter().all(|p| flat(&p.offset))
     }
 
-    /// `R_{k-1} S_k Rot(a_k, q)` by Rodrigues' formula in the joint's own frame.
+    /// `R_{k-1} S_k Rot(a_k, q)` by Rodrigues' formula in the joint's own frame, with `S_k`
+    /// multiplied in beforehand (one 3x3 product per joint, not two).
     #[inline]
-    fn turn(&self, k: usize, rs: &Matrix3<f64>, q: f64) -> Matrix3<f64> {
+    fn turn(&self, k: usize, r: &Matrix3<f64>, q: f64) -> Matrix3<f64> {
         let (s, c) = super::trig::sin_cos(q);
-        let rot = Matrix3::identity() * c + self.outer[k] * (1.0 - c) + self.skew[k] * s;
-        rs * rot
+        let [a, b, cs] = &self.turns[k];
+        r * (a + b * c + cs * s)
     }
 
     /// The indices of the edge points on frame `f` (0 = the base, `k` = after joint `k`).
@@ -457,15 +466,14 @@ impl Serial {
         }
         for (k, j) in self.joints.iter().enumerate() {
             let p = o + r * j.origin;
-            let rs = r * j.rotation;
-            let w = rs * j.axis;
+            let w = r * self.parent_axis[k];
             match j.kind {
                 JointKind::Revolute => {
-                    r = self.turn(k, &rs, q.joints[k]);
+                    r = self.turn(k, &r, q.joints[k]);
                     o = p;
                 }
                 JointKind::Prismatic => {
-                    r = rs;
+                    r *= j.rotation;
                     o = p + w * q.joints[k];
                 }
             }
