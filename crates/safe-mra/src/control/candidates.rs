@@ -10,6 +10,13 @@
 //! [`CAPACITY`] most violated rows of a full pass with their rows `a` (length m) and checks
 //! them first (a dot of length m each). Only when none of them is violated does the next full
 //! pass run, and that pass alone may say "optimal".
+//!
+//! The filter keeps only the safe set's rows and the limits here, not a provider's (self
+//! pairs, moving obstacles), and none at all when a provider's row is the pass's most
+//! violated. A provider's row is a sum over several points (costly to write down), and where
+//! such rows lead (ten obstacles closing in from every side) many nearly parallel rows are
+//! violated together: handing out one that is no longer the most violated cost active-set
+//! iterations (9.4 to 12.3 per cold step on that scene) and more than the passes saved.
 
 /// How many violated rows a full pass keeps.
 pub(crate) const CAPACITY: usize = 6;

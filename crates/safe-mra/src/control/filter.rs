@@ -23,7 +23,13 @@
 //! Gram matrix of the active rows only ([`active_set`](super::active_set)); a row
 //! `grad H^T J_i` is built ([`Kinematics::gradient_row`], `O(N_ep)`) only when its constraint
 //! enters the active set, and the previous step's active set is the warm start. With the 1-2
-//! active constraints a CBF-QP has, a step costs a few `O(N_ep)` passes.
+//! active constraints a CBF-QP has, a step costs a few `O(N_ep)` passes. A cold step adds 5-8
+//! constraints, and each full pass keeps the rows it found most violated with their rows
+//! written down ([`candidates`](super::candidates)): the next iterates are checked against
+//! those first (a dot of length m each), and a full pass runs only when none of them is
+//! violated, so a cold step takes about three passes instead of one per addition (the safe
+//! set's rows and the limits; a provider's rows are found by full passes, as before). The last
+//! full pass alone says "optimal".
 //! [`DenseFilter`](super::DenseFilter) is the textbook path (dense Jacobians, dense QP) kept as
 //! the reference the tests compare against.
 //!
@@ -297,11 +303,16 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
         self.candidates.clear();
         let candidates = &mut *self.candidates;
         let mut worst: Option<(FilterConstraint, f64)> = None;
+        let mut provided_min = f64::INFINITY;
         let mut consider = |id: FilterConstraint, au: f64, b: f64| {
             let s = au - b;
             // the most violated row is always among those kept: test that first
-            if violated(au, b) && candidates.would_keep(s) && !active.contains(&id) {
-                candidates.offer(id, s);
+            if violated(au, b) && !active.contains(&id) {
+                if matches!(id, FilterConstraint::Provided { .. }) {
+                    provided_min = provided_min.min(s);
+                } else if candidates.would_keep(s) {
+                    candidates.offer(id, s);
+                }
                 if worst.is_none_or(|w| s < w.1) {
                     worst = Some((id, s));
                 }
@@ -392,7 +403,9 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
                 consider(FilterConstraint::Provided { provider: pi, key }, au, b);
             }
         }
-        if let Some((id, _)) = worst {
+        if let Some((id, s)) = worst
+            && s < provided_min
+        {
             let mut kept = std::mem::take(self.candidates);
             kept.write_rows(|id, a| self.build_row(id, a));
             kept.take(id);
