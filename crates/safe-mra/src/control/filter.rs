@@ -273,6 +273,18 @@ struct Cbf<'a, 'p, const D: usize, R: Kinematics<D>> {
     scratch: &'a mut [f64],
     /// the rows the last full pass found most violated, checked first
     candidates: &'a mut Candidates<FilterConstraint>,
+    /// whether to keep candidates at all ([`worth_candidates`])
+    use_candidates: bool,
+}
+
+/// Whether keeping candidates pays: a written row costs `O(m)` (a chain's row one term per
+/// joint before its point, the mra's one per link), a full pass `O(N_ep k)`, and up to
+/// [`CAPACITY`](super::candidates::CAPACITY) rows are written per pass. Measured (`bench`,
+/// instruction counts and time): the TIAGo's 45 points on 10 inputs gain a fifth of the step,
+/// the paper's mra with a link per point (`N_ep` rows on `N_ep + 2` inputs) lost 10-20 % at every
+/// `N_ep`. Rows at least three times the inputs keep them.
+fn worth_candidates(rows: usize, inputs: usize) -> bool {
+    rows >= 3 * inputs
 }
 
 /// A constraint counts as violated when its slack is below `-TOL (1 + |a.u| + |b|)`
@@ -296,21 +308,24 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
         u: &[f64],
         active: &[FilterConstraint],
     ) -> Option<(FilterConstraint, f64)> {
-        if let Some(hit) = self.candidates.most_violated(u, violated) {
-            return Some(hit);
+        if self.use_candidates {
+            if let Some(hit) = self.candidates.most_violated(u, violated) {
+                return Some(hit);
+            }
+            // none of the kept rows is violated: a full pass, which keeps the most violated rows
+            self.candidates.clear();
         }
-        // none of the kept rows is violated: a full pass, which keeps the most violated rows
-        self.candidates.clear();
         let candidates = &mut *self.candidates;
         let mut worst: Option<(FilterConstraint, f64)> = None;
         let mut provided_min = f64::INFINITY;
+        let keep = self.use_candidates;
         let mut consider = |id: FilterConstraint, au: f64, b: f64| {
             let s = au - b;
             // the most violated row is always among those kept: test that first
             if violated(au, b) && !active.contains(&id) {
                 if matches!(id, FilterConstraint::Provided { .. }) {
                     provided_min = provided_min.min(s);
-                } else if candidates.would_keep(s) {
+                } else if keep && candidates.would_keep(s) {
                     candidates.offer(id, s);
                 }
                 if worst.is_none_or(|w| s < w.1) {
@@ -405,6 +420,7 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
         }
         if let Some((id, s)) = worst
             && s < provided_min
+            && self.use_candidates
         {
             let mut kept = std::mem::take(self.candidates);
             kept.write_rows(|id, a| self.build_row(id, a));
@@ -673,6 +689,7 @@ impl<const D: usize> SafetyFilter<D> {
             providers,
             scratch: &mut self.scratch,
             candidates: &mut self.candidates,
+            use_candidates: worth_candidates(n * k, m),
         };
         let outcome = self
             .qp
