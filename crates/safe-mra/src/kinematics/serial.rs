@@ -585,8 +585,12 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
         let mut omega = Vector3::zeros();
         let mut o_prev = st.col_c[self.joints.len()];
-        let v0 = from3(&v);
-        out[self.frame_points(0)].fill(v0);
+        let mut next = 0;
+        let np = self.points.len();
+        while next < np && self.points[next].frame == 0 {
+            out[next] = from3(&v);
+            next += 1;
+        }
         for (k, j) in self.joints.iter().enumerate() {
             let o = st.col_c[k];
             v += omega.cross(&(o - o_prev));
@@ -596,9 +600,10 @@ impl<const D: usize> AnyDim<D> for Serial {
                 JointKind::Prismatic => v += st.col_a[k] * rate,
             }
             o_prev = o;
-            let range = self.frame_points(k + 1);
-            for (x, vi) in st.points[range.clone()].iter().zip(&mut out[range]) {
-                *vi = from3(&(v + omega.cross(&(to3(x) - o))));
+            while next < np && self.points[next].frame == k + 1 {
+                let x = to3(&st.points[next]);
+                out[next] = from3(&(v + omega.cross(&(x - o))));
+                next += 1;
             }
         }
     }
