@@ -616,7 +616,11 @@ impl<const D: usize> SafetyFilter<D> {
             self.h.resize(n * k, 0.0);
             self.grad.resize(n * k, Vector::<D>::zeros());
         }
-        let mut finite = true;
+        let inv = 1.0 / scale;
+        let b_of_h = -params.alpha * inv;
+        // `x * 0` is 0 for every finite `x` and NaN otherwise: one sum finds any non-finite
+        // barrier or gradient exactly (no overflow), without a branch per number
+        let mut non_finite = 0.0;
         // (radius, depth) of the point before: a body's points share its radius
         let mut last = (0.0, 0.0);
         for i in 0..n {
@@ -631,22 +635,20 @@ impl<const D: usize> SafetyFilter<D> {
             for j in 0..k {
                 let (h, g) = set.barrier_and_gradient(j, &x);
                 let h = h - depth;
-                self.h[i * k + j] = h;
+                // the row's right-hand side `-alpha (H - h0) / s`
+                self.h[i * k + j] = (h - params.margin) * b_of_h;
                 self.grad[i * k + j] = g;
-                finite &= h.is_finite() && g.iter().all(|v| v.is_finite());
-                hmin = hmin.min(h);
+                non_finite += g.iter().fold(h * 0.0, |a, v| a + v * 0.0);
+                if h < hmin {
+                    hmin = h;
+                }
             }
             self.hmin[i] = hmin;
         }
-        if !finite || !provided {
+        if non_finite != 0.0 || !provided {
             // an overflowing barrier (a base or centre at 1e155, a link of 1e300) is no
             // constraint at all: fail closed
             return Ok(self.stopped(FilterStatus::NumericalFailure));
-        }
-        let inv = 1.0 / scale;
-        let b_of_h = -params.alpha * inv;
-        for v in self.h[..n * k].iter_mut() {
-            *v = (*v - params.margin) * b_of_h;
         }
         for j in 0..m {
             self.target[j] = nominal[j] * inv;
