@@ -321,7 +321,7 @@ impl<const D: usize, R: Kinematics<D>> Oracle for Cbf<'_, '_, D, R> {
         let keep = self.use_candidates;
         let mut consider = |id: FilterConstraint, au: f64, b: f64| {
             let s = au - b;
-            // the most violated row is always among those kept: test that first
+            // a provider's rows are never kept as candidates (see `candidates`), only noted
             if violated(au, b) && !active.contains(&id) {
                 if matches!(id, FilterConstraint::Provided { .. }) {
                     provided_min = provided_min.min(s);
