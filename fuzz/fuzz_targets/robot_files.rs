@@ -14,6 +14,7 @@ fuzz_target!(|data: &[u8]| {
             base: safe_mra::kinematics::BaseModel::Fixed,
             package_dirs: vec![],
             radius: None,
+            max_excess: None,
         };
         let _ = safe_mra::import::urdf::load_text(text, &opt);
         let _ = safe_mra::input::check_yaml_expansion(text, safe_mra::input::MAX_YAML_NODES);

@@ -245,6 +245,7 @@ impl PyRobot {
             base,
             package_dirs,
             radius,
+            max_excess: None,
         })
         .map_err(value_error)?;
         let r = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);

@@ -202,6 +202,7 @@ pub fn random_maze_2d(seed: u64, cells: usize) -> ScenarioFile {
             base: None,
             package_dirs: vec![],
             srdf: None,
+            max_excess: None,
             embedded: None,
         },
         start: ConfigSpec {
@@ -299,6 +300,7 @@ pub fn random_field_3d(seed: u64, n_ep: usize, boxes: usize) -> ScenarioFile {
             base: None,
             package_dirs: vec![],
             srdf: None,
+            max_excess: None,
             embedded: None,
         },
         start,

@@ -181,9 +181,21 @@ pub fn pieces(items: &Items) -> Vec<Piece> {
     best
 }
 
+/// One capsule or sphere around `items`: the smaller of the bounding sphere and the principal
+/// capsule, its axis then freed (module docs).
+pub(super) fn one_piece(items: &Items) -> Piece {
+    let one = single(items);
+    let free = free_capsule(items, &one);
+    if free.volume() < one.volume() {
+        free
+    } else {
+        one
+    }
+}
+
 /// The directions [`pieces`] tries: the eigenvectors of the items' covariance `cov`, then
 /// the frame's axes.
-fn candidate_axes(cov: &Matrix3<f64>) -> Vec<Vector3<f64>> {
+pub(super) fn candidate_axes(cov: &Matrix3<f64>) -> Vec<Vector3<f64>> {
     let eig = cov.symmetric_eigen();
     let mut axes: Vec<Vector3<f64>> = Vec::with_capacity(6);
     for a in (0..3)
@@ -417,12 +429,17 @@ const EXTREME_DIRECTIONS: usize = 96;
 /// collapsed early).
 const SIMPLEX_MOVES: usize = 1500;
 
-/// [`EXTREME_DIRECTIONS`] unit vectors spread evenly over the sphere (a Fibonacci lattice).
+/// [`EXTREME_DIRECTIONS`] unit vectors spread evenly over the sphere.
 fn directions() -> Vec<Vector3<f64>> {
+    lattice(EXTREME_DIRECTIONS)
+}
+
+/// `count` unit vectors spread evenly over the sphere (a Fibonacci lattice).
+pub(super) fn lattice(count: usize) -> Vec<Vector3<f64>> {
     let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
-    (0..EXTREME_DIRECTIONS)
+    (0..count)
         .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / EXTREME_DIRECTIONS as f64;
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / count as f64;
             let rho = (1.0 - z * z).sqrt();
             let a = golden * k as f64;
             Vector3::new(rho * a.cos(), rho * a.sin(), z)
@@ -433,7 +450,7 @@ fn directions() -> Vec<Vector3<f64>> {
 /// The items farthest along each of [`directions`] (`c . d + r` largest): a few dozen of a
 /// mesh's hundreds of vertices, nearly its hull. The search's objective uses them only; the
 /// radius it returns is taken over every item.
-fn extreme_items(items: &Items) -> Items {
+pub(super) fn extreme_items(items: &Items) -> Items {
     let mut keep = vec![false; items.len()];
     for d in directions() {
         let (_, i) = items
@@ -452,7 +469,7 @@ fn extreme_items(items: &Items) -> Items {
 }
 
 /// The radius that covers every item from the segment `[p, q]`.
-fn covering_radius(items: &Items, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
+pub(super) fn covering_radius(items: &Items, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
     items
         .iter()
         .map(|(c, r)| seg_dist(c, p, q) + r)
@@ -513,7 +530,7 @@ fn free_capsule(items: &Items, start: &Piece) -> Piece {
 /// The Nelder-Mead simplex search (reflection 1, expansion 2, contraction 1/2, shrink 1/2)
 /// for a minimum of `f` from `x0`, the first simplex `x0` and `x0 + step e_i`, for `moves`
 /// moves; returns the best vertex.
-fn nelder_mead<const N: usize>(
+pub(super) fn nelder_mead<const N: usize>(
     f: &dyn Fn(&[f64; N]) -> f64,
     x0: [f64; N],
     step: f64,
@@ -585,7 +602,7 @@ fn nelder_mead<const N: usize>(
 }
 
 /// The centres' mean and covariance.
-fn mean_and_covariance(items: &Items) -> (Vector3<f64>, Matrix3<f64>) {
+pub(super) fn mean_and_covariance(items: &Items) -> (Vector3<f64>, Matrix3<f64>) {
     let n = items.len() as f64;
     let mean = items.iter().map(|(c, _)| c).sum::<Vector3<f64>>() / n;
     let cov = items

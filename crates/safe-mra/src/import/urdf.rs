@@ -49,6 +49,9 @@ pub struct UrdfOptions {
     pub package_dirs: Vec<PathBuf>,
     /// A link radius that replaces the fitted collision bodies.
     pub radius: Option<f64>,
+    /// The farthest a fitted body may reach beyond its collision element's convex hull
+    /// ([`super::bounded_fit`]); `None`: the smallest-volume fit of [`super::fit::pieces`].
+    pub max_excess: Option<f64>,
 }
 
 /// One collision body: a capsule around the segment between edge points `a` and `b` (a sphere
@@ -632,6 +635,14 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     let mut extra_body: Vec<(usize, usize, f64)> = Vec::new(); // (ends in extra, radius)
     let mut chain_links: Vec<(usize, Vec<String>)> = Vec::new();
     let mut extra_links: Vec<(usize, Vec<String>)> = Vec::new();
+    if let Some(e) = opt.max_excess
+        && !(e.is_finite() && e > 0.0)
+    {
+        return Err(Error::invalid(
+            "robot.max_excess",
+            format!("must be a finite number of metres > 0 (got {e})"),
+        ));
+    }
     if let Some(r) = opt.radius {
         if !(r.is_finite() && r >= 0.0) {
             return Err(Error::invalid(
@@ -684,7 +695,10 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
                     } else {
                         (vec![], None)
                     };
-                    let free = super::fit::pieces(&items);
+                    let free = match opt.max_excess {
+                        Some(e) => super::bounded_fit::bounded_pieces(&items, e),
+                        None => super::fit::pieces(&items),
+                    };
                     let free_volume: f64 = free.iter().map(super::fit::Piece::volume).sum();
                     // the chain's own segment, when about as tight: no new edge points
                     let on_chain = b_idx.and_then(|b| {
@@ -694,7 +708,14 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
                             q: ends[0],
                             radius: rs,
                         };
-                        (seg.volume() <= 1.15 * free_volume).then_some((b, rs))
+                        let tight_enough = match opt.max_excess {
+                            Some(e) => {
+                                super::bounded_fit::reach_beyond(&items, &[seg])
+                                    <= e.max(super::bounded_fit::reach_beyond(&items, &free))
+                            }
+                            None => seg.volume() <= 1.15 * free_volume,
+                        };
+                        tight_enough.then_some((b, rs))
                     });
                     if let Some((b, rs)) = on_chain {
                         bodies.push(CollisionBody {
@@ -775,7 +796,20 @@ pub fn from_urdf(robot: &urdf_rs::Robot, opt: &UrdfOptions) -> Result<UrdfRobot>
     let tip = renumber[tip];
     let points = kept;
     if points.len() > crate::scenario::MAX_EDGE_POINTS {
-        return Err(err(file, "the robot has too many collision bodies"));
+        return Err(err(
+            file,
+            format!(
+                "the robot's collision bodies end at {} edge points; at most {} are supported{}",
+                points.len(),
+                crate::scenario::MAX_EDGE_POINTS,
+                match opt.max_excess {
+                    Some(e) => format!(
+                        " (robot.max_excess = {e} cuts the meshes into that many pieces: a larger bound gives fewer)"
+                    ),
+                    None => " (give robot.radius for one capsule per link)".into(),
+                }
+            ),
+        ));
     }
     let axes = match opt.base {
         BaseModel::Fixed => vec![],
@@ -843,6 +877,7 @@ mod tests {
             base: BaseModel::Fixed,
             package_dirs: vec![],
             radius: None,
+            max_excess: None,
         }
     }
 
@@ -893,7 +928,25 @@ mod tests {
 
     #[test]
     fn fitted_bodies_cover_every_collision_shape_at_every_configuration() {
-        let u = load(&opts(write("arm.urdf", ARM))).unwrap();
+        let smallest = load(&opts(write("arm.urdf", ARM))).unwrap();
+        let bounded = load(&UrdfOptions {
+            max_excess: Some(0.01),
+            ..opts(write("arm.urdf", ARM))
+        })
+        .unwrap();
+        // the boxes cut into more pieces where one reaches more than 1 cm beyond them
+        assert!(
+            bounded.bodies.len() > smallest.bodies.len() + 2,
+            "{} bodies bounded, {} not",
+            bounded.bodies.len(),
+            smallest.bodies.len()
+        );
+        for u in [smallest, bounded] {
+            covers_every_shape(&u);
+        }
+    }
+
+    fn covers_every_shape(u: &UrdfRobot) {
         assert_eq!(u.joint_names, ["lift", "shoulder", "elbow"]);
         let robot = Robot::<3>::new(Model::Serial(u.serial.clone())).unwrap();
         let mut rng = crate::rng::SplitMix::new(3);
@@ -926,6 +979,19 @@ mod tests {
         // the tall torso gets a capsule of its own: far tighter than a sphere around it
         let torso = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);
         assert!(torso < 0.3, "largest body radius {torso}");
+    }
+
+    #[test]
+    fn a_max_excess_that_is_not_a_positive_length_is_refused() {
+        for e in [f64::NAN, 0.0, -0.01, f64::INFINITY] {
+            let err = load(&UrdfOptions {
+                max_excess: Some(e),
+                ..opts(write("arm_excess.urdf", ARM))
+            })
+            .unwrap_err()
+            .to_string();
+            assert!(err.contains("robot.max_excess"), "{err}");
+        }
     }
 
     fn error_of(name: &str, text: &str) -> String {

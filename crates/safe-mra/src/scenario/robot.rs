@@ -71,6 +71,12 @@ pub struct RobotSpec {
     /// scenario file.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub package_dirs: Vec<String>,
+    /// Urdf only: the farthest (m) a fitted collision body may reach beyond its collision
+    /// geometry's convex hull; a link is cut into more pieces until each is within it (at
+    /// most [`crate::import::bounded_fit::MAX_BOUNDED_PIECES`] per collision element). Without
+    /// it, each element gets the fit of the smallest volume in one to four pieces.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_excess: Option<f64>,
     /// Urdf only: an SRDF whose `<disable_collisions>` pairs are exempt from the
     /// self-collision check (relative to the scenario file). Without one, links joined by a
     /// joint and pairs in contact at the start are exempt.
@@ -207,6 +213,7 @@ impl RobotSpec {
             base: self.base.unwrap_or(BaseModel::HolonomicYaw),
             package_dirs: self.package_dirs.iter().map(|d| at(d)).collect(),
             radius: self.radius,
+            max_excess: self.max_excess,
         };
         let text = match self.embedded {
             Some(text) => text.to_string(),

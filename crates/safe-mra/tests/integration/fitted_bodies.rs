@@ -89,7 +89,7 @@ fn robots(root: &Path) -> Vec<(PathBuf, Vec<PathBuf>)> {
         .into_values()
         .filter_map(|mut files| {
             files.sort();
-            files.into_iter().find(|f| load(f, &[]).is_some())
+            files.into_iter().find(|f| load(f, &[], None).is_some())
         })
         .map(|f| (f, vec![]))
         .collect();
@@ -100,7 +100,7 @@ fn robots(root: &Path) -> Vec<(PathBuf, Vec<PathBuf>)> {
     out
 }
 
-fn load(file: &Path, package_dirs: &[PathBuf]) -> Option<urdf::UrdfRobot> {
+fn load(file: &Path, package_dirs: &[PathBuf], max_excess: Option<f64>) -> Option<urdf::UrdfRobot> {
     let text = std::fs::read_to_string(file).ok()?;
     let parsed = urdf_rs::read_from_string(&text).ok()?;
     let (base, tip) = longest_chain(&parsed)?;
@@ -111,6 +111,7 @@ fn load(file: &Path, package_dirs: &[PathBuf]) -> Option<urdf::UrdfRobot> {
         base: BaseModel::Fixed,
         package_dirs: package_dirs.to_vec(),
         radius: None,
+        max_excess,
     })
     .ok()
 }
@@ -173,8 +174,16 @@ struct Measured {
     bodies: usize,
 }
 
-fn measure(file: &Path, package_dirs: &[PathBuf]) -> Measured {
-    let u = load(file, package_dirs).unwrap();
+/// Fits `file` and checks at [`CONFIGS`] random configurations that every hull vertex, and
+/// `hull_points` random points of each element's hull (convex combinations of four vertices),
+/// lie inside a fitted body of the element's link.
+fn measure(
+    file: &Path,
+    package_dirs: &[PathBuf],
+    max_excess: Option<f64>,
+    hull_points: usize,
+) -> Measured {
+    let u = load(file, package_dirs, max_excess).unwrap();
     let robot = Robot::<3>::new(Model::Serial(u.serial.clone())).unwrap();
     let text = std::fs::read_to_string(file).unwrap();
     let base_link = {
@@ -230,7 +239,20 @@ fn measure(file: &Path, package_dirs: &[PathBuf]) -> Measured {
             .sum();
         fitted = fitted.max(volume);
         for (e, (link, vertices, radius, bodies)) in elements.iter().enumerate() {
-            for v in vertices {
+            let mixed: Vec<Vector3<f64>> = (0..if vertices.is_empty() { 0 } else { hull_points })
+                .map(|_| {
+                    let w: Vec<f64> = (0..4).map(|_| rng.range(0.0, 1.0)).collect();
+                    let sum: f64 = w.iter().sum();
+                    w.iter()
+                        .map(|wk| {
+                            let i = (rng.range(0.0, vertices.len() as f64) as usize)
+                                .min(vertices.len() - 1);
+                            vertices[i] * (wk / sum)
+                        })
+                        .sum()
+                })
+                .collect();
+            for v in vertices.iter().chain(&mixed) {
                 let w = poses[*link] * nalgebra::Point3::from(*v);
                 let inside = bodies.iter().any(|&k| {
                     let b = &u.bodies[k];
@@ -238,7 +260,7 @@ fn measure(file: &Path, package_dirs: &[PathBuf]) -> Measured {
                 });
                 assert!(
                     inside,
-                    "{name}: a vertex of {} at {w} is outside every body of its link at {joints:?}",
+                    "{name}: a point of the hull of {} at {w} is outside every body of its link at {joints:?}",
                     geo.element_name(e)
                 );
             }
@@ -262,7 +284,7 @@ fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
     let mut worst = (0.0, String::new());
     let mut failures = Vec::new();
     for (file, dirs) in &list {
-        let m = measure(file, dirs);
+        let m = measure(file, dirs, None, 0);
         if m.elements == 0 {
             continue;
         }
@@ -289,4 +311,31 @@ fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
         failures.is_empty(),
         "fitted volume above {MAX_VOLUME_RATIO}x the hulls: {failures:?}"
     );
+}
+
+/// `[robot] max_excess` (pieces within a bound of each mesh's hull: 1 cm as
+/// `examples/robots/panda_meshes.toml` asks, 1.5 cm for the Fetch, whose 1 cm fit needs more
+/// than the 256 edge points a robot may have): the two benchmark robots' meshes are cut into
+/// more pieces, and those cover every hull vertex at every configuration as the one-to-four
+/// piece fit does, and so do random points of the hulls (a part that lost its share of the hull
+/// at a cut fails here: every vertex stays covered then). The
+/// volume ratio is printed: overlapping pieces count twice, so it is higher than the
+/// smallest-volume fit's.
+#[test]
+fn bounded_excess_bodies_of_the_benchmark_robots_cover_every_hull() {
+    for (dir, file, bound) in [
+        ("panda", "panda.urdf", 0.01),
+        ("fetch", "fetch.urdf", 0.015),
+    ] {
+        let d = repo().join("data/mbm").join(dir);
+        let free = load(&d.join(file), std::slice::from_ref(&d), None).unwrap();
+        let m = measure(&d.join(file), std::slice::from_ref(&d), Some(bound), 8);
+        eprintln!(
+            "{dir:6} bounded to {bound} m: {} bodies ({} without the bound), fitted/hull volume {:.3}",
+            m.bodies,
+            free.bodies.len(),
+            m.fitted / m.hull
+        );
+        assert!(m.bodies > free.bodies.len(), "{dir}: no piece was cut");
+    }
 }

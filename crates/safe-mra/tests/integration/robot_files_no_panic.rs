@@ -117,6 +117,7 @@ fn read(kind: &str, bytes: &[u8], case: usize) -> bool {
                 base: BaseModel::HolonomicYaw,
                 package_dirs: vec![],
                 radius: None,
+                max_excess: None,
             };
             urdf::load_text(text, &opt).is_ok()
         }

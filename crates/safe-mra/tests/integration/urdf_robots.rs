@@ -58,6 +58,7 @@ fn options(root: &std::path::Path, file: &str, base: &str, tip: &str, b: BaseMod
         base: b,
         package_dirs: vec![],
         radius: None,
+        max_excess: None,
     }
 }
 
@@ -380,6 +381,7 @@ fn every_shipped_urdf_loads_or_is_refused_cleanly() {
                 base: BaseModel::HolonomicYaw,
                 package_dirs: vec![],
                 radius: None,
+                max_excess: None,
             };
             match urdf::load(&opt) {
                 Ok(_) => loaded += 1,
