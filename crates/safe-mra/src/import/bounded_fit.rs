@@ -19,7 +19,7 @@
 //! the hull of the items in `H` and of the section `hull(P) ∩ plane`, whose vertices are where
 //! the hull's edges (segments between items on either side) cross the plane. Every crossing of
 //! two items on opposite sides is a point of the section, so the section is the 2D hull of
-//! those crossings ([`section`]; a crossing keeps the larger of its two items' radii, which
+//! those crossings (`section`; a crossing keeps the larger of its two items' radii, which
 //! covers the hull of the two balls there). Both sides get the section, so the two parts'
 //! hulls are exactly the two halves of the hull: the union of the pieces covers it.
 //!
