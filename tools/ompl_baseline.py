@@ -6,6 +6,10 @@ pairs removed) against the scene's own primitives (boxes and cylinders exact, as
     python3 -m venv /tmp/ov && /tmp/ov/bin/pip install ompl==2.0.1 pin==4.1.0 pyyaml numpy
     mkdir -p target/mbm && tar xjf data/mbm/fetch/problems.tar.bz2 -C target/mbm
     /tmp/ov/bin/python tools/ompl_baseline.py target/mbm/problems --count 20 --json target/ompl.json
+    # the Panda with its OBJ collision meshes (coal triangle meshes), its seven joints
+    /tmp/ov/bin/python tools/ompl_baseline.py target/mbm-panda/problems --count 3 \
+        --urdf data/mbm/panda/panda.urdf --srdf data/mbm/panda/panda.srdf \
+        --joints panda_joint1,panda_joint2,panda_joint3,panda_joint4,panda_joint5,panda_joint6,panda_joint7
 
 Per class: tried, solved, median planning time (OMPL's own solve time), with a time limit per
 problem (`--time`, default 10 s). OMPL's default motion validation (segments checked at 1 % of
@@ -25,8 +29,8 @@ from ompl import geometric as og  # noqa: E402
 from ompl import util as ou  # noqa: E402
 
 
-def solve(checker, start, goal, time_limit):
-    n = len(JOINTS)
+def solve(checker, joints, start, goal, time_limit):
+    n = len(joints)
     space = ob.RealVectorStateSpace(n)
     b = ob.RealVectorBounds(n)
     for k, (lo, hi) in enumerate(checker.bounds):
@@ -44,8 +48,8 @@ def solve(checker, start, goal, time_limit):
 
     ss.setStateValidityChecker(valid)
     s, g = space.allocState(), space.allocState()
-    sv = [start[j] for j in JOINTS]
-    gv = [goal[j] for j in JOINTS]
+    sv = [start[j] for j in joints]
+    gv = [goal[j] for j in joints]
     for k in range(n):
         lo, hi = checker.bounds[k]
         s[k] = min(max(sv[k], lo), hi)
@@ -68,11 +72,15 @@ def main():
     ap.add_argument("--classes", default=None)
     ap.add_argument("--time", type=float, default=10.0)
     ap.add_argument("--json", default=None)
+    ap.add_argument("--urdf", default=os.path.join(FETCH, "fetch_spherized.urdf"),
+                    help="the robot as coal sees it (default: VAMP's spherized Fetch)")
+    ap.add_argument("--srdf", default=os.path.join(FETCH, "fetch.srdf"))
+    ap.add_argument("--joints", default=",".join(JOINTS),
+                    help="the planned joints, comma-separated (default: the Fetch's eight)")
     a = ap.parse_args()
     ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-    checker = Checker(
-        os.path.join(FETCH, "fetch_spherized.urdf"), os.path.join(FETCH, "fetch.srdf")
-    )
+    joints = a.joints.split(",")
+    checker = Checker(a.urdf, a.srdf, joints)
     classes = sorted(d for d in os.listdir(a.dir) if os.path.isdir(os.path.join(a.dir, d)))
     if a.classes:
         want = a.classes.split(",")
@@ -84,7 +92,7 @@ def main():
             pid = f[len("scene") : -len(".yaml")]
             checker.load_scene(scene_shapes(os.path.join(a.dir, c, f)))
             start, goal = request_states(os.path.join(a.dir, c, f"request{pid}.yaml"))
-            ok, t, why = solve(checker, start, goal, a.time)
+            ok, t, why = solve(checker, joints, start, goal, a.time)
             rows.append({"class": c, "problem": pid, "solved": ok, "plan_time_s": t, "why": why})
     print("class                      tried  solved  plan_ms(median)")
     for c in classes:

@@ -38,6 +38,11 @@ use crate::rng::SplitMix;
 use crate::verify::{Body, VerifyObstacle, segment_clearance};
 use std::time::Instant;
 
+/// Consecutive bodies (neighbours on the chain) that [`BodyChecker::clearance`] first tests
+/// against the obstacles' boxes together: the meshed Panda's 106 bodies made 1,000-1,600 box
+/// tests a configuration one by one.
+const BROAD_PHASE_CHUNK: usize = 8;
+
 /// Settings of the configuration-space planner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CspaceSettings {
@@ -152,6 +157,12 @@ pub struct BodyChecker<'a, const D: usize, R: Kinematics<D>> {
     wraps: Vec<bool>,
     /// configurations checked
     pub checks: usize,
+    /// the obstacles near a chunk of bodies (scratch)
+    near: Vec<usize>,
+    /// the intervals of a segment still to check (scratch)
+    intervals: std::collections::VecDeque<(f64, f64, f64, f64)>,
+    /// the edge points at an interval's two ends (scratch)
+    ends: (Vec<Vector<D>>, Vec<Vector<D>>),
 }
 
 impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
@@ -192,6 +203,12 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
             balls: Default::default(),
             wraps: Vec::new(),
             checks: 0,
+            intervals: Default::default(),
+            near: Vec::new(),
+            ends: (
+                vec![Vector::<D>::zeros(); robot.edge_points()],
+                vec![Vector::<D>::zeros(); robot.edge_points()],
+            ),
         }
     }
 
@@ -236,35 +253,41 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
         self.robot.positions(q, &mut self.pts);
         // with cap 0, a tiny positive level: every test below is then "clear of contact"
         let mut c = cap.max(f64::MIN_POSITIVE);
-        for b in self.bodies {
-            let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
-            // the workspace box (below a floor, the scene's box reaches down to hold the
-            // bodies the base carries; the floor's own rows are checked after)
-            for k in 0..D {
-                let room = (p.0[k].min(p.1[k]) - r - self.lower[k])
-                    .min(self.upper[k] - p.0[k].max(p.1[k]) - r);
-                if !(room >= c) {
-                    c = room;
-                }
+        let mut near = std::mem::take(&mut self.near);
+        for chunk in self.bodies.chunks(BROAD_PHASE_CHUNK) {
+            // the obstacles whose boxes meet the chunk's box grown by its largest radius and
+            // the level sought (the bodies of a chunk are neighbours on the chain); the level
+            // only falls below, so the others stay out of reach of every body of the chunk
+            let (mut lo, mut hi, mut widest) = (
+                Vector::<D>::repeat(f64::INFINITY),
+                Vector::<D>::repeat(f64::NEG_INFINITY),
+                0.0f64,
+            );
+            for b in chunk {
+                lo = lo.inf(&self.pts[b.a]).inf(&self.pts[b.b]);
+                hi = hi.sup(&self.pts[b.a]).sup(&self.pts[b.b]);
+                widest = widest.max(b.radius);
             }
-            let reach = r + self.clearance + c;
-            let lo = p.0.inf(&p.1).add_scalar(-reach);
-            let hi = p.0.sup(&p.1).add_scalar(reach);
-            for (o, (olo, ohi)) in self.obstacles.iter().zip(&self.boxes) {
-                if (0..D).any(|k| hi[k] < olo[k] || lo[k] > ohi[k])
-                    || o.beyond_a_facet(&p.0, &p.1, r + self.clearance + c)
-                {
-                    continue;
+            let reach = widest + self.clearance + c;
+            near.clear();
+            near.extend(
+                self.boxes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (olo, ohi))| {
+                        !(0..D).any(|k| hi[k] + reach < olo[k] || lo[k] - reach > ohi[k])
+                    })
+                    .map(|(k, _)| k),
+            );
+            for b in chunk {
+                c = self.body_clearance(b, &near, c);
+                if !(c > 0.0) {
+                    self.near = near;
+                    return c;
                 }
-                let d = segment_clearance(&p.0, &p.1, r, o) - self.clearance;
-                if !(d >= c) {
-                    c = d;
-                }
-            }
-            if !(c > 0.0) {
-                return c;
             }
         }
+        self.near = near;
         if let Some(f) = self.floor {
             c = c.min(f.min_barrier(&self.pts));
             if !(c > 0.0) {
@@ -277,12 +300,50 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
         c
     }
 
+    /// The level `c` lowered to body `b`'s clearance from the workspace's faces and from the
+    /// obstacles `near` (indices), where below it.
+    fn body_clearance(&self, b: &Body, near: &[usize], mut c: f64) -> f64 {
+        let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
+        // the workspace box (below a floor, the scene's box reaches down to hold the
+        // bodies the base carries; the floor's own rows are checked after)
+        for k in 0..D {
+            let room = (p.0[k].min(p.1[k]) - r - self.lower[k])
+                .min(self.upper[k] - p.0[k].max(p.1[k]) - r);
+            if !(room >= c) {
+                c = room;
+            }
+        }
+        let reach = r + self.clearance + c;
+        let lo = p.0.inf(&p.1).add_scalar(-reach);
+        let hi = p.0.sup(&p.1).add_scalar(reach);
+        for &k in near {
+            let (o, (olo, ohi)) = (&self.obstacles[k], &self.boxes[k]);
+            if (0..D).any(|k| hi[k] < olo[k] || lo[k] > ohi[k])
+                || o.beyond_a_facet(&p.0, &p.1, r + self.clearance + c)
+            {
+                continue;
+            }
+            let d = segment_clearance(&p.0, &p.1, r, o) - self.clearance;
+            if !(d >= c) {
+                c = d;
+            }
+        }
+        c
+    }
+
     /// `sum (tau - c)^2` over every body and obstacle closer than `tau` (`c` the body's
     /// clearance): 0 exactly when every body is at least `tau` from every obstacle.
     pub fn penalty(&mut self, q: &Config<D>, tau: f64) -> f64 {
+        self.penalty_of(q, tau, None)
+    }
+
+    /// [`penalty`](Self::penalty) over the bodies `only` (every body when `None`).
+    fn penalty_of(&mut self, q: &Config<D>, tau: f64, only: Option<&[usize]>) -> f64 {
         self.robot.positions(q, &mut self.pts);
         let mut sum = 0.0;
-        for b in self.bodies {
+        let all = 0..self.bodies.len();
+        let mut each = |k: usize| {
+            let b = &self.bodies[k];
             let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
             let lo = p.0.inf(&p.1).add_scalar(-(r + tau));
             let hi = p.0.sup(&p.1).add_scalar(r + tau);
@@ -297,8 +358,32 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
                     sum += (tau - c) * (tau - c);
                 }
             }
+        };
+        match only {
+            Some(ks) => ks.iter().for_each(|&k| each(k)),
+            None => all.for_each(each),
         }
         sum
+    }
+
+    /// The bodies within `reach` of an obstacle at `q` (bounding boxes and facets: a superset).
+    fn bodies_near(&mut self, q: &Config<D>, reach: f64) -> Vec<usize> {
+        self.robot.positions(q, &mut self.pts);
+        (0..self.bodies.len())
+            .filter(|&k| {
+                let b = &self.bodies[k];
+                let (p, r) = ((self.pts[b.a], self.pts[b.b]), b.radius);
+                let lo = p.0.inf(&p.1).add_scalar(-(r + reach));
+                let hi = p.0.sup(&p.1).add_scalar(r + reach);
+                self.obstacles
+                    .iter()
+                    .zip(&self.boxes)
+                    .any(|(o, (olo, ohi))| {
+                        !((0..D).any(|k| hi[k] < olo[k] || lo[k] > ohi[k])
+                            || o.beyond_a_facet(&p.0, &p.1, r + reach))
+                    })
+            })
+            .collect()
     }
 
     /// Whether the straight segment from `a` to `b` is free (see the module docs): an
@@ -312,37 +397,55 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
         if !(ca > 0.0) {
             return false;
         }
-        let pa = self.pts.clone();
         let cb = self.clearance(b, self.resolution);
         if !(cb > 0.0) {
             return false;
         }
-        let pb = self.pts.clone();
-        let mut stack = vec![(0.0, 1.0, ca, cb, pa, pb)];
+        // coarse to fine (breadth first): a segment through an obstacle is found blocked by a
+        // few midpoints instead of after the fine intervals near its start. A free segment
+        // checks the same intervals in either order (each one's split depends only on its
+        // ends), so the answer and the budget are as they were depth first
+        let mut queue = std::mem::take(&mut self.intervals);
+        queue.clear();
+        queue.push_back((0.0, 1.0, ca, cb));
         let mut budget = 1usize << 14;
-        while let Some((s, t, cs, ct, ps, pt)) = stack.pop() {
-            let moved = ps
-                .iter()
-                .zip(&pt)
-                .map(|(x, y)| (x - y).norm())
-                .fold(0.0, f64::max);
-            if moved <= 0.5 * (cs + ct) {
+        let free = loop {
+            let Some((s, t, cs, ct)) = queue.pop_front() else {
+                break true;
+            };
+            if self.moved_between(a, b, s, t) <= 0.5 * (cs + ct) {
                 continue;
             }
             budget -= 1;
             if budget == 0 {
-                return false; // fail closed: a segment too fine to check
+                break false; // fail closed: a segment too fine to check
             }
             let m = 0.5 * (s + t);
             let cm = self.clearance(&interpolate(self.robot, a, b, m), self.resolution);
             if !(cm > 0.0) {
-                return false;
+                break false;
             }
-            let pm = self.pts.clone();
-            stack.push((m, t, cm, ct, pm.clone(), pt));
-            stack.push((s, m, cs, cm, ps, pm));
-        }
-        true
+            queue.push_back((s, m, cs, cm));
+            queue.push_back((m, t, cm, ct));
+        };
+        self.intervals = queue;
+        free
+    }
+
+    /// The farthest any edge point moves between fractions `s` and `t` of the segment from `a`
+    /// to `b` (its positions at both ends, by the forward kinematics: far cheaper than a
+    /// clearance, so they are computed again rather than kept per interval).
+    fn moved_between(&mut self, a: &Config<D>, b: &Config<D>, s: f64, t: f64) -> f64 {
+        self.robot
+            .positions(&interpolate(self.robot, a, b, s), &mut self.ends.0);
+        self.robot
+            .positions(&interpolate(self.robot, a, b, t), &mut self.ends.1);
+        self.ends
+            .0
+            .iter()
+            .zip(&self.ends.1)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max)
     }
 }
 
@@ -541,8 +644,13 @@ pub fn escape<const D: usize, R: Kinematics<D>>(
         if !(p > 0.0) {
             break;
         }
+        // only the bodies near an obstacle can change the penalty: a body more than
+        // `tau + moved` from every obstacle at `q`, where no edge point moves more than `moved`
+        // to the next configuration, is still beyond `tau` there (a capsule's points move no
+        // more than its ends), so its term stays 0. The nudges move points by about H
+        let near = check.bodies_near(&q, 3.0 * tau);
         for (k, g) in grad.iter_mut().enumerate() {
-            *g = (check.penalty(&nudge(&q, k, H), tau) - p) / H;
+            *g = (check.penalty_of(&nudge(&q, k, H), tau, Some(&near)) - p) / H;
         }
         let norm = grad.iter().map(|g| g * g).sum::<f64>().sqrt();
         if !(norm > 0.0 && norm.is_finite()) {
@@ -554,7 +662,21 @@ pub fn escape<const D: usize, R: Kinematics<D>>(
             for (k, g) in grad.iter().enumerate() {
                 cand = nudge(&cand, k, -step * g / norm);
             }
-            let pc = check.penalty(&cand, tau);
+            // (segment_free below uses the same scratch, so both ends afresh each time)
+            check.robot.positions(&q, &mut check.ends.0);
+            check.robot.positions(&cand, &mut check.ends.1);
+            let moved = check
+                .ends
+                .0
+                .iter()
+                .zip(&check.ends.1)
+                .map(|(x, y)| (x - y).norm())
+                .fold(0.0, f64::max);
+            let pc = if moved <= 2.0 * tau {
+                check.penalty_of(&cand, tau, Some(&near))
+            } else {
+                check.penalty(&cand, tau)
+            };
             if pc < p && check.segment_free(&q, &cand) {
                 break Some((cand, pc));
             }
@@ -765,6 +887,72 @@ mod tests {
     use super::*;
     use crate::kinematics::{Robot, Rod};
     use nalgebra::Vector2;
+
+    /// The chunked broad phase loses nothing: a 3D arm of 20 bodies of different radii (three
+    /// chunks) among random boxes, at random configurations, has the clearance of the brute
+    /// force over every body and obstacle (capped as asked, the workspace's faces included).
+    #[test]
+    fn the_broad_phase_gives_the_clearance_of_every_body_against_every_obstacle() {
+        let mut rng = SplitMix::new(8);
+        let robot = crate::testing::random_mra(&mut rng, 21);
+        let bodies: Vec<Body> = (0..20)
+            .map(|i| Body {
+                a: i,
+                b: i + 1,
+                radius: rng.range(0.01, 0.2),
+            })
+            .collect();
+        let obstacles: Vec<VerifyObstacle<3>> = (0..12)
+            .map(|_| {
+                let c = nalgebra::Vector3::new(
+                    rng.range(-6.0, 6.0),
+                    rng.range(-6.0, 6.0),
+                    rng.range(-6.0, 6.0),
+                );
+                let h = nalgebra::Vector3::new(
+                    rng.range(0.1, 1.0),
+                    rng.range(0.1, 1.0),
+                    rng.range(0.1, 1.0),
+                );
+                VerifyObstacle::from_box(c - h, c + h)
+            })
+            .collect();
+        let bounds = (
+            nalgebra::Vector3::repeat(-100.0),
+            nalgebra::Vector3::repeat(100.0),
+        );
+        let margin = 0.3;
+        let mut check = BodyChecker::new(&robot, &bodies, &obstacles, bounds, margin);
+        let mut pts = vec![nalgebra::Vector3::zeros(); robot.edge_points()];
+        let mut low = 0;
+        for _ in 0..400 {
+            let q = Config::new(
+                nalgebra::Vector3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), 0.0),
+                (0..robot.joint_count())
+                    .map(|j| {
+                        let [lo, hi] = robot.joint_limits(j);
+                        rng.range(lo.max(-3.0), hi.min(3.0))
+                    })
+                    .collect(),
+            );
+            robot.positions(&q, &mut pts);
+            let brute = bodies
+                .iter()
+                .flat_map(|b| obstacles.iter().map(move |o| (b, o)))
+                .map(|(b, o)| segment_clearance(&pts[b.a], &pts[b.b], b.radius, o) - margin)
+                .fold(f64::INFINITY, f64::min);
+            for cap in [0.05, 0.5, 5.0] {
+                let c = check.clearance(&q, cap);
+                let want = brute.min(cap);
+                low += usize::from(brute < cap);
+                assert!(
+                    (c - want).abs() < 1e-12 || (c <= 0.0 && want <= 0.0),
+                    "cap {cap}: {c} against the brute force's {want}"
+                );
+            }
+        }
+        assert!(low > 300, "only {low} of 1,200 checks were below their cap");
+    }
 
     /// A rod (a capsule of radius 0.1) through a wall with a gap: the path exists, every
     /// configuration on it is free by an exact check at a fine resolution, and the straight
