@@ -393,11 +393,24 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
     /// for the arc, a planner's approximation); otherwise it is halved. Far from everything
     /// that is every `resolution` of motion, near an obstacle finer.
     pub fn segment_free(&mut self, a: &Config<D>, b: &Config<D>) -> bool {
-        let ca = self.clearance(a, self.resolution);
+        self.segment_free_known(a, &mut None, b, &mut None)
+    }
+
+    /// [`segment_free`](Self::segment_free) with the ends' clearances (capped at the
+    /// resolution) where they are known already (a tree node's, a waypoint's: computed once,
+    /// not again for each segment from it); an end's clearance computed here is filled in.
+    fn segment_free_known(
+        &mut self,
+        a: &Config<D>,
+        ca: &mut Option<f64>,
+        b: &Config<D>,
+        cb: &mut Option<f64>,
+    ) -> bool {
+        let ca = *ca.get_or_insert_with(|| self.clearance(a, self.resolution));
         if !(ca > 0.0) {
             return false;
         }
-        let cb = self.clearance(b, self.resolution);
+        let cb = *cb.get_or_insert_with(|| self.clearance(b, self.resolution));
         if !(cb > 0.0) {
             return false;
         }
@@ -487,28 +500,33 @@ struct Tree<const D: usize> {
     parent: Vec<usize>,
     /// every node's dynamic-domain radius ([`CspaceSettings::dynamic_domain`])
     radius: Vec<f64>,
+    /// every node's clearance, capped at the checker's resolution
+    clear: Vec<f64>,
     /// every node's coordinates (the base's, then the joints'), for the nearest search
     index: NearestIndex,
 }
 
 impl<const D: usize> Tree<D> {
-    /// A tree of `root`; `wraps[k]`: flat coordinate `k` is an unbounded angle.
-    fn new(root: Config<D>, wraps: &[bool]) -> Self {
+    /// A tree of `root`, whose clearance (capped at the checker's resolution) is `clear`;
+    /// `wraps[k]`: flat coordinate `k` is an unbounded angle.
+    fn new(root: Config<D>, clear: f64, wraps: &[bool]) -> Self {
         let mut t = Tree {
             nodes: Vec::new(),
             parent: Vec::new(),
             radius: Vec::new(),
+            clear: Vec::new(),
             index: NearestIndex::new(wraps),
         };
-        t.push(root, 0);
+        t.push(root, 0, clear);
         t
     }
 
-    fn push(&mut self, q: Config<D>, parent: usize) {
+    fn push(&mut self, q: Config<D>, parent: usize, clear: f64) {
         self.index.insert(q.base.iter().chain(&q.joints).copied());
         self.nodes.push(q);
         self.parent.push(parent);
         self.radius.push(f64::INFINITY);
+        self.clear.push(clear);
     }
 
     /// The node nearest `q` ([`distance`]).
@@ -566,7 +584,13 @@ fn extend<const D: usize, R: Kinematics<D>>(
             false,
         )
     };
-    let free = check.segment_free(&tree.nodes[near], &q);
+    let mut clear = None;
+    let free = check.segment_free_known(
+        &tree.nodes[near],
+        &mut Some(tree.clear[near]),
+        &q,
+        &mut clear,
+    );
     if let Some(dd) = domain {
         let r = &mut tree.radius[near];
         *r = match (free, r.is_finite()) {
@@ -576,10 +600,10 @@ fn extend<const D: usize, R: Kinematics<D>>(
             (false, true) => (*r * (1.0 - dd.alpha)).max(dd.min_radius),
         };
     }
-    if !free {
+    let Some(clear) = clear.filter(|_| free) else {
         return Extend::Trapped;
-    }
-    tree.push(q, near);
+    };
+    tree.push(q, near, clear);
     let i = tree.nodes.len() - 1;
     if reached {
         Extend::Reached(i)
@@ -808,12 +832,16 @@ fn rrt_connect<const D: usize, R: Kinematics<D>>(
 ) -> (Option<Vec<Config<D>>>, (usize, usize)) {
     let robot = check.robot;
     let mut rng = SplitMix::new(seed);
-    let mut a = Tree::new(start.clone(), &check.wraps);
-    let mut b = Tree::new(goal.clone(), &check.wraps);
+    let (cs, cg) = (
+        check.clearance(start, check.resolution),
+        check.clearance(goal, check.resolution),
+    );
+    let mut a = Tree::new(start.clone(), cs, &check.wraps);
+    let mut b = Tree::new(goal.clone(), cg, &check.wraps);
     let mut a_is_start = true;
-    let direct = check.segment_free(start, goal);
+    let direct = check.segment_free_known(start, &mut Some(cs), goal, &mut Some(cg));
     if direct {
-        a.push(goal.clone(), 0);
+        a.push(goal.clone(), 0, cg);
     }
     let mut samples = 0usize;
     let domain = settings.dynamic_domain.as_ref();
@@ -869,15 +897,20 @@ fn shortcut<const D: usize, R: Kinematics<D>>(
     settings: &CspaceSettings,
 ) {
     let mut rng = SplitMix::new(settings.seed ^ 0x5409_7c07);
+    // each waypoint's clearance once it is known (capped at the resolution)
+    let mut clear: Vec<Option<f64>> = vec![None; path.len()];
     for _ in 0..settings.shortcuts {
         if path.len() < 3 {
             break;
         }
         let i = rng.int(0, path.len() - 2);
         let j = rng.int(i + 2, path.len());
-        let (a, b) = (path[i].clone(), path[j].clone());
-        if check.segment_free(&a, &b) {
+        let (mut ci, mut cj) = (clear[i], clear[j]);
+        let free = check.segment_free_known(&path[i], &mut ci, &path[j], &mut cj);
+        (clear[i], clear[j]) = (ci, cj);
+        if free {
             path.drain(i + 1..j);
+            clear.drain(i + 1..j);
         }
     }
 }
