@@ -206,11 +206,13 @@ impl PyRobot {
 
     /// A robot from a URDF file: the chain `base_link -> tip_link` actuated, the base
     /// `"fixed"`, `"holonomic"` (x, y) or `"holonomic_yaw"` (x, y, yaw); collision bodies fitted
-    /// to the file's collision geometry unless `radius` is given; `package://` mesh paths
-    /// resolved against `package_dirs`, `ROS_PACKAGE_PATH` and the folders above the file.
-    /// `radius` of the result is the largest body radius (what the safe sets keep clear).
+    /// to the file's collision geometry unless `radius` is given (with `max_excess`, each
+    /// piece at most that far beyond its element's convex hull, `[robot] max_excess`);
+    /// `package://` mesh paths resolved against `package_dirs`, `ROS_PACKAGE_PATH` and the
+    /// folders above the file. `radius` of the result is the largest body radius (what the
+    /// safe sets keep clear).
     #[staticmethod]
-    #[pyo3(signature = (file, base_link, tip_link, base = "holonomic_yaw", package_dirs = vec![], radius = None))]
+    #[pyo3(signature = (file, base_link, tip_link, base = "holonomic_yaw", package_dirs = vec![], radius = None, max_excess = None))]
     fn from_urdf(
         file: PathBuf,
         base_link: String,
@@ -218,6 +220,7 @@ impl PyRobot {
         base: &str,
         package_dirs: Vec<PathBuf>,
         radius: Option<f64>,
+        max_excess: Option<f64>,
     ) -> PyResult<Self> {
         use safe_mra::import::{UrdfOptions, urdf};
         use safe_mra::kinematics::{BaseModel, Model};
@@ -245,7 +248,7 @@ impl PyRobot {
             base,
             package_dirs,
             radius,
-            max_excess: None,
+            max_excess,
         })
         .map_err(value_error)?;
         let r = u.bodies.iter().map(|b| b.radius).fold(0.0, f64::max);

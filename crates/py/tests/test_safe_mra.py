@@ -337,6 +337,18 @@ def test_urdf_robot_matches_its_scenario_and_finite_differences():
         np.testing.assert_allclose(robot.jacobians(q), fd_jacobians(robot, q), atol=1e-6)
 
 
+def test_urdf_bodies_within_an_excess_bound():
+    urdf = REPO / "crates/safe-mra/scenarios/mobile_arm.urdf"
+    free = safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0")
+    bounded = safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0", max_excess=0.01)
+    # the box base and the boxes of the arm are cut into more pieces, each its own edge points
+    assert bounded.n_ep > free.n_ep
+    assert bounded.joint_names == free.joint_names
+    for bad in (0.0, -0.01, float("nan")):
+        with pytest.raises(ValueError, match="max_excess"):
+            safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0", max_excess=bad)
+
+
 def test_urdf_errors(tmp_path):
     urdf = REPO / "crates/safe-mra/scenarios/mobile_arm.urdf"
     with pytest.raises(ValueError, match="base"):

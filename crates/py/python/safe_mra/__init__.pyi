@@ -47,9 +47,11 @@ class Robot:
         base: str = "holonomic_yaw",
         package_dirs: Sequence[Union[str, PathLike[str]]] = ...,
         radius: Optional[float] = None,
+        max_excess: Optional[float] = None,
     ) -> "Robot":
-        """The chain base_link -> tip_link of a URDF, collision bodies fitted to its geometry;
-        base "fixed", "holonomic" (x, y) or "holonomic_yaw" (x, y, yaw)."""
+        """The chain base_link -> tip_link of a URDF, collision bodies fitted to its geometry
+        (with max_excess, each piece at most that far beyond its element's hull); base
+        "fixed", "holonomic" (x, y) or "holonomic_yaw" (x, y, yaw)."""
     @property
     def joint_names(self) -> List[str]:
         """URDF joint names ("base_yaw" for the base's yaw); empty for the other models."""
