@@ -337,16 +337,26 @@ def test_urdf_robot_matches_its_scenario_and_finite_differences():
         np.testing.assert_allclose(robot.jacobians(q), fd_jacobians(robot, q), atol=1e-6)
 
 
-def test_urdf_bodies_within_an_excess_bound():
-    urdf = REPO / "crates/safe-mra/scenarios/mobile_arm.urdf"
-    free = safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0")
-    bounded = safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0", max_excess=0.01)
-    # the box base and the boxes of the arm are cut into more pieces, each its own edge points
+BOXES_URDF = """<robot name="boxes">
+  <link name="base"><collision><origin xyz="0 0 0.1"/><geometry><box size="0.6 0.4 0.2"/></geometry></collision></link>
+  <link name="arm"><collision><origin xyz="0.2 0 0"/><geometry><box size="0.4 0.08 0.06"/></geometry></collision></link>
+  <link name="tool"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="fixed"><parent link="arm"/><child link="tool"/><origin xyz="0.4 0 0"/></joint>
+</robot>"""
+
+
+def test_urdf_bodies_within_an_excess_bound(tmp_path):
+    urdf = tmp_path / "boxes.urdf"
+    urdf.write_text(BOXES_URDF)
+    free = safe_mra.Robot.from_urdf(urdf, "base", "tool", base="fixed")
+    bounded = safe_mra.Robot.from_urdf(urdf, "base", "tool", base="fixed", max_excess=0.03)
+    # the boxes are cut into more pieces, each its own edge points
     assert bounded.n_ep > free.n_ep
-    assert bounded.joint_names == free.joint_names
+    assert bounded.joint_names == free.joint_names == ["j1"]
     for bad in (0.0, -0.01, float("nan")):
         with pytest.raises(ValueError, match="max_excess"):
-            safe_mra.Robot.from_urdf(urdf, "base_footprint", "tool0", max_excess=bad)
+            safe_mra.Robot.from_urdf(urdf, "base", "tool", base="fixed", max_excess=bad)
 
 
 def test_urdf_errors(tmp_path):
