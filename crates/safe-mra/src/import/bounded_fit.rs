@@ -8,10 +8,11 @@
 //! largest distance from a point of `S` to `K` is `max over unit d of h_S(d) - h_K(d)`, `h`
 //! the support function (the distance from `x` to `K` is `max_d d.x - h_K(d)`; take the max
 //! over `x`). A capsule's support is `max(p.d, q.d) + r`, the hull's `max(c.d + r_c)` over the
-//! items. [`excess`] evaluates it over [`EXCESS_DIRECTIONS`] directions and the cut planes'
-//! normals: a lower estimate of the true maximum that converges as the directions get denser
-//! (between lattice directions `d` 0.09 rad apart the support of a body of radius `R` changes
-//! by at most `R * 0.09^2 / 2`, under 1 mm for the 0.2 m a link spans).
+//! items. [`excess`] evaluates it over [`EXCESS_DIRECTIONS`] lattice directions and the six
+//! axis directions (the search's objective, a lower estimate); the fit's decisions and
+//! [`reach_beyond`] then climb from the best of them on the sphere to the local maximum
+//! (`refined_excess`: on a box the lattice alone was 1.2 mm short; with the climb the estimate
+//! is within 1 mm of the exact point-to-box distance, `a_box_is_covered_within_the_bound`).
 //!
 //! # Cutting the hull, not the vertices
 //! A part too far from the hull is cut by a plane and each side is covered by its own capsule.
@@ -94,7 +95,11 @@ fn refined_excess(piece: &Piece, items: &Items, dirs: &[Vector3<f64>], hull: &[f
         return 0.0;
     };
     let mut step = 0.05;
-    while step > 1e-4 {
+    // each move raises the gap; the cap only bounds the work
+    for _ in 0..CLIMB_MOVES {
+        if !(step > 1e-4) {
+            break;
+        }
         let u = d
             .cross(&if d.x.abs() < 0.9 {
                 Vector3::x()
@@ -118,8 +123,11 @@ fn refined_excess(piece: &Piece, items: &Items, dirs: &[Vector3<f64>], hull: &[f
     best.max(0.0)
 }
 
+/// Moves at most of the climb in `refined_excess`.
+const CLIMB_MOVES: usize = 400;
+
 /// How far the farthest of `fitted` reaches beyond the hull of `items` ([`excess`] over
-/// [`EXCESS_DIRECTIONS`] directions).
+/// [`EXCESS_DIRECTIONS`] directions, then climbed to the local maximum).
 pub fn reach_beyond(items: &Items, fitted: &[Piece]) -> f64 {
     let dirs = excess_directions();
     let hull = hull_support(items, &dirs);
