@@ -24,7 +24,8 @@
 //! A segment is free when every configuration checked on it is: the ends, then midpoints,
 //! bisected until no edge point moves more between two checked neighbours than their mean
 //! clearance (capped at [`CspaceSettings::resolution`]): coarse in the open, fine beside an
-//! obstacle ([`BodyChecker::segment_free`]). This is a planner's check, not a certificate: the guarantee comes after
+//! obstacle ([`BodyChecker::segment_free`]). The midpoints are checked coarse to fine, so a
+//! blocked segment is usually found so at its first few. This is a planner's check, not a certificate: the guarantee comes after
 //! it, from the per-body safe sets grown around each body's sweep ([`super::per_body`]), the
 //! filter that keeps every body in its set, and the verifier's exact check of the motion.
 //!
