@@ -28,12 +28,14 @@
 //! Greedy: the part whose capsule reaches farthest beyond the hull is cut next, across each of
 //! its covariance's eigenvectors and the frame's axes at the middle of its extent, and the cut
 //! whose two capsules reach least far beyond the hull is kept; until every piece is within the
-//! bound or [`MAX_BOUNDED_PIECES`] are used. A piece is one capsule (the bounding sphere, the
-//! principal capsule, then its axis freed: [`super::fit`]).
+//! bound or [`MAX_BOUNDED_PIECES`] are used. A trial cut's capsules are searched from the
+//! principal capsule, a kept cut's from the smallest-volume one (its axis freed:
+//! [`super::fit`]); searching every trial from the latter took 1.5 times as long and accepted
+//! 683 of the meshed Panda's 700 MotionBenchMaker problems instead of 689.
 
 use super::fit::{
     Items, Piece, bounding_sphere, candidate_axes, covering_radius, extreme_items, lattice,
-    mean_and_covariance, nelder_mead, one_piece, pieces,
+    mean_and_covariance, nelder_mead, one_piece, pieces, single,
 };
 use nalgebra::Vector3;
 
@@ -272,7 +274,13 @@ const TRIAL_MOVES: usize = 250;
 /// it): a Nelder-Mead search over the axis ends from the smallest-volume capsule, the radius
 /// always the farthest item's distance from the axis (so any axis covers).
 fn tight_capsule(items: &Items, dirs: &[Vector3<f64>], hull: &[f64], moves: usize) -> Piece {
-    let start = one_piece(items);
+    // a trial cut's parts start from the principal capsule; a kept part from its free
+    // smallest-volume capsule (the search from it takes longer, and only kept parts need it)
+    let start = if moves < SEARCH_MOVES {
+        single(items)
+    } else {
+        one_piece(items)
+    };
     // the search's radius over the items extreme along a few dozen directions (nearly the
     // hull's vertices); the capsule's radius is then taken over every item
     let reps = extreme_items(items);

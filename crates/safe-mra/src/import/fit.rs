@@ -404,7 +404,7 @@ fn envelope_at(env: &[(f64, f64)], c: f64) -> f64 {
 
 /// One capsule or sphere around `items`, whichever is smaller: the bounding sphere or the
 /// principal capsule ([`pieces`] then frees the axis of the best one-piece fit).
-fn single(items: &Items) -> Piece {
+pub(super) fn single(items: &Items) -> Piece {
     let (c, rs) = bounding_sphere(items);
     let (p, q, rc) = principal_capsule(items);
     let sphere = Piece {
