@@ -446,14 +446,8 @@ fn section(points: &Items, n: &Vector3<f64>) -> Items {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::import::fit::seg_dist;
+    use crate::import::fit::testing::{bent_cloud, covered};
     use crate::rng::SplitMix;
-
-    fn covered(pieces: &[Piece], x: &Vector3<f64>, r: f64) -> bool {
-        pieces
-            .iter()
-            .any(|p| seg_dist(x, &p.p, &p.q) + r <= p.radius + 1e-12)
-    }
 
     /// A random point of the capsule `p`: a point of its axis plus up to its radius in a
     /// random direction.
@@ -481,18 +475,12 @@ mod tests {
         for case in 0..30 {
             let n = 20 + case * 4;
             let bend = rng.range(0.0, 1.0);
-            let items: Items = (0..n)
-                .map(|_| {
-                    let t = rng.range(-0.2, 0.2);
-                    let wide = if case % 2 == 1 && t > 0.1 { 0.08 } else { 0.03 };
-                    let c = Vector3::new(
-                        t,
-                        bend * t * t + rng.range(-wide, wide),
-                        rng.range(-wide, wide),
-                    );
-                    (c, 1e-6)
-                })
-                .collect();
+            let wide = if case % 2 == 1 {
+                (0.1, 0.08)
+            } else {
+                (f64::INFINITY, 0.03)
+            };
+            let items = bent_cloud(&mut rng, n, (0.2, bend), wide, 1.0, &|_| 1e-6);
             let fitted = bounded_pieces(&items, 0.005);
             cut += usize::from(fitted.len() > 4);
             for (c, r) in &items {

@@ -626,16 +626,50 @@ fn principal_axis(items: &Items) -> (Vector3<f64>, Vector3<f64>) {
     (mean, axis)
 }
 
+/// What the fits' tests share: the cover test and the random bent clouds.
 #[cfg(test)]
-mod tests {
+pub(super) mod testing {
     use super::*;
     use crate::rng::SplitMix;
 
-    fn covered(pieces: &[Piece], x: &Vector3<f64>, r: f64) -> bool {
+    /// Whether the ball `(x, r)` is inside one of `pieces`.
+    pub fn covered(pieces: &[Piece], x: &Vector3<f64>, r: f64) -> bool {
         pieces
             .iter()
             .any(|p| seg_dist(x, &p.p, &p.q) + r <= p.radius + 1e-12)
     }
+
+    /// `n` items along a bar from `-half` to `half` on x, bent by `bend * t^2` in y, `0.03`
+    /// thick, `wide` thick beyond `t > wide_from` (a gripper on a forearm), the z spread scaled
+    /// by `z_scale`; each item's radius drawn by `radius`.
+    pub fn bent_cloud(
+        rng: &mut SplitMix,
+        n: usize,
+        (half, bend): (f64, f64),
+        (wide_from, wide): (f64, f64),
+        z_scale: f64,
+        radius: &dyn Fn(&mut SplitMix) -> f64,
+    ) -> Items {
+        (0..n)
+            .map(|_| {
+                let t = rng.range(-half, half);
+                let w = if t > wide_from { wide } else { 0.03 };
+                let c = Vector3::new(
+                    t,
+                    bend * t * t + rng.range(-w, w),
+                    rng.range(-w, w) * z_scale,
+                );
+                (c, radius(rng))
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::covered;
+    use super::*;
+    use crate::rng::SplitMix;
 
     /// Random point clouds (long, bent, with a wide end): every item and every random convex combination
     /// of items (points of the hull, which a cut between slabs must not lose) is covered.
@@ -646,19 +680,20 @@ mod tests {
         for case in 0..60 {
             let n = 20 + case * 3;
             let bend = rng.range(0.0, 1.5);
-            let items: Items = (0..n)
-                .map(|_| {
-                    let t = rng.range(-1.0, 1.0);
-                    // odd cases: a bar with a wide end (a gripper on a forearm)
-                    let wide = if case % 2 == 1 && t > 0.5 { 0.4 } else { 0.03 };
-                    let c = Vector3::new(
-                        t,
-                        bend * t * t + rng.range(-wide, wide),
-                        rng.range(-wide, wide) * (1.0 + case as f64 / 20.0),
-                    );
-                    (c, rng.range(0.0, 0.02))
-                })
-                .collect();
+            // odd cases: a bar with a wide end (a gripper on a forearm)
+            let wide = if case % 2 == 1 {
+                (0.5, 0.4)
+            } else {
+                (f64::INFINITY, 0.03)
+            };
+            let items = super::testing::bent_cloud(
+                &mut rng,
+                n,
+                (1.0, bend),
+                wide,
+                1.0 + case as f64 / 20.0,
+                &|r| r.range(0.0, 0.02),
+            );
             let chosen = pieces(&items);
             let total: f64 = chosen.iter().map(Piece::volume).sum();
             assert!(
