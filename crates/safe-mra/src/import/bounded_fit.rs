@@ -155,6 +155,8 @@ struct Part {
     items: Items,
     piece: Piece,
     excess: f64,
+    /// no cut splits it (too few items, or too many crossings)
+    uncut: bool,
 }
 
 /// A covering of `items` whose every piece reaches at most `max_excess` beyond their hull, or
@@ -223,6 +225,7 @@ fn fit_within(items: &Items, max_excess: f64) -> Vec<Piece> {
             excess: refined_excess(&piece, whole, &dirs, &hull),
             items,
             piece,
+            uncut: false,
         }
     };
     let mut parts = vec![make(items.clone(), SEARCH_MOVES)];
@@ -230,15 +233,14 @@ fn fit_within(items: &Items, max_excess: f64) -> Vec<Piece> {
         let Some((worst, _)) = parts
             .iter()
             .enumerate()
-            .filter(|(_, p)| p.excess > max_excess && p.items.len() >= 8)
+            .filter(|(_, p)| p.excess > max_excess && p.items.len() >= 8 && !p.uncut)
             .max_by(|a, b| a.1.excess.total_cmp(&b.1.excess))
         else {
             break;
         };
         let Some((a, b)) = best_cut(&parts[worst].items, &make) else {
             // nothing to cut (too few items or too many crossings): leave it as it is
-            let p = &mut parts[worst];
-            p.excess = -1.0;
+            parts[worst].uncut = true;
             continue;
         };
         parts[worst] = a;
