@@ -43,53 +43,66 @@ impl<const D: usize> Mvie<D> {
     }
 }
 
-/// Indices `(j, k)`, `j >= k`, of the entries of `L` in the unknown vector.
-fn tri_index<const D: usize>() -> ([(usize, usize); 6], usize) {
+/// Indices `(j, k)`, `j >= k`, of the entries of `L` in the unknown vector, and how many. A
+/// `const fn`: the solver's loops then run over compile-time counts (5 or 9 unknowns), which
+/// the compiler unrolls (their runtime bounds were most of a Newton step's time).
+const fn tri_index<const D: usize>() -> ([(usize, usize); 6], usize) {
     let mut idx = [(0, 0); 6];
     let mut n = 0;
-    for k in 0..D {
-        for j in k..D {
+    let mut k = 0;
+    while k < D {
+        let mut j = k;
+        while j < D {
             idx[n] = (j, k);
             n += 1;
+            j += 1;
         }
+        k += 1;
     }
     (idx, n)
 }
 
+/// The entries of `L` among the unknowns, for `D`.
+const fn lower_count<const D: usize>() -> usize {
+    D * (D + 1) / 2
+}
+
 struct Problem<'a, const D: usize> {
     poly: &'a Polytope<D>,
-    idx: [(usize, usize); 6],
-    nl: usize,
 }
 
 impl<const D: usize> Problem<'_, D> {
     fn unpack(&self, x: &[f64; PMAX]) -> (Matrix<D>, Vector<D>) {
+        let (idx, nl) = const { tri_index::<D>() };
         let mut l = Matrix::<D>::zeros();
-        for (p, &(j, k)) in self.idx[..self.nl].iter().enumerate() {
+        for (p, &(j, k)) in idx[..nl].iter().enumerate() {
             l[(j, k)] = x[p];
         }
-        let d = Vector::<D>::from_fn(|i, _| x[self.nl + i]);
+        let d = Vector::<D>::from_fn(|i, _| x[nl + i]);
         (l, d)
     }
 
-    /// Barrier value, or `None` outside the domain.
+    /// Barrier value, or `None` outside the domain. The logarithms are taken of products of
+    /// the slacks ([`LogSum`]): one `ln` per call instead of one per halfspace, which were
+    /// most of the line search's time.
     fn value(&self, x: &[f64; PMAX], t: f64) -> Option<f64> {
         let (l, d) = self.unpack(x);
-        let mut f = 0.0;
+        let mut diag = 1.0;
         for k in 0..D {
             if !(l[(k, k)] > 0.0) {
                 return None;
             }
-            f -= t * l[(k, k)].ln();
+            diag *= l[(k, k)];
         }
+        let mut logs = LogSum::new();
         for (a, b) in self.poly.normals.iter().zip(&self.poly.offsets) {
             let s = b - a.dot(&d) - (l.transpose() * a).norm();
             if !(s > 0.0) {
                 return None;
             }
-            f -= s.ln();
+            logs.add(s);
         }
-        Some(f)
+        Some(-t * diag.ln() - logs.total())
     }
 
     /// Gradient and Hessian of the barrier at `x` (inside the domain).
@@ -100,11 +113,12 @@ impl<const D: usize> Problem<'_, D> {
         g: &mut [f64; PMAX],
         h: &mut [[f64; PMAX]; PMAX],
     ) {
-        let np = self.nl + D;
+        let (idx, nl) = const { tri_index::<D>() };
+        let np = nl + D;
         let (l, d) = self.unpack(x);
         *g = [0.0; PMAX];
         *h = [[0.0; PMAX]; PMAX];
-        for (p, &(j, k)) in self.idx[..self.nl].iter().enumerate() {
+        for (p, &(j, k)) in idx[..nl].iter().enumerate() {
             if j == k {
                 g[p] -= t / l[(k, k)];
                 h[p][p] += t / (l[(k, k)] * l[(k, k)]);
@@ -115,31 +129,38 @@ impl<const D: usize> Problem<'_, D> {
             let v = l.transpose() * a;
             let n = v.norm();
             let s = b - a.dot(&d) - n;
-            for (p, &(j, k)) in self.idx[..self.nl].iter().enumerate() {
-                gs[p] = -a[j] * v[k] / n;
+            let (inv_n, inv_s) = (1.0 / n, 1.0 / s);
+            for (p, &(j, k)) in idx[..nl].iter().enumerate() {
+                gs[p] = -a[j] * v[k] * inv_n;
             }
             for i in 0..D {
-                gs[self.nl + i] = -a[i];
+                gs[nl + i] = -a[i];
             }
             for p in 0..np {
-                g[p] -= gs[p] / s;
+                g[p] -= gs[p] * inv_s;
             }
             // upper triangle only; mirrored below
-            let inv_s = 1.0 / s;
             for p in 0..np {
                 let gp = gs[p] * inv_s * inv_s;
                 for q in p..np {
                     h[p][q] += gp * gs[q];
                 }
             }
-            // Hessian of |L^T a| (L block): a_j a_l (delta_km - v_k v_m / n^2) / n, divided by s
-            let c = inv_s / n;
-            let vn = v / n;
-            for (p, &(j, k)) in self.idx[..self.nl].iter().enumerate() {
-                let ajc = a[j] * c;
-                for (q, &(jj, m)) in self.idx[..self.nl].iter().enumerate().skip(p) {
-                    let delta = if k == m { 1.0 } else { 0.0 };
-                    h[p][q] += ajc * a[jj] * (delta - vn[k] * vn[m]);
+            // Hessian of |L^T a| (L block): a_j a_l (delta_km - v_k v_m / n^2) / n, divided by
+            // s: the products of `c a a^T` and `I - v v^T / n^2`, each formed once
+            let c = inv_s * inv_n;
+            let vn = v * inv_n;
+            let mut aa = [[0.0; 3]; 3];
+            let mut proj = [[0.0; 3]; 3];
+            for j in 0..D {
+                for jj in 0..D {
+                    aa[j][jj] = c * a[j] * a[jj];
+                    proj[j][jj] = if j == jj { 1.0 } else { 0.0 } - vn[j] * vn[jj];
+                }
+            }
+            for (p, &(j, k)) in idx[..nl].iter().enumerate() {
+                for (q, &(jj, m)) in idx[..nl].iter().enumerate().skip(p) {
+                    h[p][q] += aa[j][jj] * proj[k][m];
                 }
             }
         }
@@ -151,13 +172,47 @@ impl<const D: usize> Problem<'_, D> {
     }
 }
 
+/// A sum of logarithms of positive numbers, taken as the logarithm of their running product:
+/// a factor within `[1e-100, 1e100]` joins the product, which is flushed into the sum once it
+/// leaves `[1e-200, 1e200]` (so it never under- or overflows); any other factor's logarithm is
+/// added on its own.
+struct LogSum {
+    logs: f64,
+    product: f64,
+}
+
+impl LogSum {
+    fn new() -> Self {
+        LogSum {
+            logs: 0.0,
+            product: 1.0,
+        }
+    }
+
+    fn add(&mut self, v: f64) {
+        if (1e-100..=1e100).contains(&v) {
+            self.product *= v;
+            if !(1e-200..=1e200).contains(&self.product) {
+                self.logs += self.product.ln();
+                self.product = 1.0;
+            }
+        } else {
+            self.logs += v.ln();
+        }
+    }
+
+    fn total(&self) -> f64 {
+        self.logs + self.product.ln()
+    }
+}
+
 /// Solves `H dx = -g` by Cholesky (H is positive definite); returns false if it is not.
-fn newton_direction(
+fn newton_direction<const D: usize>(
     h: &[[f64; PMAX]; PMAX],
     g: &[f64; PMAX],
-    np: usize,
     dx: &mut [f64; PMAX],
 ) -> bool {
+    let np = const { lower_count::<D>() + D };
     let mut c = [[0.0; PMAX]; PMAX];
     for j in 0..np {
         let mut s = h[j][j];
@@ -230,8 +285,8 @@ pub fn mvie<const D: usize>(
             "the MVIE solver handles 2D and 3D",
         ));
     }
-    let (idx, nl) = tri_index::<D>();
-    let pb = Problem { poly, idx, nl };
+    let (idx, nl) = const { tri_index::<D>() };
+    let pb = Problem { poly };
     let slack = |d: &Vector<D>| -> f64 {
         poly.normals
             .iter()
@@ -315,8 +370,8 @@ pub fn refine<const D: usize>(
     prev: &Mvie<D>,
     settings: &MvieSettings,
 ) -> Result<Mvie<D>> {
-    let (idx, nl) = tri_index::<D>();
-    let pb = Problem { poly, idx, nl };
+    let (idx, nl) = const { tri_index::<D>() };
+    let pb = Problem { poly };
     let mut x = [0.0; PMAX];
     for (p, &(j, k)) in idx[..nl].iter().enumerate() {
         x[p] = prev.l[(j, k)];
@@ -338,7 +393,7 @@ fn follow<const D: usize>(
     mut t: f64,
     settings: &MvieSettings,
 ) -> Result<([f64; PMAX], f64, usize)> {
-    let np = pb.nl + D;
+    let np = const { lower_count::<D>() + D };
     let m = pb.poly.len();
     let (mut g, mut h) = ([0.0; PMAX], [[0.0; PMAX]; PMAX]);
     let mut dx = [0.0; PMAX];
@@ -347,6 +402,11 @@ fn follow<const D: usize>(
     let mut centered: Option<([f64; PMAX], f64)> = None;
     'outer: loop {
         let mut inner = 0;
+        // the barrier's value at `x` for this `t` (carried from the accepted line-search point)
+        let Some(mut f0) = pb.value(&x, t) else {
+            // every iterate is strictly feasible by the line search; refuse rather than go on
+            return Err(PlanError::Inflation("MVIE: an iterate left the polytope".into()).into());
+        };
         loop {
             if steps >= settings.max_newton || inner >= 80 {
                 // rounding stalls Newton at very large t: fall back to the last centered point
@@ -367,7 +427,7 @@ fn follow<const D: usize>(
             steps += 1;
             inner += 1;
             pb.derivatives(&x, t, &mut g, &mut h);
-            if !newton_direction(&h, &g, np, &mut dx) {
+            if !newton_direction::<D>(&h, &g, &mut dx) {
                 return Err(PlanError::Inflation("MVIE: singular Newton system".into()).into());
             }
             let dec: f64 = -(0..np).map(|p| g[p] * dx[p]).sum::<f64>();
@@ -375,7 +435,6 @@ fn follow<const D: usize>(
             if dec * 0.5 <= 1e-9 {
                 break;
             }
-            let f0 = pb.value(&x, t).expect("iterate is feasible");
             let mut alpha = 1.0;
             let mut moved = false;
             for _ in 0..60 {
@@ -387,6 +446,7 @@ fn follow<const D: usize>(
                     && f1 <= f0 - 0.25 * alpha * dec
                 {
                     x = xn;
+                    f0 = f1;
                     moved = true;
                     break;
                 }

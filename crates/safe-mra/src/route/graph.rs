@@ -21,7 +21,9 @@ use crate::regions::{Inflator, Region};
 use crate::rng::SplitMix;
 use crate::scene::Scene;
 use crate::transition::TransitionSolver;
-use std::collections::HashMap;
+/// Edges keyed by two indices: a fast non-cryptographic hash (SipHash's was 4 % of a
+/// regrowth in `mra3d_cloud`).
+type EdgeMap<V> = rustc_hash::FxHashMap<(usize, usize), V>;
 
 /// The edge points' mean, the point a template pose is moved to an intersection by.
 pub(crate) fn centroid<const D: usize>(robot: &impl Kinematics<D>, q: &Config<D>) -> Vector<D> {
@@ -45,7 +47,7 @@ pub(crate) struct Graph<'a, const D: usize, R: Kinematics<D>> {
     /// between their ellipsoid centres
     adj: Vec<Vec<(usize, f64)>>,
     /// each candidate edge's state, keyed by `(smaller, larger)` index
-    edges: HashMap<(usize, usize), Edge<D>>,
+    edges: EdgeMap<Edge<D>>,
     /// whether the robot's rigid part fits where two regions overlap, asked before the SQP
     rigid: RigidFit<D>,
     /// the overlap search's buffers
@@ -108,7 +110,7 @@ impl<'a, const D: usize, R: Kinematics<D>> Graph<'a, D, R> {
             solver: TransitionSolver::new(robot),
             regions: Vec::new(),
             adj: Vec::new(),
-            edges: HashMap::new(),
+            edges: EdgeMap::default(),
             rigid: RigidFit::new(robot, start, &scene.lower, &scene.upper),
             overlap_ws: OverlapWorkspace::default(),
         }

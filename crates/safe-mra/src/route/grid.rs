@@ -8,6 +8,8 @@ use crate::scene::Scene;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
+mod cache;
+
 /// The grid over the workspace.
 pub struct Grid<const D: usize> {
     /// Cells per axis.
@@ -23,12 +25,97 @@ pub struct Grid<const D: usize> {
 /// Most samples along one collapsed axis of a grid column.
 const MAX_COLUMN_SAMPLES: usize = 256;
 
+/// The points of a cell's column about its centre, their bounding box and the clearance the
+/// sampling's spacing costs.
+struct Columns<const D: usize> {
+    samples: Vec<Vector<D>>,
+    lo: Vector<D>,
+    hi: Vector<D>,
+    slack: f64,
+}
+
+impl<const D: usize> Columns<D> {
+    /// Cell `idx`'s column clearance from `obstacles` (and the workspace faces when `faces`),
+    /// or `start` where that is smaller.
+    fn clearance(
+        &self,
+        g: &Grid<D>,
+        scene: &Scene<D>,
+        idx: usize,
+        start: f64,
+        obstacles: &[crate::scene::Obstacle<D>],
+        faces: bool,
+    ) -> f64 {
+        let c0 = g.center(idx);
+        let mut c = start;
+        if faces {
+            c = c.min(g.faces_clearance(scene, &c0));
+        }
+        Grid::obstacles_clearance(
+            obstacles,
+            &c0,
+            &self.samples,
+            &(c0 + self.lo),
+            &(c0 + self.hi),
+            &mut c,
+        );
+        c
+    }
+}
+
 impl<const D: usize> Grid<D> {
     /// A grid of about `cells` cells per axis over the axes in `free`; every other axis `k` is
     /// collapsed to the span `fixed[k] = (lo, hi)`, and a cell's clearance is then that of the
     /// whole column over the span (sampled, less half the sample spacing, since distance is
     /// 1-Lipschitz). This is how a robot whose base moves only along some axes plans its path.
     pub fn new(scene: &Scene<D>, cells: usize, free: &[usize], fixed: &[(f64, f64)]) -> Self {
+        let (mut g, columns) = Self::layout(scene, cells, free, fixed);
+        let raw: Vec<f64> = (0..g.clearance.len())
+            .map(|idx| columns.clearance(&g, scene, idx, f64::INFINITY, &scene.obstacles, true))
+            .collect();
+        g.set_clearance(&raw, columns.slack);
+        g
+    }
+
+    /// [`Grid::new`], taken from a grid of the same layout made earlier in this process for
+    /// the same scene or for one with fewer obstacles (the scene's first ones, as a scene
+    /// that gains obstacles has them: a box seen on the way, a regrowth): each cell's clearance
+    /// is then the smaller of the earlier one and that to the new obstacles alone, the same
+    /// numbers as [`Grid::new`] (a minimum over obstacles, in any order). A regrowth's grid
+    /// then costs its new obstacles, not every cell against every obstacle again (2 ms of the
+    /// 6 ms of a regrowth in `mra3d_cloud`).
+    pub fn cached(scene: &Scene<D>, cells: usize, free: &[usize], fixed: &[(f64, f64)]) -> Self {
+        let (mut g, columns) = Self::layout(scene, cells, free, fixed);
+        let mut key = cache::Key::of(scene, cells, free, fixed);
+        let (known, earlier) = cache::lookup(&mut key);
+        let raw: Vec<f64> = match earlier {
+            Some(mut raw) => {
+                let new = &scene.obstacles[known..];
+                if !new.is_empty() {
+                    for (idx, c) in raw.iter_mut().enumerate() {
+                        *c = columns.clearance(&g, scene, idx, *c, new, false);
+                    }
+                }
+                raw
+            }
+            None => (0..g.clearance.len())
+                .map(|idx| columns.clearance(&g, scene, idx, f64::INFINITY, &scene.obstacles, true))
+                .collect(),
+        };
+        if key.is_new() {
+            cache::store(key, &raw);
+        }
+        g.set_clearance(&raw, columns.slack);
+        g
+    }
+
+    /// The cells of a grid (their clearances still 0) and the columns they are scored over.
+    fn layout(
+        scene: &Scene<D>,
+        cells: usize,
+        free: &[usize],
+        fixed: &[(f64, f64)],
+    ) -> (Self, Columns<D>) {
         let size = scene.upper - scene.lower;
         let cells = cells.max(1);
         // the cell side along the free axes; with none free (a fixed base) the columns' own
@@ -76,26 +163,36 @@ impl<const D: usize> Grid<D> {
             samples = next;
         }
         let total: usize = dims.iter().product();
-        let mut g = Grid {
+        let g = Grid {
             dims,
             cell,
             origin,
             clearance: vec![0.0; total],
         };
         // the samples' bounding box (a column's extent about its centre)
-        let (s_lo, s_hi) = samples.iter().fold(
+        let (lo, hi) = samples.iter().fold(
             (
                 Vector::<D>::repeat(f64::INFINITY),
                 Vector::<D>::repeat(f64::NEG_INFINITY),
             ),
             |(lo, hi), o| (lo.inf(o), hi.sup(o)),
         );
-        for idx in 0..total {
-            let c0 = g.center(idx);
-            let c = g.column_clearance(scene, &c0, &samples, &(c0 + s_lo), &(c0 + s_hi));
-            g.clearance[idx] = c - slack;
+        (
+            g,
+            Columns {
+                samples,
+                lo,
+                hi,
+                slack,
+            },
+        )
+    }
+
+    /// Each cell's clearance: its column's, less the sampling's slack.
+    fn set_clearance(&mut self, raw: &[f64], slack: f64) {
+        for (c, r) in self.clearance.iter_mut().zip(raw) {
+            *c = r - slack;
         }
-        g
     }
 
     /// The smallest lower bound on the distance to every obstacle and workspace face over
@@ -105,6 +202,7 @@ impl<const D: usize> Grid<D> {
     /// far are passed for the whole column at once (the same minimum as asking every point
     /// about every obstacle: 20 obstacles a point had their facets asked in
     /// `mra3d_cloud`, a third of planning there).
+    #[cfg(test)]
     fn column_clearance(
         &self,
         scene: &Scene<D>,
@@ -113,21 +211,41 @@ impl<const D: usize> Grid<D> {
         lo: &Vector<D>,
         hi: &Vector<D>,
     ) -> f64 {
+        let mut c = self.faces_clearance(scene, c0);
+        Self::obstacles_clearance(&scene.obstacles, c0, samples, lo, hi, &mut c);
+        c
+    }
+
+    /// The distance from `c0` to the workspace faces across the axes the path moves along (a
+    /// collapsed axis is the base's fixed coordinate: its distance to the floor is not room
+    /// to move in); the samples differ only along collapsed axes, so this is the column's.
+    fn faces_clearance(&self, scene: &Scene<D>, c0: &Vector<D>) -> f64 {
         let mut c = f64::INFINITY;
-        // workspace faces across the axes the path moves along (a collapsed axis is the
-        // base's fixed coordinate: its distance to the floor is not room to move in); the
-        // samples differ only along collapsed axes, so this is the column's
         for k in 0..D {
             if self.dims[k] > 1 {
                 c = c.min(c0[k] - scene.lower[k]).min(scene.upper[k] - c0[k]);
             }
         }
-        for ob in &scene.obstacles {
+        c
+    }
+
+    /// Lowers `c` to the column's clearance bound from `obstacles` where that is smaller
+    /// (see [`Self::column_clearance`]; an obstacle is passed when it cannot lower `c`, so the
+    /// result does not depend on where `c` started from above it).
+    fn obstacles_clearance(
+        obstacles: &[crate::scene::Obstacle<D>],
+        c0: &Vector<D>,
+        samples: &[Vector<D>],
+        lo: &Vector<D>,
+        hi: &Vector<D>,
+        c: &mut f64,
+    ) {
+        for ob in obstacles {
             let mut gap: f64 = 0.0;
             for k in 0..D {
                 gap = gap.max(ob.lower[k] - hi[k]).max(lo[k] - ob.upper[k]);
             }
-            if gap >= c {
+            if gap >= *c {
                 continue;
             }
             for o in samples {
@@ -137,13 +255,12 @@ impl<const D: usize> Grid<D> {
                 for k in 0..D {
                     bb = bb.max(ob.lower[k] - p[k]).max(p[k] - ob.upper[k]);
                 }
-                if bb >= c {
+                if bb >= *c {
                     continue;
                 }
-                c = c.min(ob.polytope.max_violation(&p).max(bb));
+                *c = c.min(ob.polytope.max_violation(&p).max(bb));
             }
         }
-        c
     }
 
     fn coords(&self, idx: usize) -> [usize; 3] {
@@ -345,6 +462,53 @@ mod tests {
         assert!(g.clearance.iter().all(|c| !c.is_nan()));
         let flat = [(0.5e-3, 0.5e-3), (0.5e-3, 0.5e-3), (50.0, 50.0)];
         assert_eq!(Grid::new(&s, 40, &[], &flat).clearance.len(), 1);
+    }
+
+    /// A scene that gains boxes (one at a time, then three at once, then one moved: not an
+    /// extension) gets from the cache the very grid [`Grid::new`] makes, bit for bit, on a
+    /// driven plane with a collapsed height (mra3d's layout) and in 2D.
+    #[test]
+    fn a_cached_grid_is_the_grid_made_afresh() {
+        let mut rng = crate::rng::SplitMix::new(7);
+        let (lo, hi) = (Vector::<3>::zeros(), Vector::<3>::new(8.0, 5.0, 3.0));
+        let mut s = Scene::<3>::new(lo, hi).unwrap();
+        let add = |s: &mut Scene<3>, rng: &mut crate::rng::SplitMix| {
+            let c = Vector::<3>::from_fn(|k, _| rng.range(0.5, hi[k] - 0.5));
+            let h = Vector::<3>::from_fn(|_, _| rng.range(0.05, 0.4));
+            s.add_box(c - h, c + h, "box").unwrap();
+        };
+        for _ in 0..15 {
+            add(&mut s, &mut rng);
+        }
+        let spans = [(0.0, 8.0), (0.0, 5.0), (0.3, 1.9)];
+        let same = |s: &Scene<3>| {
+            let fresh = Grid::new(s, 33, &[0, 1], &spans);
+            let cached = Grid::cached(s, 33, &[0, 1], &spans);
+            assert_eq!(cached.dims, fresh.dims);
+            assert_eq!(cached.clearance, fresh.clearance);
+        };
+        same(&s);
+        for _ in 0..3 {
+            add(&mut s, &mut rng);
+            same(&s);
+        }
+        for _ in 0..3 {
+            add(&mut s, &mut rng);
+        }
+        same(&s);
+        // the last box replaced by another: as many obstacles, not the same ones
+        s.obstacles.pop();
+        add(&mut s, &mut rng);
+        same(&s);
+        let mut flat = Scene::<2>::new(Vector::<2>::zeros(), Vector::<2>::new(6.0, 4.0)).unwrap();
+        for k in 0..6 {
+            let c = Vector::<2>::new(0.8 + 0.8 * k as f64, 2.0);
+            flat.add_box(c.add_scalar(-0.2), c.add_scalar(0.2), "box")
+                .unwrap();
+            let fresh = Grid::new(&flat, 50, &[0, 1], &[(0.0, 6.0), (0.0, 4.0)]);
+            let cached = Grid::cached(&flat, 50, &[0, 1], &[(0.0, 6.0), (0.0, 4.0)]);
+            assert_eq!(cached.clearance, fresh.clearance);
+        }
     }
 
     /// Random box fields and columns of points: the column's clearance, with whole obstacles

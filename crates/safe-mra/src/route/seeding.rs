@@ -169,7 +169,7 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
         };
         let mut last_err = None;
         let mut any_path = false;
-        let mut grid = Grid::new(g.scene, cells, &self.driven, &fixed);
+        let mut grid = Grid::cached(g.scene, cells, &self.driven, &fixed);
         loop {
             let hcell = self
                 .driven
@@ -226,7 +226,7 @@ impl<const D: usize, R: Kinematics<D>> Seeder<'_, '_, D, R> {
                 break;
             }
             cells *= 2;
-            grid = Grid::new(self.graph.scene, cells, &self.driven, &fixed);
+            grid = Grid::cached(self.graph.scene, cells, &self.driven, &fixed);
         }
         if !any_path {
             return Err(PlanError::Unreachable {
