@@ -292,7 +292,11 @@ impl<const D: usize> TransitionSolver<D> {
         let mut trial = init.clone();
         let margin = settings.margin;
         self.self_offset = margin - SELF_MARGIN;
-        // Phase 1: maximize tau = min barrier.
+        // Phase 1: maximize tau = min barrier. Each QP of a phase is warm-started from the
+        // last one's active set (hints of which rows to add first: the dual active-set method
+        // is exact whichever violated row it adds, and consecutive linearizations mostly keep
+        // their active rows); a phase starts afresh.
+        self.qp.reset_warm_start();
         let mut h = self.min_barrier(robot, &q, ells);
         let mut trust = settings.trust;
         let mut it = 0;
@@ -315,7 +319,6 @@ impl<const D: usize> TransitionSolver<D> {
             let p = Problem::new(&self.target[..m + 1], &self.a, &self.b)
                 .with_weights(&self.weights[..m + 1])
                 .with_bounds(&self.lo[..m + 1], &self.hi[..m + 1]);
-            self.qp.reset_warm_start();
             match self.qp.solve(&p, &mut self.step[..m + 1]) {
                 Ok(Status::Optimal) => {}
                 _ => return Err(NoTransition { best_barrier: h }),
@@ -342,6 +345,7 @@ impl<const D: usize> TransitionSolver<D> {
             }
         }
         // Phase 2: move towards the reference, staying feasible.
+        self.qp.reset_warm_start();
         let mut trust = settings.trust;
         for _ in 0..settings.max_iterations {
             if trust < 1e-7 {
@@ -377,7 +381,6 @@ impl<const D: usize> TransitionSolver<D> {
             self.trust_box(robot, &q, n1, trust);
             let p = Problem::new(&self.target[..m], &self.a, &self.b)
                 .with_bounds(&self.lo[..m], &self.hi[..m]);
-            self.qp.reset_warm_start();
             match self.qp.solve(&p, &mut self.step[..m]) {
                 Ok(Status::Optimal) => {}
                 _ => {
