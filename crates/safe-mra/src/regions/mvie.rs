@@ -62,11 +62,6 @@ const fn tri_index<const D: usize>() -> ([(usize, usize); 6], usize) {
     (idx, n)
 }
 
-/// The entries of `L` among the unknowns, for `D`.
-const fn lower_count<const D: usize>() -> usize {
-    D * (D + 1) / 2
-}
-
 struct Problem<'a, const D: usize> {
     poly: &'a Polytope<D>,
 }
@@ -87,12 +82,12 @@ impl<const D: usize> Problem<'_, D> {
     /// most of the line search's time.
     fn value(&self, x: &[f64; PMAX], t: f64) -> Option<f64> {
         let (l, d) = self.unpack(x);
-        let mut diag = 1.0;
+        let mut diag = LogSum::new();
         for k in 0..D {
             if !(l[(k, k)] > 0.0) {
                 return None;
             }
-            diag *= l[(k, k)];
+            diag.add(l[(k, k)]);
         }
         let mut logs = LogSum::new();
         for (a, b) in self.poly.normals.iter().zip(&self.poly.offsets) {
@@ -102,7 +97,7 @@ impl<const D: usize> Problem<'_, D> {
             }
             logs.add(s);
         }
-        Some(-t * diag.ln() - logs.total())
+        Some(-t * diag.total() - logs.total())
     }
 
     /// Gradient and Hessian of the barrier at `x` (inside the domain).
@@ -212,7 +207,7 @@ fn newton_direction<const D: usize>(
     g: &[f64; PMAX],
     dx: &mut [f64; PMAX],
 ) -> bool {
-    let np = const { lower_count::<D>() + D };
+    let np = const { tri_index::<D>().1 + D };
     let mut c = [[0.0; PMAX]; PMAX];
     for j in 0..np {
         let mut s = h[j][j];
@@ -393,7 +388,7 @@ fn follow<const D: usize>(
     mut t: f64,
     settings: &MvieSettings,
 ) -> Result<([f64; PMAX], f64, usize)> {
-    let np = const { lower_count::<D>() + D };
+    let np = const { tri_index::<D>().1 + D };
     let m = pb.poly.len();
     let (mut g, mut h) = ([0.0; PMAX], [[0.0; PMAX]; PMAX]);
     let mut dx = [0.0; PMAX];

@@ -35,6 +35,14 @@ struct Columns<const D: usize> {
 }
 
 impl<const D: usize> Columns<D> {
+    /// Every cell's column clearance from the workspace faces and all of `scene`'s obstacles
+    /// (before the slack).
+    fn every_cell(&self, g: &Grid<D>, scene: &Scene<D>) -> Vec<f64> {
+        (0..g.clearance.len())
+            .map(|idx| self.clearance(g, scene, idx, f64::INFINITY, &scene.obstacles, true))
+            .collect()
+    }
+
     /// Cell `idx`'s column clearance from `obstacles` (and the workspace faces when `faces`),
     /// or `start` where that is smaller.
     fn clearance(
@@ -70,9 +78,7 @@ impl<const D: usize> Grid<D> {
     /// 1-Lipschitz). This is how a robot whose base moves only along some axes plans its path.
     pub fn new(scene: &Scene<D>, cells: usize, free: &[usize], fixed: &[(f64, f64)]) -> Self {
         let (mut g, columns) = Self::layout(scene, cells, free, fixed);
-        let raw: Vec<f64> = (0..g.clearance.len())
-            .map(|idx| columns.clearance(&g, scene, idx, f64::INFINITY, &scene.obstacles, true))
-            .collect();
+        let raw = columns.every_cell(&g, scene);
         g.set_clearance(&raw, columns.slack);
         g
     }
@@ -98,9 +104,7 @@ impl<const D: usize> Grid<D> {
                 }
                 raw
             }
-            None => (0..g.clearance.len())
-                .map(|idx| columns.clearance(&g, scene, idx, f64::INFINITY, &scene.obstacles, true))
-                .collect(),
+            None => columns.every_cell(&g, scene),
         };
         if key.is_new() {
             cache::store(key, &raw);
