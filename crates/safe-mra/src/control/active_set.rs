@@ -55,14 +55,22 @@ pub(crate) struct ActiveSet<I> {
     k: usize,
     ids: Vec<I>,
     prev: Vec<I>,
-    /// active rows `a_s` (k x n, row-major) and `W^{-1} a_s`
+    /// A pool of `n + 1` rows `a` and `W^{-1} a` (each n long). Active row `s` is in slot
+    /// `slot[s]`; slot `slot[k]` holds the row being added (`a_p`), written there by the
+    /// oracle, so adding it moves no numbers and removing a row moves only slot indices.
     rows: Vec<f64>,
     wrows: Vec<f64>,
+    slot: Vec<usize>,
     rhs: Vec<f64>,
     /// `a_s . K` per active row (its part of the face multipliers, fixed while it is active)
     ak: Vec<f64>,
     lam: Vec<f64>,
     lam0: Vec<f64>,
+    /// `L^{-1} (b_S - A_S K)`, the forward half of `lambda0`'s solve; its first `y_valid`
+    /// entries belong to the current factor (row `i` of a forward substitution depends only on
+    /// the factor's rows up to `i`, which adding a row leaves alone)
+    y: Vec<f64>,
+    y_valid: usize,
     gram: Vec<f64>,
     chol: Vec<f64>,
     /// `1 / chol[i][i]`: the substitutions multiply by it (a division's latency, chained
@@ -70,11 +78,11 @@ pub(crate) struct ActiveSet<I> {
     inv_diag: Vec<f64>,
     /// `sqrt(G_ss) = |a_s|_W` per active row (the multiplier bound's force scale)
     norms: Vec<f64>,
+    /// `c = A_S W^{-1} a_p`, `d = L^{-1} c` (the new row of the factor if `p` joins) and
+    /// `r = G^{-1} c`
     c: Vec<f64>,
+    d: Vec<f64>,
     r: Vec<f64>,
-    z: Vec<f64>,
-    ap: Vec<f64>,
-    apw: Vec<f64>,
     winv: Vec<f64>,
     iterations: usize,
     /// `lam0` belongs to the current active set.
@@ -90,21 +98,22 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             k: 0,
             ids: Vec::with_capacity(n),
             prev: Vec::with_capacity(n),
-            rows: vec![0.0; n * n],
-            wrows: vec![0.0; n * n],
+            rows: vec![0.0; (n + 1) * n],
+            wrows: vec![0.0; (n + 1) * n],
+            slot: (0..=n).collect(),
             rhs: vec![0.0; n],
             ak: vec![0.0; n],
             lam: vec![0.0; n],
             lam0: vec![0.0; n],
+            y: vec![0.0; n],
+            y_valid: 0,
             gram: vec![0.0; n * n],
             chol: vec![0.0; n * n],
             inv_diag: vec![0.0; n],
             norms: vec![0.0; n],
             c: vec![0.0; n],
+            d: vec![0.0; n],
             r: vec![0.0; n],
-            z: vec![0.0; n],
-            ap: vec![0.0; n],
-            apw: vec![0.0; n],
             winv: vec![1.0; n],
             iterations: 0,
             lam0_valid: false,
@@ -137,18 +146,13 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         a.iter().zip(b).map(|(x, y)| x * y).sum()
     }
 
-    /// Cholesky factor of the leading k x k Gram block into `chol`; false if not positive
-    /// definite.
-    fn factor(&mut self) -> bool {
-        self.factor_from(0)
-    }
-
-    /// [`factor`](Self::factor) with rows `0..from` of the factor kept: row `i` of a Cholesky
-    /// factor depends only on the Gram matrix's first `i + 1` rows and the factor's rows
+    /// The Cholesky factor of the leading k x k Gram block into `chol`, rows `0..from` of it
+    /// kept; false if not positive definite. Row `i` of a Cholesky factor depends only on the Gram matrix's first `i + 1` rows and the factor's rows
     /// before it, so after appending a constraint only the last row is new, and after
     /// removing one only the rows from it on (the same numbers as factoring afresh).
     fn factor_from(&mut self, from: usize) -> bool {
         let (n, k) = (self.n, self.k);
+        self.y_valid = self.y_valid.min(from);
         for i in from..k {
             for j in 0..=i {
                 let mut s = self.gram[i * n + j];
@@ -159,9 +163,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     if !(s > 0.0) {
                         return false;
                     }
-                    let d = s.sqrt();
-                    self.chol[i * n + i] = d;
-                    self.inv_diag[i] = 1.0 / d;
+                    self.set_diagonal(i, s);
                 } else {
                     self.chol[i * n + j] = s * self.inv_diag[j];
                 }
@@ -170,21 +172,45 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         true
     }
 
+    fn set_diagonal(&mut self, i: usize, square: f64) {
+        let d = square.sqrt();
+        self.chol[i * self.n + i] = d;
+        self.inv_diag[i] = 1.0 / d;
+    }
+
     /// The factor after [`push`](Self::push): its last row only.
     fn factor_last(&mut self) -> bool {
         self.factor_from(self.k.saturating_sub(1))
     }
 
-    /// `x = G^{-1} x` in place (first k entries) with the Cholesky factor and its inverse
-    /// diagonal.
-    fn chol_solve(chol: &[f64], inv_diag: &[f64], n: usize, k: usize, x: &mut [f64]) {
-        for i in 0..k {
+    /// The factor's last row after [`push`](Self::push) of the constraint whose `d = L^{-1} c`
+    /// the iteration has just solved for: that is the row's off-diagonal part, and
+    /// `curv = a_p^T W^{-1} a_p - |d|^2` its squared diagonal. The same operations in the same
+    /// order as [`factor_last`](Self::factor_last), so the same numbers, without doing them
+    /// twice.
+    fn factor_last_from_d(&mut self, curv: f64) -> bool {
+        let (n, i) = (self.n, self.k - 1);
+        self.chol[i * n..i * n + i].copy_from_slice(&self.d[..i]);
+        if !(curv > 0.0) {
+            return false;
+        }
+        self.set_diagonal(i, curv);
+        true
+    }
+
+    /// `x = L^{-1} x` for entries `from..k` (the entries before `from` already solved).
+    fn forward(chol: &[f64], inv_diag: &[f64], n: usize, from: usize, k: usize, x: &mut [f64]) {
+        for i in from..k {
             let mut s = x[i];
             for l in 0..i {
                 s -= chol[i * n + l] * x[l];
             }
             x[i] = s * inv_diag[i];
         }
+    }
+
+    /// `x = L^{-T} x` (first k entries).
+    fn backward(chol: &[f64], inv_diag: &[f64], n: usize, k: usize, x: &mut [f64]) {
         for i in (0..k).rev() {
             let mut s = x[i];
             for l in i + 1..k {
@@ -194,40 +220,60 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         }
     }
 
-    /// Appends constraint `id` with row `ap` (already in `self.ap`), `W^{-1} a` in `self.apw`,
-    /// right-hand side `b` and multiplier `mu`, filling its Gram row (taken from `self.c`, where
-    /// the iteration has just computed `A_S W^{-1} a_p`, when `c_is_gram_row`).
+    /// Where the row of active constraint `s` (or, for `s = k`, of the one being added) starts
+    /// in the pools.
+    #[inline]
+    fn at(&self, s: usize) -> usize {
+        self.slot[s] * self.n
+    }
+
+    /// Asks the oracle for constraint `id`'s row into the slot of the row being added, with
+    /// its `W^{-1} a`; returns `b`.
+    fn load_row<O: Oracle<Id = I>>(&mut self, oracle: &mut O, id: I) -> Option<f64> {
+        let (n, o) = (self.n, self.at(self.k));
+        let b = oracle.row(id, &mut self.rows[o..o + n])?;
+        for j in 0..n {
+            self.wrows[o + j] = self.rows[o + j] * self.winv[j];
+        }
+        Some(b)
+    }
+
+    /// Appends constraint `id`, whose row [`load_row`](Self::load_row) has put in place, with
+    /// right-hand side `b` and multiplier `mu`, filling its Gram row (taken from `self.c`,
+    /// where the iteration has just computed `A_S W^{-1} a_p`, when `c_is_gram_row`).
     fn push(&mut self, id: I, b: f64, mu: f64, target: &[f64], c_is_gram_row: bool) {
         let (n, k) = (self.n, self.k);
-        self.rows[k * n..(k + 1) * n].copy_from_slice(&self.ap[..n]);
-        self.wrows[k * n..(k + 1) * n].copy_from_slice(&self.apw[..n]);
+        let o = self.at(k);
         for s in 0..k {
             let g = if c_is_gram_row {
                 self.c[s]
             } else {
-                Self::dot(&self.wrows[s * n..(s + 1) * n], &self.ap[..n])
+                let w = self.at(s);
+                Self::dot(&self.wrows[w..w + n], &self.rows[o..o + n])
             };
             self.gram[k * n + s] = g;
             self.gram[s * n + k] = g;
         }
-        let g = Self::dot(&self.ap[..n], &self.apw[..n]);
+        let g = Self::dot(&self.rows[o..o + n], &self.wrows[o..o + n]);
         self.gram[k * n + k] = g;
         self.norms[k] = g.sqrt();
         self.ids.push(id);
         self.rhs[k] = b;
-        self.ak[k] = Self::dot(&self.ap[..n], &target[..n]);
+        self.ak[k] = Self::dot(&self.rows[o..o + n], &target[..n]);
         self.lam[k] = mu;
         self.k = k + 1;
         self.lam0_valid = false;
     }
 
-    /// Removes active constraint `pos` and refactors.
+    /// Removes active constraint `pos` and refactors. Its slot becomes the one after the
+    /// active rows' (the row being added, if any, moves down with them).
     fn remove(&mut self, pos: usize) -> bool {
         let (n, k) = (self.n, self.k);
         self.ids.remove(pos);
+        let freed = self.slot[pos];
+        self.slot.copy_within(pos + 1..=k, pos);
+        self.slot[k] = freed;
         for s in pos..k - 1 {
-            self.rows.copy_within((s + 1) * n..(s + 2) * n, s * n);
-            self.wrows.copy_within((s + 1) * n..(s + 2) * n, s * n);
             self.rhs[s] = self.rhs[s + 1];
             self.ak[s] = self.ak[s + 1];
             self.lam[s] = self.lam[s + 1];
@@ -254,8 +300,8 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         let n = self.n;
         u[..n].copy_from_slice(&target[..n]);
         for s in 0..self.k {
-            let l = self.lam[s];
-            for (ui, w) in u.iter_mut().zip(&self.wrows[s * n..(s + 1) * n]) {
+            let (l, w) = (self.lam[s], self.at(s));
+            for (ui, w) in u.iter_mut().zip(&self.wrows[w..w + n]) {
                 *ui += l * w;
             }
         }
@@ -270,12 +316,9 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 break;
             }
             let id = self.prev[pi];
-            let Some(b) = oracle.row(id, &mut self.ap[..n]) else {
+            let Some(b) = self.load_row(oracle, id) else {
                 continue;
             };
-            for j in 0..n {
-                self.apw[j] = self.ap[j] * self.winv[j];
-            }
             self.push(id, b, 0.0, target, false);
             if !self.factor_last() {
                 // dependent on the rows before it
@@ -330,9 +373,11 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         self.ids.clear();
         self.iterations = 0;
         self.lam0_valid = false;
+        self.y_valid = 0;
         if !self.prev.is_empty() && !self.warm_start(oracle, target) {
             self.k = 0;
             self.ids.clear();
+            self.y_valid = 0;
         }
         self.primal(target, u);
         let out = self.iterate(oracle, target, u);
@@ -345,17 +390,20 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
 
     /// `lambda0 = G^{-1} (b_S - A_S K)`: the multipliers of the face of the active set, solved
     /// afresh (no drift from incremental updates; each `a_s . K` is computed once, when `s`
-    /// joins).
+    /// joins). Only the forward entries of rows that joined since the last solve are new.
     fn face_multipliers(&mut self) {
         if self.lam0_valid {
             return;
         }
         self.lam0_valid = true;
         let (n, k) = (self.n, self.k);
-        for s in 0..k {
-            self.lam0[s] = self.rhs[s] - self.ak[s];
+        for s in self.y_valid..k {
+            self.y[s] = self.rhs[s] - self.ak[s];
         }
-        Self::chol_solve(&self.chol, &self.inv_diag, n, k, &mut self.lam0);
+        Self::forward(&self.chol, &self.inv_diag, n, self.y_valid, k, &mut self.y);
+        self.y_valid = k;
+        self.lam0[..k].copy_from_slice(&self.y[..k]);
+        Self::backward(&self.chol, &self.inv_diag, n, k, &mut self.lam0);
     }
 
     /// The Goldfarb-Idnani iteration. Every primal point is recomputed from the active set and
@@ -381,13 +429,11 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
             let Some((p, _)) = oracle.most_violated(u, &self.ids) else {
                 return Outcome::Optimal;
             };
-            let Some(bp) = oracle.row(p, &mut self.ap[..n]) else {
+            let Some(bp) = self.load_row(oracle, p) else {
                 return Outcome::NumericalFailure;
             };
-            for j in 0..n {
-                self.apw[j] = self.ap[j] * self.winv[j];
-            }
-            let app = Self::dot(&self.ap[..n], &self.apw[..n]);
+            let o = self.at(self.k);
+            let app = Self::dot(&self.rows[o..o + n], &self.wrows[o..o + n]);
             if !(app > 0.0) {
                 // a zero row that is violated: 0 >= b > 0
                 return Outcome::Infeasible(p);
@@ -404,13 +450,18 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                     return Outcome::IterationLimit;
                 }
                 let k = self.k;
+                // `a_p`'s slot moves down when a row before it is removed
+                let o = self.at(k);
                 self.face_multipliers();
-                // c = A_S W^{-1} a_p, r = G^{-1} c, z = W^{-1} (a_p - A_S^T r)
+                // c = A_S W^{-1} a_p, d = L^{-1} c, r = G^{-1} c
                 for s in 0..k {
-                    self.c[s] = Self::dot(&self.rows[s * n..(s + 1) * n], &self.apw[..n]);
-                    self.r[s] = self.c[s];
+                    let w = self.at(s);
+                    self.c[s] = Self::dot(&self.rows[w..w + n], &self.wrows[o..o + n]);
                 }
-                Self::chol_solve(&self.chol, &self.inv_diag, n, k, &mut self.r);
+                self.d[..k].copy_from_slice(&self.c[..k]);
+                Self::forward(&self.chol, &self.inv_diag, n, 0, k, &mut self.d);
+                self.r[..k].copy_from_slice(&self.d[..k]);
+                Self::backward(&self.chol, &self.inv_diag, n, k, &mut self.r);
                 for s in 0..k {
                     self.lam[s] = self.lam0[s] - mu * self.r[s];
                 }
@@ -419,14 +470,13 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 if (0..k).any(|s| self.lam[s] * self.norms[s] > scale) || mu * app_norm > scale {
                     return Outcome::Infeasible(p);
                 }
-                self.z[..n].copy_from_slice(&self.apw[..n]);
+                // a_p^T z for the primal direction z = W^{-1} (a_p - A_S^T r): the Schur
+                // complement `a_p^T W^{-1} a_p - |d|^2`, which is also the factor's next
+                // diagonal squared
+                let mut curv = app;
                 for s in 0..k {
-                    let rs = self.r[s];
-                    for (zj, w) in self.z.iter_mut().zip(&self.wrows[s * n..(s + 1) * n]) {
-                        *zj -= rs * w;
-                    }
+                    curv -= self.d[s] * self.d[s];
                 }
-                let curv = Self::dot(&self.ap[..n], &self.z[..n]);
                 // dual step length to the first active multiplier that reaches zero
                 let mut t1 = f64::INFINITY;
                 let mut drop = usize::MAX;
@@ -450,7 +500,7 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                         self.primal_with(target, mu, u);
                     }
                     u_on_face = mu == 0.0;
-                    let slack = Self::dot(&self.ap[..n], &u[..n]) - bp;
+                    let slack = Self::dot(&self.rows[o..o + n], &u[..n]) - bp;
                     (-slack / curv).max(0.0)
                 };
                 if t1.is_infinite() && t2.is_infinite() {
@@ -459,16 +509,14 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
                 let t = t1.min(t2);
                 if t2 <= t1 {
                     self.push(p, bp, mu + t, target, true);
-                    if self.factor_last() {
+                    if self.factor_last_from_d(curv) {
                         break;
                     }
-                    // numerically dependent after all: undo and take the dual step instead
+                    // numerically dependent after all: undo (the rows before it are
+                    // untouched) and take the dual step instead
                     self.ids.pop();
                     self.k -= 1;
                     self.lam0_valid = false;
-                    if !self.factor() {
-                        return Outcome::NumericalFailure;
-                    }
                     force_dependent = true;
                     continue;
                 }
@@ -489,10 +537,12 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         }
     }
 
-    /// `u = K + W^{-1} (A_S^T lambda + mu a_p)` with the current `lambda` and `p` in `apw`.
+    /// `u = K + W^{-1} (A_S^T lambda + mu a_p)` with the current `lambda` and `p` in the slot
+    /// after the active rows.
     fn primal_with(&self, target: &[f64], mu: f64, u: &mut [f64]) {
         self.primal(target, u);
-        for (uj, w) in u.iter_mut().zip(&self.apw[..self.n]) {
+        let o = self.at(self.k);
+        for (uj, w) in u.iter_mut().zip(&self.wrows[o..o + self.n]) {
             *uj += mu * w;
         }
     }

@@ -585,12 +585,9 @@ impl<const D: usize> AnyDim<D> for Serial {
         }
         let mut omega = Vector3::zeros();
         let mut o_prev = st.col_c[self.joints.len()];
-        let mut next = 0;
         let np = self.points.len();
-        while next < np && self.points[next].frame == 0 {
-            out[next] = from3(&v);
-            next += 1;
-        }
+        let (out, points) = (&mut out[..np], &st.points[..np]);
+        out[self.frame_points(0)].fill(from3(&v));
         for (k, j) in self.joints.iter().enumerate() {
             let o = st.col_c[k];
             v += omega.cross(&(o - o_prev));
@@ -600,10 +597,9 @@ impl<const D: usize> AnyDim<D> for Serial {
                 JointKind::Prismatic => v += st.col_a[k] * rate,
             }
             o_prev = o;
-            while next < np && self.points[next].frame == k + 1 {
-                let x = to3(&st.points[next]);
-                out[next] = from3(&(v + omega.cross(&(x - o))));
-                next += 1;
+            let frame = self.frame_points(k + 1);
+            for (vi, x) in out[frame.clone()].iter_mut().zip(&points[frame]) {
+                *vi = from3(&(v + omega.cross(&(to3(x) - o))));
             }
         }
     }
