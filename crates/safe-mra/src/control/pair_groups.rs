@@ -184,12 +184,6 @@ impl<const D: usize> PairGroups<D> {
         let (_, _, start, end) = self.spans[s];
         &self.order[start..end]
     }
-
-    /// How many pairs span `s` has.
-    pub(crate) fn span_len(&self, s: usize) -> usize {
-        let (_, _, start, end) = self.spans[s];
-        end - start
-    }
 }
 
 #[cfg(test)]

@@ -236,6 +236,16 @@ pub struct SelfCollision<const D: usize> {
     groups: PairGroups<D>,
 }
 
+/// What [`SelfCollision::pair_row`] found for a pair.
+enum PairRow<const D: usize> {
+    /// beyond the activation distance: no row
+    Far,
+    /// within it: its row
+    Near(ProvidedRow<D>),
+    /// a barrier that is not finite, or axes that cross: the filter stops
+    Undefined,
+}
+
 /// Scratch of [`SelfCollision::min_barrier_capped`]: the bodies' and the groups' balls.
 #[derive(Clone, Debug, Default)]
 pub struct PairScratch<const D: usize> {
@@ -361,29 +371,30 @@ impl<const D: usize> SelfCollision<D> {
         )
     }
 
-    /// Keeps pair `k`'s row if its barrier is within the activation distance (its balls first);
-    /// false when its barrier is not finite or its axes cross (no direction to push).
-    fn pair_row(&mut self, k: usize, points: &[Vector<D>]) -> bool {
+    /// Pair `k`'s row if its barrier is within the activation distance (its balls first);
+    /// [`PairRow::Undefined`] when its barrier is not finite or its axes cross (no direction
+    /// to push).
+    fn pair_row(&self, k: usize, points: &[Vector<D>]) -> PairRow<D> {
         let (i, j) = self.pairs[k];
         let ((cp, rp), (cq, rq)) = (&self.balls[i], &self.balls[j]);
         // far: |cp - cq| - rp - rq - margin + allowance > activation
         let reach = rp + rq + self.margin - self.allowance[k] + self.activation;
         let d2 = (cp - cq).norm_squared();
         if reach > 0.0 && d2 > reach * reach {
-            return true;
+            return PairRow::Far;
         }
         if !d2.is_finite() || !reach.is_finite() {
-            return false;
+            return PairRow::Undefined;
         }
         let (h, s, t, w, d) = self.pair_barrier(k, points);
         if !(h.is_finite() && d.is_finite()) {
-            return false;
+            return PairRow::Undefined;
         }
         if h > self.activation {
-            return true;
+            return PairRow::Far;
         }
         if !(d > 0.0) {
-            return false;
+            return PairRow::Undefined;
         }
         let n = w / d;
         let (bp, bq) = (self.bodies[i], self.bodies[j]);
@@ -393,8 +404,7 @@ impl<const D: usize> SelfCollision<D> {
         row.add(bp.b, n * s);
         row.add(bq.a, -n * (1.0 - t));
         row.add(bq.b, -n * t);
-        self.kept.push(row);
-        true
+        PairRow::Near(row)
     }
 
     /// A lower bound on pair `k`'s barrier from its bodies' bounding spheres `balls`.
@@ -541,25 +551,29 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
         // every body's bounding sphere once, then each pair's far test without a square root
         body_balls(&self.bodies, points, &mut self.balls);
         self.groups.update(&self.balls);
-        for s in self.groups.spans() {
+        let level = self.activation + self.margin;
+        // the groups are read while rows are kept: one borrow of the span's pairs, not a
+        // lookup of the span per pair
+        let groups = &self.groups;
+        for s in groups.spans() {
             // far: every pair's barrier is above the activation distance
-            if self.groups.apart(s, self.activation + self.margin) {
+            if groups.apart(s, level) {
                 continue;
             }
             let (mut current, mut far) = (usize::MAX, false);
-            let level = self.activation + self.margin;
-            for at in 0..self.groups.span_len(s) {
-                let k = self.groups.pairs_of(s)[at];
+            for &k in groups.pairs_of(s) {
                 let (i, j) = self.pairs[k];
                 if i != current {
                     current = i;
-                    far = self.groups.ball_apart(&self.balls[i], j, level);
+                    far = groups.ball_apart(&self.balls[i], j, level);
                 }
                 if far {
                     continue;
                 }
-                if !self.pair_row(k, points) {
-                    return false;
+                match self.pair_row(k, points) {
+                    PairRow::Far => {}
+                    PairRow::Near(row) => self.kept.push(row),
+                    PairRow::Undefined => return false,
                 }
             }
         }
