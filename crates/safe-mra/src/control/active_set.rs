@@ -13,6 +13,11 @@
 //! which constraint is most violated is asked of an [`Oracle`], which for the MRA CBF-QP answers
 //! with one `O(N_ep)` velocity pass (every slack is `grad H . v_i(u) + alpha H`).
 //!
+//! Adding a row `a_p` needs `r = G^{-1} c` with `c = A_S W^{-1} a_p` for the dual step; the
+//! forward half of that solve, `d = L^{-1} c`, is the factor's new row, and
+//! `a_p^T W^{-1} a_p - |d|^2` both the primal direction's curvature and the new diagonal
+//! squared, so the factor grows by what the step has already computed.
+//!
 //! Every iterate is dual feasible (`lambda >= 0`), and the first primal feasible one is optimal.
 //! A constraint that is violated but linearly dependent on the active rows, with no active
 //! constraint left to drop, proves infeasibility exactly as in the dense solver.
@@ -147,9 +152,10 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
     }
 
     /// The Cholesky factor of the leading k x k Gram block into `chol`, rows `0..from` of it
-    /// kept; false if not positive definite. Row `i` of a Cholesky factor depends only on the Gram matrix's first `i + 1` rows and the factor's rows
-    /// before it, so after appending a constraint only the last row is new, and after
-    /// removing one only the rows from it on (the same numbers as factoring afresh).
+    /// kept; false if not positive definite. Row `i` of a Cholesky factor depends only on the
+    /// Gram matrix's first `i + 1` rows and the factor's rows before it, so after appending a
+    /// constraint only the last row is new, and after removing one only the rows from it on
+    /// (the same numbers as factoring afresh).
     fn factor_from(&mut self, from: usize) -> bool {
         let (n, k) = (self.n, self.k);
         self.y_valid = self.y_valid.min(from);
