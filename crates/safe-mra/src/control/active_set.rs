@@ -553,3 +553,144 @@ impl<I: Copy + PartialEq> ActiveSet<I> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The solver against Clarabel (an interior-point method, `mra_qp::reference`) on dense
+    //! QPs built to stress the active set: duplicated and scaled copies of rows (dependent
+    //! rows), more violated rows than variables, weights, warm starts from another problem's
+    //! active set, and infeasible pairs of rows.
+    use super::*;
+    use crate::rng::SplitMix;
+    use mra_qp::{Problem, reference};
+
+    /// Explicit rows `a u >= b` (row-major, `n` columns).
+    struct Dense<'a> {
+        n: usize,
+        a: &'a [f64],
+        b: &'a [f64],
+    }
+
+    impl Oracle for Dense<'_> {
+        type Id = usize;
+        fn most_violated(&mut self, u: &[f64], active: &[usize]) -> Option<(usize, f64)> {
+            let mut worst: Option<(usize, f64)> = None;
+            for (r, (row, b)) in self.a.chunks_exact(self.n).zip(self.b).enumerate() {
+                let au: f64 = row.iter().zip(u).map(|(x, y)| x * y).sum();
+                let s = au - b;
+                let violated = s < -1e-11 * (1.0 + au.abs() + b.abs());
+                if violated && !active.contains(&r) && worst.is_none_or(|w| s < w.1) {
+                    worst = Some((r, s));
+                }
+            }
+            worst
+        }
+        fn row(&mut self, c: usize, row: &mut [f64]) -> Option<f64> {
+            let r = self.a.get(c * self.n..(c + 1) * self.n)?;
+            row.copy_from_slice(r);
+            Some(self.b[c])
+        }
+    }
+
+    /// A feasible problem: rows through a point `u0` (slack 0 for some, so they bind), with
+    /// copies and positive multiples of earlier rows among them.
+    fn problem(rng: &mut SplitMix, n: usize, rows: usize) -> (Vec<f64>, Vec<f64>) {
+        let u0: Vec<f64> = (0..n).map(|_| rng.range(-1.0, 1.0)).collect();
+        let mut a: Vec<f64> = Vec::with_capacity(rows * n);
+        let mut b = Vec::with_capacity(rows);
+        for r in 0..rows {
+            let row: Vec<f64> = if r > 0 && rng.uniform() < 0.3 {
+                // a copy of an earlier row, scaled: dependent on the active rows
+                let k = rng.int(0, r);
+                let s = if rng.uniform() < 0.5 {
+                    1.0
+                } else {
+                    rng.range(0.1, 10.0)
+                };
+                a[k * n..(k + 1) * n].iter().map(|v| v * s).collect()
+            } else {
+                (0..n).map(|_| rng.range(-1.0, 1.0)).collect()
+            };
+            let au0: f64 = row.iter().zip(&u0).map(|(x, y)| x * y).sum();
+            let slack = if rng.uniform() < 0.5 {
+                0.0
+            } else {
+                rng.range(0.0, 0.5)
+            };
+            a.extend_from_slice(&row);
+            b.push(au0 - slack);
+        }
+        (a, b)
+    }
+
+    fn check_against_clarabel(
+        qp: &mut ActiveSet<usize>,
+        a: &[f64],
+        b: &[f64],
+        target: &[f64],
+        w: Option<&[f64]>,
+        what: &str,
+    ) {
+        let n = target.len();
+        let mut u = vec![0.0; n];
+        let out = qp.solve(&mut Dense { n, a, b }, target, w, &mut u);
+        let p = Problem::new(target, a, b);
+        let p = match w {
+            Some(w) => p.with_weights(w),
+            None => p,
+        };
+        let r = reference::solve(&p);
+        let want = r
+            .solution
+            .unwrap_or_else(|| panic!("{what}: Clarabel {}", r.status));
+        assert_eq!(out, Outcome::Optimal, "{what}");
+        for (j, (x, y)) in u.iter().zip(&want).enumerate() {
+            assert!(
+                (x - y).abs() < 1e-6,
+                "{what}: u[{j}] {x} against Clarabel's {y}"
+            );
+        }
+        for (row, bi) in a.chunks_exact(n).zip(b) {
+            let au: f64 = row.iter().zip(&u).map(|(x, y)| x * y).sum();
+            assert!(au - bi > -1e-9 * (1.0 + bi.abs()), "{what}: a row violated");
+        }
+    }
+
+    #[test]
+    fn dependent_and_crowded_rows_solve_as_clarabel_does_cold_and_warm() {
+        let mut rng = SplitMix::new(24);
+        for case in 0..300 {
+            let n = rng.int(2, 9);
+            let rows = rng.int(1, 4 * n + 2);
+            let (a, b) = problem(&mut rng, n, rows);
+            // a target far out, so that many rows are violated at it
+            let target: Vec<f64> = (0..n).map(|_| rng.range(-6.0, 6.0)).collect();
+            let w: Vec<f64> = (0..n).map(|_| rng.range(0.2, 5.0)).collect();
+            let w = (case % 3 == 0).then_some(&w[..]);
+            let mut qp = ActiveSet::new(n);
+            check_against_clarabel(&mut qp, &a, &b, &target, w, &format!("case {case} cold"));
+            // warm: the same rows, another target, the last solve's active set loaded first
+            let near: Vec<f64> = target.iter().map(|t| t + rng.range(-2.0, 2.0)).collect();
+            check_against_clarabel(&mut qp, &a, &b, &near, w, &format!("case {case} warm"));
+        }
+    }
+
+    #[test]
+    fn contradicting_rows_are_infeasible() {
+        let mut rng = SplitMix::new(7);
+        for _ in 0..100 {
+            let n = rng.int(2, 7);
+            let (mut a, mut b) = problem(&mut rng, n, n);
+            // row 0 and its negation shifted: a u >= b0 and -a u >= -b0 + 1
+            let neg: Vec<f64> = a[..n].iter().map(|v| -v).collect();
+            a.extend_from_slice(&neg);
+            b.push(1.0 - b[0]);
+            let target: Vec<f64> = (0..n).map(|_| rng.range(-3.0, 3.0)).collect();
+            let mut u = vec![0.0; n];
+            let out =
+                ActiveSet::new(n).solve(&mut Dense { n, a: &a, b: &b }, &target, None, &mut u);
+            assert!(matches!(out, Outcome::Infeasible(_)), "{out:?}");
+            assert!(reference::solve(&Problem::new(&target, &a, &b)).infeasible);
+        }
+    }
+}
