@@ -6,13 +6,20 @@
 //!   collision element's convex hull (placed by the verifier's own forward kinematics, which
 //!   shares no code with the importer's chain) lies inside a fitted body of its link (placed by
 //!   the controller's kinematics).
-//! - **Tight**: the fitted bodies' total volume (summed, so overlaps count twice: an upper
-//!   bound on their union) against the collision elements' convex hulls' total volume
-//!   (computed by the `quickhull` crate), printed per robot (`cargo test fitted_bodies --
-//!   --nocapture`). Issue 19 asks for at most 1.5x; capsules of one to four slabs reach 1.7x
-//!   to 7.2x today (a short fat cylinder or a box is where a capsule wastes most), so the
-//!   assertion is the measured level, [`MAX_VOLUME_RATIO`], a guard against the fit getting
-//!   looser, not the goal.
+//! - **Tight**, two measures, printed per robot (`cargo test fitted_bodies -- --nocapture`):
+//!   - *summed*: the fitted bodies' total volume (overlaps count twice) over the elements'
+//!     hulls' total volume;
+//!   - *union*: the volume of the union of the fitted bodies over the volume of the union of
+//!     the hulls, both at the same configurations ([`union_volume`], exact volumes per shape and
+//!     a sampled overlap). This is the space the model takes beyond the robot's, and the
+//!     measure issue 19's 1.5x is read against.
+//!
+//!   Each is taken for the default fit (one to four capsules per element) and for
+//!   `[robot] max_excess` at the smallest of [`EXCESS_BOUNDS`] whose pieces fit in a robot's
+//!   edge points. The hulls are `parry3d-f64`'s, in `f64`.
+//!   The assertion is the measured level ([`MAX_VOLUME_RATIO`], [`MAX_UNION_RATIO`]), a guard
+//!   against the fit getting looser; the benchmark robots' bounded pieces must meet 1.5x
+//!   ([`bounded_excess_bodies_of_the_benchmark_robots_cover_every_hull`]).
 
 use nalgebra::Vector3;
 use safe_mra::import::fit::seg_dist;
@@ -22,9 +29,13 @@ use safe_mra::verify::geometry::TrueGeometry;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// The largest fitted-to-hull volume ratio a robot may have (measured: 7.19 for the iris
-/// quadrotor's boxes; the issue's goal is 1.5).
+/// The largest summed fitted-to-hull volume ratio a robot may have (measured: 7.19 for the
+/// iris quadrotor's boxes; the issue's goal is 1.5).
 const MAX_VOLUME_RATIO: f64 = 7.5;
+
+/// The largest ratio of the fitted bodies' union to the hulls' union a robot may have, with or
+/// without `max_excess` (measured: 6.53, the hextilt's thin arms at 1 cm; see BENCHMARKS.md).
+const MAX_UNION_RATIO: f64 = 7.5;
 
 /// Random configurations per robot.
 const CONFIGS: usize = 1000;
@@ -118,23 +129,28 @@ fn load(file: &Path, package_dirs: &[PathBuf], max_excess: Option<f64>) -> Optio
 
 /// The convex hull's volume of `vertices` swept by `radius`: exact for a ball or a capsule
 /// (one or two vertices), the hull's own volume otherwise (the elements with more vertices
-/// have radius 0).
+/// have radius 0), from [`Shape::hull`]'s tetrahedra.
 fn hull_volume(vertices: &[Vector3<f64>], radius: f64) -> f64 {
-    use std::f64::consts::PI;
-    let ball = 4.0 / 3.0 * PI * radius.powi(3);
-    match vertices {
-        [] => 0.0,
-        [_] => ball,
-        [a, b] => ball + PI * radius * radius * (a - b).norm(),
-        _ => {
-            let pts: Vec<glam::Vec3A> = vertices
-                .iter()
-                .map(|v| glam::Vec3A::new(v.x as f32, v.y as f32, v.z as f32))
-                .collect();
-            quickhull::ConvexTriangleMesh::try_from_points(&pts, None)
-                .map_or(0.0, |m| f64::from(m.volume()))
-        }
-    }
+    Shape::hull(vertices, radius, &nalgebra::Isometry3::identity()).map_or(0.0, |h| h.volume)
+}
+
+/// A convex hull's corners and the corners' indices of its triangles.
+type Hull = (Vec<Vector3<f64>>, Vec<[u32; 3]>);
+
+/// The convex hull of `vertices` by `parry3d-f64`: its corners and triangles, `None`
+/// for a flat or degenerate set. (The `quickhull` crate used before works in `f32`, left
+/// vertices up to 7 mm outside some of the meshes' hulls, and its `volume` sums the
+/// tetrahedra to the origin unsigned, which overstates every hull that does not hold the
+/// origin: a 23 x 4 x 1 cm box 7 cm off it came out 5.7 times its volume.)
+fn parry_hull(vertices: &[Vector3<f64>]) -> Option<Hull> {
+    use parry3d_f64::math::Vector3 as P;
+    let pts: Vec<P> = vertices.iter().map(|v| P::new(v.x, v.y, v.z)).collect();
+    let (corners, triangles) = parry3d_f64::transformation::try_convex_hull(&pts).ok()?;
+    let corners = corners
+        .iter()
+        .map(|c| Vector3::new(c.x, c.y, c.z))
+        .collect();
+    (triangles.len() >= 4).then_some((corners, triangles))
 }
 
 /// The vertices of `vertices`' convex hull (all of them where the hull cannot be built).
@@ -142,26 +158,191 @@ fn hull_vertices(vertices: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
     if vertices.len() < 8 {
         return vertices.to_vec();
     }
-    let pts: Vec<glam::Vec3A> = vertices
-        .iter()
-        .map(|v| glam::Vec3A::new(v.x as f32, v.y as f32, v.z as f32))
-        .collect();
-    match quickhull::ConvexTriangleMesh::try_from_points(&pts, None) {
-        // the hull's vertices are f32 copies: check the nearest original vertex to each, plus
-        // every original vertex within a micrometre of the hull's extent in some direction
-        Ok(m) => m
-            .vertices()
-            .iter()
-            .map(|h| {
-                let h = Vector3::new(f64::from(h.x), f64::from(h.y), f64::from(h.z));
-                *vertices
-                    .iter()
-                    .min_by(|a, b| (*a - h).norm().total_cmp(&(*b - h).norm()))
-                    .unwrap()
-            })
-            .collect(),
-        Err(_) => vertices.to_vec(),
+    match parry_hull(vertices) {
+        Some((corners, _)) => corners,
+        None => vertices.to_vec(),
     }
+}
+
+/// Configurations at which the unions' volumes are estimated (the largest ratio counts).
+const UNION_CONFIGS: usize = 3;
+
+/// Uniform samples per shape in [`union_volume`].
+const UNION_SAMPLES: usize = 4000;
+
+/// A convex set of the union estimator: a capsule (segment and radius) or a polytope (its
+/// faces' outward unit normals and offsets, `n . x <= c` inside), with its bounding box.
+struct Shape {
+    kind: ShapeKind,
+    lo: Vector3<f64>,
+    hi: Vector3<f64>,
+    volume: f64,
+}
+
+enum ShapeKind {
+    Capsule(Vector3<f64>, Vector3<f64>, f64),
+    /// the faces `(n, c)`, and the tetrahedra from the centroid to each face with their
+    /// running volumes (for sampling)
+    Polytope(Vec<(Vector3<f64>, f64)>, Vec<([Vector3<f64>; 4], f64)>),
+}
+
+impl Shape {
+    fn capsule(a: Vector3<f64>, b: Vector3<f64>, r: f64) -> Shape {
+        let rr = Vector3::repeat(r);
+        Shape {
+            lo: a.inf(&b) - rr,
+            hi: a.sup(&b) + rr,
+            volume: safe_mra::import::fit::Piece {
+                p: a,
+                q: b,
+                radius: r,
+            }
+            .volume(),
+            kind: ShapeKind::Capsule(a, b, r),
+        }
+    }
+
+    /// An element's hull: a ball or capsule for one or two vertices, else the polytope of
+    /// the vertices' triangulated hull (radius 0); `None` for a flat or empty hull.
+    /// The hull is built in the element's own frame and placed by `pose`.
+    fn hull(local: &[Vector3<f64>], radius: f64, pose: &nalgebra::Isometry3<f64>) -> Option<Shape> {
+        let place = |v: &Vector3<f64>| (pose * nalgebra::Point3::from(*v)).coords;
+        let vertices: Vec<Vector3<f64>> = local.iter().map(place).collect();
+        match &vertices[..] {
+            [] => None,
+            [a] => Some(Shape::capsule(*a, *a, radius)),
+            [a, b] => Some(Shape::capsule(*a, *b, radius)),
+            _ => {
+                let (corners, triangles) = parry_hull(local)?;
+                let corners: Vec<Vector3<f64>> = corners.iter().map(place).collect();
+                let centroid: Vector3<f64> =
+                    corners.iter().sum::<Vector3<f64>>() / corners.len() as f64;
+                let v3 = |i: u32| corners[i as usize];
+                let planes: Vec<(Vector3<f64>, f64)> = triangles
+                    .iter()
+                    .filter_map(|&[i, j, k]| {
+                        let (a, b, c) = (v3(i), v3(j), v3(k));
+                        // a sliver's normal is rounding: its neighbours bound the hull there
+                        let edge = (b - a).norm().max((c - a).norm()).max((c - b).norm());
+                        let n = (b - a).cross(&(c - a));
+                        if n.norm() <= 1e-6 * edge * edge {
+                            return None;
+                        }
+                        let n = n.normalize();
+                        // outward: the centroid is inside
+                        let n = if n.dot(&(centroid - a)) > 0.0 { -n } else { n };
+                        Some((n, n.dot(&a)))
+                    })
+                    .collect();
+                // the tetrahedra from the centroid to each face: the hull's volume in f64
+                let mut volume = 0.0;
+                let tets: Vec<([Vector3<f64>; 4], f64)> = triangles
+                    .iter()
+                    .map(|&[i, j, k]| {
+                        let t = [centroid, v3(i), v3(j), v3(k)];
+                        volume += (t[1] - t[0])
+                            .dot(&(t[2] - t[0]).cross(&(t[3] - t[0])))
+                            .abs()
+                            / 6.0;
+                        (t, volume)
+                    })
+                    .collect();
+                let shape = Shape {
+                    lo: vertices
+                        .iter()
+                        .fold(Vector3::repeat(f64::INFINITY), |m, v| m.inf(v)),
+                    hi: vertices
+                        .iter()
+                        .fold(Vector3::repeat(f64::NEG_INFINITY), |m, v| m.sup(v)),
+                    volume,
+                    kind: ShapeKind::Polytope(planes, tets),
+                };
+                // the triangulation is the hull: it holds every vertex
+                assert!(
+                    vertices.iter().all(|v| shape.contains(v)),
+                    "a hull of {} vertices leaves some outside",
+                    vertices.len()
+                );
+                (volume > 0.0).then_some(shape)
+            }
+        }
+    }
+
+    fn contains(&self, x: &Vector3<f64>) -> bool {
+        // a micrometre, for rounding
+        const TOL: f64 = 1e-6;
+        if (0..3).any(|i| x[i] < self.lo[i] - TOL || x[i] > self.hi[i] + TOL) {
+            return false;
+        }
+        match &self.kind {
+            ShapeKind::Capsule(a, b, r) => seg_dist(x, a, b) <= r + TOL,
+            ShapeKind::Polytope(planes, _) => planes.iter().all(|(n, c)| n.dot(x) <= c + TOL),
+        }
+    }
+
+    /// A uniform point of the shape: a capsule's cylinder or its two half balls in proportion
+    /// to their volumes, a polytope's tetrahedra in proportion to theirs (Dirichlet weights of
+    /// a tetrahedron's corners are uniform in it).
+    fn sample(&self, rng: &mut safe_mra::rng::SplitMix) -> Vector3<f64> {
+        use std::f64::consts::PI;
+        match &self.kind {
+            ShapeKind::Capsule(a, b, r) => {
+                let axis = b - a;
+                let len = axis.norm();
+                let cylinder = PI * r * r * len;
+                if rng.range(0.0, self.volume) < cylinder {
+                    let d = axis / len;
+                    let e1 = if d.x.abs() < 0.9 {
+                        Vector3::x()
+                    } else {
+                        Vector3::y()
+                    };
+                    let e1 = (e1 - d * d.dot(&e1)).normalize();
+                    let e2 = d.cross(&e1);
+                    let (rho, phi) = (r * rng.range(0.0, 1.0).sqrt(), rng.range(0.0, 2.0 * PI));
+                    a + axis * rng.range(0.0, 1.0) + (e1 * phi.cos() + e2 * phi.sin()) * rho
+                } else {
+                    let x = loop {
+                        let x = Vector3::from_fn(|_, _| rng.range(-1.0, 1.0));
+                        if x.norm_squared() <= 1.0 {
+                            break x * *r;
+                        }
+                    };
+                    // the half ball away from the axis' other end
+                    if x.dot(&axis) < 0.0 { a + x } else { b + x }
+                }
+            }
+            ShapeKind::Polytope(_, tets) => {
+                let pick = rng.range(0.0, self.volume);
+                let t = tets.partition_point(|(_, v)| *v < pick).min(tets.len() - 1);
+                let w: Vec<f64> = (0..4).map(|_| -(1.0 - rng.range(0.0, 1.0)).ln()).collect();
+                let sum: f64 = w.iter().sum();
+                (0..4).map(|i| tets[t].0[i] * (w[i] / sum)).sum()
+            }
+        }
+    }
+}
+
+/// The volume of the union of `shapes`, estimated by sampling each shape uniformly and
+/// weighting every sample by one over the number of shapes that hold it: `sum_k vol(S_k)
+/// E_{x in S_k}[1 / #{j : x in S_j}]` is exactly the union's volume (each point of the union
+/// is counted once over the shapes that hold it), and every shape's own volume is exact, so
+/// a few thousand samples a shape give the union to a fraction of a per cent.
+fn union_volume(shapes: &[Shape], rng: &mut safe_mra::rng::SplitMix) -> f64 {
+    shapes
+        .iter()
+        .filter(|s| s.volume > 0.0)
+        .map(|s| {
+            let weight: f64 = (0..UNION_SAMPLES)
+                .map(|_| {
+                    let x = s.sample(rng);
+                    let holders = shapes.iter().filter(|t| t.contains(&x)).count().max(1);
+                    1.0 / holders as f64
+                })
+                .sum();
+            s.volume * weight / UNION_SAMPLES as f64
+        })
+        .sum()
 }
 
 /// An element's link, hull vertices (link frame), swept radius and the bodies of its link.
@@ -170,6 +351,8 @@ type Placed = (usize, Vec<Vector3<f64>>, f64, Vec<usize>);
 struct Measured {
     fitted: f64,
     hull: f64,
+    /// the union of the fitted bodies over the union of the hulls (estimated, [`union_volume`])
+    union_ratio: f64,
     elements: usize,
     bodies: usize,
 }
@@ -214,7 +397,8 @@ fn measure(
     let mut pts = vec![Vector3::zeros(); robot.edge_points()];
     let mut poses = Vec::new();
     let mut fitted: f64 = 0.0;
-    for _ in 0..CONFIGS {
+    let mut union_ratio: f64 = 0.0;
+    for c in 0..CONFIGS {
         let joints: Vec<f64> = (0..robot.joint_count())
             .map(|j| {
                 let [lo, hi] = robot.joint_limits(j);
@@ -238,6 +422,21 @@ fn measure(
             })
             .sum();
         fitted = fitted.max(volume);
+        if c < UNION_CONFIGS {
+            let bodies: Vec<Shape> = u
+                .bodies
+                .iter()
+                .map(|b| Shape::capsule(pts[b.a], pts[b.b], b.radius))
+                .collect();
+            let hulls: Vec<Shape> = elements
+                .iter()
+                .filter_map(|(link, vertices, radius, _)| {
+                    Shape::hull(vertices, *radius, &poses[*link])
+                })
+                .collect();
+            let ratio = union_volume(&bodies, &mut rng) / union_volume(&hulls, &mut rng);
+            union_ratio = union_ratio.max(ratio);
+        }
         for (e, (link, vertices, radius, bodies)) in elements.iter().enumerate() {
             let mixed: Vec<Vector3<f64>> = (0..if vertices.is_empty() { 0 } else { hull_points })
                 .map(|_| {
@@ -269,10 +468,15 @@ fn measure(
     Measured {
         fitted,
         hull,
+        union_ratio,
         elements: elements.len(),
         bodies: u.bodies.len(),
     }
 }
+
+/// The bounds `[robot] max_excess` is tried at, smallest first, for each robot (the first whose
+/// pieces fit in the edge points a robot may have counts).
+const EXCESS_BOUNDS: [f64; 5] = [0.01, 0.015, 0.02, 0.03, 0.05];
 
 #[test]
 fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
@@ -281,35 +485,52 @@ fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
     };
     let list = robots(&root);
     assert!(list.len() >= 30, "{} robots", list.len());
-    let mut worst = (0.0, String::new());
     let mut failures = Vec::new();
+    let mut below = 0;
     for (file, dirs) in &list {
         let m = measure(file, dirs, None, 0);
         if m.elements == 0 {
             continue;
         }
-        let ratio = m.fitted / m.hull;
         let short = file
             .strip_prefix(&root)
             .or_else(|_| file.strip_prefix(repo()))
             .unwrap_or(file)
             .display()
             .to_string();
+        let summed = m.fitted / m.hull;
+        // the same robot with pieces within the smallest bound that fits
+        let bounded = EXCESS_BOUNDS
+            .iter()
+            .find(|&&e| load(file, dirs, Some(e)).is_some())
+            .map(|&e| (e, measure(file, dirs, Some(e), 0)));
+        let (bound, tight) = bounded
+            .as_ref()
+            .map_or((f64::NAN, f64::NAN), |(e, b)| (*e, b.union_ratio));
         eprintln!(
-            "{short:70} {:3} elements {:3} bodies  fitted/hull volume {ratio:.3}",
-            m.elements, m.bodies
+            "{short:70} {:3} elements {:3} bodies  fitted/hull: summed {summed:.3} union {:.3}  \
+             max_excess {bound} m: {} bodies union {tight:.3}",
+            m.elements,
+            m.bodies,
+            m.union_ratio,
+            bounded.as_ref().map_or(0, |(_, b)| b.bodies)
         );
-        if ratio.is_nan() || ratio > MAX_VOLUME_RATIO {
-            failures.push(format!("{short}: {ratio:.3}"));
+        for (what, ratio, limit) in [
+            ("summed", summed, MAX_VOLUME_RATIO),
+            ("union", m.union_ratio, MAX_UNION_RATIO),
+            ("bounded union", tight, MAX_UNION_RATIO),
+        ] {
+            // NaN: no bound's pieces fit in a robot's edge points
+            if ratio.is_nan() || ratio > limit {
+                failures.push(format!("{short}: {what} {ratio:.3}"));
+            }
         }
-        if ratio > worst.0 {
-            worst = (ratio, short);
-        }
+        below += usize::from(tight <= 1.5);
     }
-    eprintln!("largest ratio {:.3} ({})", worst.0, worst.1);
+    eprintln!("{below} robots within 1.5x with bounded pieces");
     assert!(
         failures.is_empty(),
-        "fitted volume above {MAX_VOLUME_RATIO}x the hulls: {failures:?}"
+        "fitted volume above the measured levels: {failures:?}"
     );
 }
 
@@ -318,9 +539,9 @@ fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
 /// than the 256 edge points a robot may have): the two benchmark robots' meshes are cut into
 /// more pieces, and those cover every hull vertex at every configuration as the one-to-four
 /// piece fit does, and so do random points of the hulls (a part that lost its share of the hull
-/// at a cut fails here: every vertex stays covered then). The
-/// volume ratio is printed: overlapping pieces count twice, so it is higher than the
-/// smallest-volume fit's.
+/// at a cut fails here: every vertex stays covered then). Their union is at most 1.5 times the
+/// hulls' union, as issue 19 asks (measured 1.31 and 1.26); the summed ratio, printed too,
+/// counts the pieces' overlaps twice.
 #[test]
 fn bounded_excess_bodies_of_the_benchmark_robots_cover_every_hull() {
     for (dir, file, bound) in [
@@ -336,6 +557,66 @@ fn bounded_excess_bodies_of_the_benchmark_robots_cover_every_hull() {
             free.bodies.len(),
             m.fitted / m.hull
         );
+        eprintln!(
+            "{dir:6} union of the pieces over the union of the hulls {:.3}",
+            m.union_ratio
+        );
         assert!(m.bodies > free.bodies.len(), "{dir}: no piece was cut");
+        // issue 19's bound, met by the bounded pieces of the benchmark robots
+        assert!(
+            m.union_ratio <= 1.5,
+            "{dir}: the pieces' union is {:.3}x the hulls'",
+            m.union_ratio
+        );
+    }
+}
+
+/// The volume measures against exact values: a box far from the origin (the hull's volume;
+/// `quickhull`'s own made this one 5.7 times too large), two unit balls 1 apart (the union is
+/// two balls less their lens, `pi (4r + d)(2r - d)^2 / 12`) and a unit cube with a ball of
+/// radius 0.5 on a corner (the cube and seven eighths of the ball), and a capsule with a
+/// ball inside one of its end caps (the capsule).
+#[test]
+fn volume_measures_match_exact_values() {
+    use std::f64::consts::PI;
+    let corners = |lo: Vector3<f64>, size: Vector3<f64>| -> Vec<Vector3<f64>> {
+        (0..8)
+            .map(|k| lo + Vector3::from_fn(|i, _| if k >> i & 1 == 1 { size[i] } else { 0.0 }))
+            .collect()
+    };
+    let plate = corners(
+        Vector3::new(-0.204, -0.02, 0.07),
+        Vector3::new(0.2295, 0.04, 0.01),
+    );
+    let exact = 0.2295 * 0.04 * 0.01;
+    assert!((hull_volume(&plate, 0.0) - exact).abs() < 1e-12 * exact.max(1.0));
+    let mut rng = safe_mra::rng::SplitMix::new(7);
+    let ball = |c: Vector3<f64>, r: f64| Shape::capsule(c, c, r);
+    let balls = [ball(Vector3::zeros(), 1.0), ball(Vector3::x(), 1.0)];
+    let lens = PI * 5.0 / 12.0;
+    let two = 2.0 * 4.0 / 3.0 * PI - lens;
+    let cube = Shape::hull(
+        &corners(Vector3::zeros(), Vector3::repeat(1.0)),
+        0.0,
+        &nalgebra::Isometry3::identity(),
+    )
+    .unwrap();
+    let cornered = [cube, ball(Vector3::zeros(), 0.5)];
+    let with_ball = 1.0 + 7.0 / 8.0 * 4.0 / 3.0 * PI * 0.125;
+    let capped = [
+        Shape::capsule(Vector3::zeros(), Vector3::x(), 0.5),
+        ball(Vector3::x() * -0.25, 0.25),
+    ];
+    let capsule = PI * 0.25 + 4.0 / 3.0 * PI * 0.125;
+    for (shapes, exact) in [
+        (&balls[..], two),
+        (&cornered[..], with_ball),
+        (&capped[..], capsule),
+    ] {
+        let got = union_volume(shapes, &mut rng);
+        assert!(
+            (got - exact).abs() < 0.01 * exact,
+            "union {got} where it is {exact}"
+        );
     }
 }
