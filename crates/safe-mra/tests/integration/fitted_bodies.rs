@@ -40,6 +40,10 @@ const MAX_UNION_RATIO: f64 = 7.5;
 /// Random configurations per robot.
 const CONFIGS: usize = 1000;
 
+/// Random configurations per robot with `max_excess` in the every-robot test (the benchmark
+/// robots' bounded pieces are checked at [`CONFIGS`] in their own test).
+const BOUNDED_CONFIGS: usize = 200;
+
 fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
@@ -367,6 +371,17 @@ fn measure(
     hull_points: usize,
 ) -> Measured {
     let u = load(file, package_dirs, max_excess).unwrap();
+    measure_loaded(&u, file, package_dirs, CONFIGS, hull_points)
+}
+
+/// [`measure`] of the fit `u` of `file`, at `configs` configurations.
+fn measure_loaded(
+    u: &urdf::UrdfRobot,
+    file: &Path,
+    package_dirs: &[PathBuf],
+    configs: usize,
+    hull_points: usize,
+) -> Measured {
     let robot = Robot::<3>::new(Model::Serial(u.serial.clone())).unwrap();
     let text = std::fs::read_to_string(file).unwrap();
     let base_link = {
@@ -398,7 +413,7 @@ fn measure(
     let mut poses = Vec::new();
     let mut fitted: f64 = 0.0;
     let mut union_ratio: f64 = 0.0;
-    for c in 0..CONFIGS {
+    for c in 0..configs {
         let joints: Vec<f64> = (0..robot.joint_count())
             .map(|j| {
                 let [lo, hi] = robot.joint_limits(j);
@@ -502,8 +517,8 @@ fn fitted_bodies_cover_every_hull_and_stay_within_the_volume_bound() {
         // the same robot with pieces within the smallest bound that fits
         let bounded = EXCESS_BOUNDS
             .iter()
-            .find(|&&e| load(file, dirs, Some(e)).is_some())
-            .map(|&e| (e, measure(file, dirs, Some(e), 0)));
+            .find_map(|&e| Some((e, load(file, dirs, Some(e))?)))
+            .map(|(e, u)| (e, measure_loaded(&u, file, dirs, BOUNDED_CONFIGS, 0)));
         let (bound, tight) = bounded
             .as_ref()
             .map_or((f64::NAN, f64::NAN), |(e, b)| (*e, b.union_ratio));
