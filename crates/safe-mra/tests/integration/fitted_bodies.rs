@@ -131,13 +131,6 @@ fn load(file: &Path, package_dirs: &[PathBuf], max_excess: Option<f64>) -> Optio
     .ok()
 }
 
-/// The convex hull's volume of `vertices` swept by `radius`: exact for a ball or a capsule
-/// (one or two vertices), the hull's own volume otherwise (the elements with more vertices
-/// have radius 0), from [`Shape::hull`]'s tetrahedra.
-fn hull_volume(vertices: &[Vector3<f64>], radius: f64) -> f64 {
-    Shape::hull(vertices, radius, &nalgebra::Isometry3::identity()).map_or(0.0, |h| h.volume)
-}
-
 /// A convex hull's corners and the corners' indices of its triangles.
 type Hull = (Vec<Vector3<f64>>, Vec<[u32; 3]>);
 
@@ -207,18 +200,15 @@ impl Shape {
     }
 
     /// An element's hull: a ball or capsule for one or two vertices, else the polytope of
-    /// the vertices' triangulated hull (radius 0); `None` for a flat or empty hull.
-    /// The hull is built in the element's own frame and placed by `pose`.
-    fn hull(local: &[Vector3<f64>], radius: f64, pose: &nalgebra::Isometry3<f64>) -> Option<Shape> {
-        let place = |v: &Vector3<f64>| (pose * nalgebra::Point3::from(*v)).coords;
-        let vertices: Vec<Vector3<f64>> = local.iter().map(place).collect();
-        match &vertices[..] {
+    /// the vertices' triangulated hull (radius 0); `None` for a flat or empty hull. Built once
+    /// in the element's own frame, then [`placed`](Self::placed) per configuration.
+    fn hull(vertices: &[Vector3<f64>], radius: f64) -> Option<Shape> {
+        match vertices {
             [] => None,
             [a] => Some(Shape::capsule(*a, *a, radius)),
             [a, b] => Some(Shape::capsule(*a, *b, radius)),
             _ => {
-                let (corners, triangles) = parry_hull(local)?;
-                let corners: Vec<Vector3<f64>> = corners.iter().map(place).collect();
+                let (corners, triangles) = parry_hull(vertices)?;
                 let centroid: Vector3<f64> =
                     corners.iter().sum::<Vector3<f64>>() / corners.len() as f64;
                 let v3 = |i: u32| corners[i as usize];
@@ -268,6 +258,34 @@ impl Shape {
                     vertices.len()
                 );
                 (volume > 0.0).then_some(shape)
+            }
+        }
+    }
+
+    /// The shape moved by `pose`.
+    fn placed(&self, pose: &nalgebra::Isometry3<f64>) -> Shape {
+        let place = |v: &Vector3<f64>| (pose * nalgebra::Point3::from(*v)).coords;
+        match &self.kind {
+            ShapeKind::Capsule(a, b, r) => Shape::capsule(place(a), place(b), *r),
+            ShapeKind::Polytope(planes, tets) => {
+                let planes = planes
+                    .iter()
+                    .map(|(n, c)| {
+                        let n = pose.rotation * n;
+                        (n, c + n.dot(&pose.translation.vector))
+                    })
+                    .collect();
+                let tets: Vec<([Vector3<f64>; 4], f64)> = tets
+                    .iter()
+                    .map(|(t, v)| (t.map(|x| place(&x)), *v))
+                    .collect();
+                let corners = || tets.iter().flat_map(|(t, _)| t.iter());
+                Shape {
+                    lo: corners().fold(Vector3::repeat(f64::INFINITY), |m, v| m.inf(v)),
+                    hi: corners().fold(Vector3::repeat(f64::NEG_INFINITY), |m, v| m.sup(v)),
+                    volume: self.volume,
+                    kind: ShapeKind::Polytope(planes, tets),
+                }
             }
         }
     }
@@ -349,8 +367,9 @@ fn union_volume(shapes: &[Shape], rng: &mut safe_mra::rng::SplitMix) -> f64 {
         .sum()
 }
 
-/// An element's link, hull vertices (link frame), swept radius and the bodies of its link.
-type Placed = (usize, Vec<Vector3<f64>>, f64, Vec<usize>);
+/// An element's link, hull vertices (link frame), swept radius, the bodies of its link and
+/// its hull as a [`Shape`] (link frame).
+type Placed = (usize, Vec<Vector3<f64>>, f64, Vec<usize>, Option<Shape>);
 
 struct Measured {
     fitted: f64,
@@ -399,14 +418,15 @@ fn measure_loaded(
             let bodies: Vec<usize> = (0..u.bodies.len())
                 .filter(|&k| u.body_links[k].1.iter().any(|l| l == link_name))
                 .collect();
-            (link, hull_vertices(vertices), radius, bodies)
+            let corners = hull_vertices(vertices);
+            let shape = Shape::hull(&corners, radius);
+            (link, corners, radius, bodies, shape)
         })
         .collect();
-    let hull: f64 = (0..geo.element_count())
-        .map(|e| {
-            let (_, v, r) = geo.element(e);
-            hull_volume(v, r)
-        })
+    let hull: f64 = elements
+        .iter()
+        .filter_map(|e| e.4.as_ref())
+        .map(|h| h.volume)
         .sum();
     let mut rng = safe_mra::rng::SplitMix::new(19);
     let mut pts = vec![Vector3::zeros(); robot.edge_points()];
@@ -445,14 +465,12 @@ fn measure_loaded(
                 .collect();
             let hulls: Vec<Shape> = elements
                 .iter()
-                .filter_map(|(link, vertices, radius, _)| {
-                    Shape::hull(vertices, *radius, &poses[*link])
-                })
+                .filter_map(|(link, _, _, _, shape)| Some(shape.as_ref()?.placed(&poses[*link])))
                 .collect();
             let ratio = union_volume(&bodies, &mut rng) / union_volume(&hulls, &mut rng);
             union_ratio = union_ratio.max(ratio);
         }
-        for (e, (link, vertices, radius, bodies)) in elements.iter().enumerate() {
+        for (e, (link, vertices, radius, bodies, _)) in elements.iter().enumerate() {
             let mixed: Vec<Vector3<f64>> = (0..if vertices.is_empty() { 0 } else { hull_points })
                 .map(|_| {
                     let w: Vec<f64> = (0..4).map(|_| rng.range(0.0, 1.0)).collect();
@@ -589,7 +607,8 @@ fn bounded_excess_bodies_of_the_benchmark_robots_cover_every_hull() {
 /// The volume measures against exact values: a box far from the origin (the hull's volume;
 /// `quickhull`'s own made this one 5.7 times too large), two unit balls 1 apart (the union is
 /// two balls less their lens, `pi (4r + d)(2r - d)^2 / 12`) and a unit cube with a ball of
-/// radius 0.5 on a corner (the cube and seven eighths of the ball), and a capsule with a
+/// radius 0.5 on a corner (the cube, built elsewhere and placed there, and seven eighths of the
+/// ball), and a capsule with a
 /// ball inside one of its end caps (the capsule).
 #[test]
 fn volume_measures_match_exact_values() {
@@ -604,18 +623,18 @@ fn volume_measures_match_exact_values() {
         Vector3::new(0.2295, 0.04, 0.01),
     );
     let exact = 0.2295 * 0.04 * 0.01;
-    assert!((hull_volume(&plate, 0.0) - exact).abs() < 1e-12 * exact.max(1.0));
+    let volume = Shape::hull(&plate, 0.0).unwrap().volume;
+    assert!((volume - exact).abs() < 1e-12 * exact.max(1.0));
     let mut rng = safe_mra::rng::SplitMix::new(7);
     let ball = |c: Vector3<f64>, r: f64| Shape::capsule(c, c, r);
     let balls = [ball(Vector3::zeros(), 1.0), ball(Vector3::x(), 1.0)];
     let lens = PI * 5.0 / 12.0;
     let two = 2.0 * 4.0 / 3.0 * PI - lens;
-    let cube = Shape::hull(
-        &corners(Vector3::zeros(), Vector3::repeat(1.0)),
-        0.0,
-        &nalgebra::Isometry3::identity(),
-    )
-    .unwrap();
+    // the unit cube turned a quarter about z and moved 1 along x: the unit cube again
+    let turn = nalgebra::Isometry3::new(Vector3::x(), Vector3::z() * (PI / 2.0));
+    let cube = Shape::hull(&corners(Vector3::zeros(), Vector3::repeat(1.0)), 0.0)
+        .unwrap()
+        .placed(&turn);
     let cornered = [cube, ball(Vector3::zeros(), 0.5)];
     let with_ball = 1.0 + 7.0 / 8.0 * 4.0 / 3.0 * PI * 0.125;
     let capped = [
