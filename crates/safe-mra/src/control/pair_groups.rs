@@ -34,6 +34,11 @@ pub(crate) struct PairGroups<const D: usize> {
     order: Vec<usize>,
     /// per pair of groups with pairs: (group, group, range in `order`)
     spans: Vec<(usize, usize, usize, usize)>,
+    /// per span: its range in `runs`
+    span_runs: Vec<(usize, usize)>,
+    /// the pairs of a span with the same first body, one after another: that body, the group
+    /// of their second bodies, and their range in `order`
+    runs: Vec<Run>,
     /// per group: its bounding ball (centre, radius) at the last [`update`](Self::update)
     balls: Vec<(Vector<D>, f64)>,
     /// per group, for the step guard ([`update_step`](Self::update_step)): its ball at the
@@ -66,12 +71,36 @@ impl<const D: usize> PairGroups<D> {
                 start = end;
             }
         }
+        let (mut runs, mut span_runs) = (Vec::new(), Vec::with_capacity(spans.len()));
+        for &(_, _, start, end) in &spans {
+            let first = runs.len();
+            let mut at = start;
+            while at < end {
+                let (body, other) = pairs[order[at]];
+                let mut stop = at + 1;
+                while stop < end && pairs[order[stop]].0 == body {
+                    stop += 1;
+                }
+                // a span is one pair of groups: every pair of a run has its second body in
+                // the same group
+                runs.push(Run {
+                    body,
+                    other: group_of[other],
+                    start: at,
+                    end: stop,
+                });
+                at = stop;
+            }
+            span_runs.push((first, runs.len()));
+        }
         PairGroups {
             layout: LAYOUTS.fetch_add(1, Ordering::Relaxed),
             group_of,
             members,
             order,
             spans,
+            span_runs,
+            runs,
             balls: vec![(Vector::<D>::zeros(), 0.0); groups],
             balls_before: vec![(Vector::<D>::zeros(), 0.0); groups],
             speed: vec![0.0; groups],
@@ -174,9 +203,7 @@ impl<const D: usize> PairGroups<D> {
     /// Whether `ball` (centre, radius) is more than `gap` from the ball of `body`'s group (then
     /// so is every body of that group). NaN is never apart.
     pub(crate) fn ball_apart(&self, ball: &(Vector<D>, f64), body: usize, gap: f64) -> bool {
-        let (c, r) = &self.balls[self.group_of[body]];
-        let reach = ball.1 + r + gap;
-        reach >= 0.0 && (ball.0 - c).norm_squared() > reach * reach
+        self.ball_apart_from_group(ball, self.group_of[body], gap)
     }
 
     /// The pairs of span `s` (indices into the pair list).
@@ -184,6 +211,46 @@ impl<const D: usize> PairGroups<D> {
         let (_, _, start, end) = self.spans[s];
         &self.order[start..end]
     }
+
+    /// The runs of span `s`: its pairs by their first body (their positions in
+    /// [`order`](Self::order)).
+    pub(crate) fn runs_of(&self, s: usize) -> &[Run] {
+        let (first, end) = self.span_runs[s];
+        &self.runs[first..end]
+    }
+
+    /// Whether `ball` (centre, radius) is more than `gap` from group `g`'s ball (then so is
+    /// every body of the group). NaN is never apart.
+    pub(crate) fn ball_apart_from_group(
+        &self,
+        ball: &(Vector<D>, f64),
+        g: usize,
+        gap: f64,
+    ) -> bool {
+        let (c, r) = &self.balls[g];
+        let reach = ball.1 + r + gap;
+        reach >= 0.0 && (ball.0 - c).norm_squared() > reach * reach
+    }
+
+    /// Every pair's index, the pairs of one span together, the spans in order: a run's range
+    /// indexes it.
+    pub(crate) fn order(&self) -> &[usize] {
+        &self.order
+    }
+}
+
+/// The pairs of one span with the same first body ([`PairGroups::runs_of`]): one ball test of
+/// that body against the other group passes them all.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Run {
+    /// The pairs' first body.
+    pub(crate) body: usize,
+    /// The group of their second bodies.
+    pub(crate) other: usize,
+    /// Their positions in [`PairGroups::order`].
+    pub(crate) start: usize,
+    /// One past the last.
+    pub(crate) end: usize,
 }
 
 #[cfg(test)]
@@ -211,6 +278,22 @@ mod tests {
             }
         }
         assert!(seen.iter().all(|&n| n == 1));
+        // a span's runs are its pairs in order, each run one first body with its second
+        // bodies in one group
+        for s in g.spans() {
+            let (_, _, start, end) = g.spans[s];
+            let mut at = start;
+            for run in g.runs_of(s) {
+                assert_eq!(run.start, at);
+                assert!(run.end > run.start);
+                for &k in &g.order()[run.start..run.end] {
+                    assert_eq!(pairs[k].0, run.body);
+                    assert_eq!(group_of[pairs[k].1], run.other);
+                }
+                at = run.end;
+            }
+            assert_eq!(at, end);
+        }
         let balls: Vec<(Vector3<f64>, f64)> = (0..30)
             .map(|_| {
                 let c = Vector3::new(

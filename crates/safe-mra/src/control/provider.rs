@@ -234,6 +234,27 @@ pub struct SelfCollision<const D: usize> {
     balls_after: Vec<(Vector<D>, f64)>,
     /// the broad phase over groups of bodies ([`with_groups`](Self::with_groups))
     groups: PairGroups<D>,
+    /// every pair as [`update`](ConstraintProvider::update) reads it, in the order of
+    /// `groups.order()` (the pairs of a run next to each other in memory)
+    table: Vec<PairEnds>,
+    /// per pair: its place in `table`
+    place: Vec<usize>,
+}
+
+/// A pair as the per-step update reads it: no lookup of its bodies.
+#[derive(Clone, Copy, Debug)]
+struct PairEnds {
+    /// the pair's index (its rows' key)
+    key: usize,
+    /// its bodies
+    bodies: (usize, usize),
+    /// the edge points of its segments: P's two ends, then Q's
+    ends: [usize; 4],
+    /// what its barrier takes from the distance besides the margin: the radii less the
+    /// allowance
+    radii: f64,
+    /// its allowance ([`SelfCollision::with_allowance`])
+    allowance: f64,
 }
 
 /// What [`SelfCollision::pair_row`] found for a pair.
@@ -303,7 +324,7 @@ impl<const D: usize> SelfCollision<D> {
         let n = pairs.len();
         let balls = vec![(Vector::<D>::zeros(), 0.0); bodies.len()];
         let groups = PairGroups::each_body(bodies.len(), &pairs);
-        SelfCollision {
+        let mut sc = SelfCollision {
             balls_after: balls.clone(),
             groups,
             bodies,
@@ -313,6 +334,34 @@ impl<const D: usize> SelfCollision<D> {
             kept: KeptRows::new(n),
             allowance: vec![0.0; n],
             balls,
+            table: Vec::new(),
+            place: Vec::new(),
+        };
+        sc.make_table();
+        sc
+    }
+
+    /// The pairs in the groups' order with their ends and radii ([`PairEnds`]).
+    fn make_table(&mut self) {
+        self.table = self
+            .groups
+            .order()
+            .iter()
+            .map(|&k| {
+                let (i, j) = self.pairs[k];
+                let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
+                PairEnds {
+                    key: k,
+                    bodies: (i, j),
+                    ends: [bp.a, bp.b, bq.a, bq.b],
+                    radii: bp.radius + bq.radius - self.allowance[k],
+                    allowance: self.allowance[k],
+                }
+            })
+            .collect();
+        self.place = vec![0; self.pairs.len()];
+        for (at, e) in self.table.iter().enumerate() {
+            self.place[e.key] = at;
         }
     }
 
@@ -327,6 +376,10 @@ impl<const D: usize> SelfCollision<D> {
             } else {
                 0.0
             };
+            let (i, j) = self.pairs[k];
+            let e = &mut self.table[self.place[k]];
+            e.radii = self.bodies[i].radius + self.bodies[j].radius - *a;
+            e.allowance = *a;
         }
         self
     }
@@ -338,6 +391,7 @@ impl<const D: usize> SelfCollision<D> {
     pub fn with_groups(mut self, group_of: Vec<usize>) -> Self {
         if group_of.len() == self.bodies.len() {
             self.groups = PairGroups::new(group_of, &self.pairs);
+            self.make_table();
         }
         self
     }
@@ -369,42 +423,6 @@ impl<const D: usize> SelfCollision<D> {
             w,
             d,
         )
-    }
-
-    /// Pair `k`'s row if its barrier is within the activation distance (its balls first);
-    /// [`PairRow::Undefined`] when its barrier is not finite or its axes cross (no direction
-    /// to push).
-    fn pair_row(&self, k: usize, points: &[Vector<D>]) -> PairRow<D> {
-        let (i, j) = self.pairs[k];
-        let ((cp, rp), (cq, rq)) = (&self.balls[i], &self.balls[j]);
-        // far: |cp - cq| - rp - rq - margin + allowance > activation
-        let reach = rp + rq + self.margin - self.allowance[k] + self.activation;
-        let d2 = (cp - cq).norm_squared();
-        if reach > 0.0 && d2 > reach * reach {
-            return PairRow::Far;
-        }
-        if !d2.is_finite() || !reach.is_finite() {
-            return PairRow::Undefined;
-        }
-        let (h, s, t, w, d) = self.pair_barrier(k, points);
-        if !(h.is_finite() && d.is_finite()) {
-            return PairRow::Undefined;
-        }
-        if h > self.activation {
-            return PairRow::Far;
-        }
-        if !(d > 0.0) {
-            return PairRow::Undefined;
-        }
-        let n = w / d;
-        let (bp, bq) = (self.bodies[i], self.bodies[j]);
-        let mut row = ProvidedRow::new(k, h);
-        // four ends at most: the two segments' (a sphere's end twice is merged)
-        row.add(bp.a, n * (1.0 - s));
-        row.add(bp.b, n * s);
-        row.add(bq.a, -n * (1.0 - t));
-        row.add(bq.b, -n * t);
-        PairRow::Near(row)
     }
 
     /// A lower bound on pair `k`'s barrier from its bodies' bounding spheres `balls`.
@@ -548,32 +566,28 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
 
     fn update(&mut self, points: &[Vector<D>]) -> bool {
         self.kept.clear();
-        // every body's bounding sphere once, then each pair's far test without a square root
+        // every body's bounding sphere once, then the groups' balls from them
         body_balls(&self.bodies, points, &mut self.balls);
         self.groups.update(&self.balls);
         let level = self.activation + self.margin;
-        // the groups are read while rows are kept: one borrow of the span's pairs, not a
-        // lookup of the span per pair
-        let groups = &self.groups;
+        // the fields read apart from the rows kept: one borrow each
+        let (groups, balls, table, kept) = (&self.groups, &self.balls, &self.table, &mut self.kept);
         for s in groups.spans() {
             // far: every pair's barrier is above the activation distance
             if groups.apart(s, level) {
                 continue;
             }
-            let (mut current, mut far) = (usize::MAX, false);
-            for &k in groups.pairs_of(s) {
-                let (i, j) = self.pairs[k];
-                if i != current {
-                    current = i;
-                    far = groups.ball_apart(&self.balls[i], j, level);
-                }
-                if far {
+            for run in groups.runs_of(s) {
+                // one body far from the other group's ball: all its pairs in the span
+                if groups.ball_apart_from_group(&balls[run.body], run.other, level) {
                     continue;
                 }
-                match self.pair_row(k, points) {
-                    PairRow::Far => {}
-                    PairRow::Near(row) => self.kept.push(row),
-                    PairRow::Undefined => return false,
+                for e in &table[run.start..run.end] {
+                    match near_row(e, balls, points, self.margin, self.activation) {
+                        PairRow::Far => {}
+                        PairRow::Near(row) => kept.push(row),
+                        PairRow::Undefined => return false,
+                    }
                 }
             }
         }
@@ -617,6 +631,52 @@ impl<const D: usize> ConstraintProvider<D> for SelfCollision<D> {
         }
         true
     }
+}
+
+/// Pair `e`'s row if its barrier is within `activation` (its bodies' balls `balls` first);
+/// [`PairRow::Undefined`] when its barrier is not finite or its axes cross (no direction to
+/// push). The barrier is `SelfCollision::pair_barrier`'s, read from the pair's own record.
+fn near_row<const D: usize>(
+    e: &PairEnds,
+    balls: &[(Vector<D>, f64)],
+    points: &[Vector<D>],
+    margin: f64,
+    activation: f64,
+) -> PairRow<D> {
+    let (i, j) = e.bodies;
+    let ((cp, rp), (cq, rq)) = (&balls[i], &balls[j]);
+    // far: |cp - cq| - rp - rq - margin + allowance > activation (the balls hold the radii)
+    let reach = rp + rq + margin - e.allowance + activation;
+    let d2 = (cp - cq).norm_squared();
+    if reach > 0.0 && d2 > reach * reach {
+        return PairRow::Far;
+    }
+    if !d2.is_finite() || !reach.is_finite() {
+        return PairRow::Undefined;
+    }
+    let [a, b, c, d] = e.ends;
+    let (p0, p1, q0, q1) = (&points[a], &points[b], &points[c], &points[d]);
+    let (s, t) = closest_parameters(p0, p1, q0, q1);
+    let w = p0.lerp(p1, s) - q0.lerp(q1, t);
+    let dist = w.norm();
+    let h = dist - e.radii - margin;
+    if !(h.is_finite() && dist.is_finite()) {
+        return PairRow::Undefined;
+    }
+    if h > activation {
+        return PairRow::Far;
+    }
+    if !(dist > 0.0) {
+        return PairRow::Undefined;
+    }
+    let n = w / dist;
+    let mut row = ProvidedRow::new(e.key, h);
+    // four ends at most: the two segments' (a sphere's end twice is merged)
+    row.add(a, n * (1.0 - s));
+    row.add(b, n * s);
+    row.add(c, -n * (1.0 - t));
+    row.add(d, -n * t);
+    PairRow::Near(row)
 }
 
 /// Every body's bounding sphere (centre, radius) at `points` into `out`.
@@ -720,6 +780,55 @@ mod tests {
                 assert!((analytic - fd).abs() < 1e-5, "pair {k}: {analytic} vs {fd}");
             }
         }
+    }
+
+    /// The rows an update keeps, with groups and allowances: exactly the pairs whose barrier
+    /// (computed pair by pair, no broad phase) is within the activation distance, each with
+    /// that barrier.
+    #[test]
+    fn update_keeps_exactly_the_pairs_within_activation() {
+        let mut rng = SplitMix::new(21);
+        let bodies: Vec<Capsule> = (0..12)
+            .map(|i| Capsule {
+                a: 2 * i,
+                b: 2 * i + usize::from(i % 3 != 0),
+                radius: 0.02 + 0.01 * (i % 4) as f64,
+            })
+            .collect();
+        let pairs: Vec<(usize, usize)> = (0..12)
+            .flat_map(|i| (i + 1..12).map(move |j| (i, j)))
+            .filter(|(i, j)| (i + 2 * j) % 5 != 0)
+            .collect();
+        let n = pairs.len();
+        let mut sc = SelfCollision::<3>::new(bodies, pairs).with_groups(
+            (0..12)
+                .map(|i| [0, 0, 1, 2, 2, 2, 3, 1, 4, 4, 3, 0][i])
+                .collect(),
+        );
+        for k in (0..n).step_by(3) {
+            sc = sc.with_allowance(k, 0.01 * (k % 7) as f64);
+        }
+        sc.margin = 0.005;
+        let mut kept_some = 0;
+        for _ in 0..400 {
+            sc.activation = rng.range(0.0, 0.4);
+            let pts: Vec<Vector3<f64>> = (0..24)
+                .map(|_| Vector3::from_fn(|_, _| rng.range(-0.5, 0.5)))
+                .collect();
+            assert!(sc.update(&pts));
+            let want: Vec<usize> = (0..n)
+                .filter(|&k| sc.pair_barrier(k, &pts).0 <= sc.activation)
+                .collect();
+            let mut got: Vec<usize> = (0..sc.rows()).map(|r| sc.row(r).0).collect();
+            got.sort_unstable();
+            assert_eq!(got, want);
+            for r in 0..sc.rows() {
+                let (key, h, _) = sc.row(r);
+                assert!((h - sc.pair_barrier(key, &pts).0).abs() < 1e-12);
+            }
+            kept_some += got.len();
+        }
+        assert!(kept_some > 400, "rows kept: {kept_some}");
     }
 
     /// The step certificate against the true distance along a curved motion of the points.
