@@ -238,6 +238,18 @@ impl<'a> Problem<'a> {
     }
 }
 
+/// Slack `n_i . z - c_i` of scaled constraint `i` (normals `nrm` row by row, `n` long): the
+/// same sum, in the same order, as [`QpWorkspace::slack`].
+#[inline]
+fn slack_of(nrm: &[f64], c: &[f64], z: &[f64], n: usize, i: usize) -> f64 {
+    let row = &nrm[i * n..(i + 1) * n];
+    let mut s = -c[i];
+    for k in 0..n {
+        s += row[k] * z[k];
+    }
+    s
+}
+
 fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), QpError> {
     if got != expected {
         Err(QpError::Dimension {
@@ -251,6 +263,19 @@ fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), QpEr
 }
 
 fn check_finite(what: &'static str, v: &[f64]) -> Result<(), QpError> {
+    // `x * 0` is 0 for every finite `x` and NaN otherwise: four sums of them (independent, so
+    // they run side by side) are all 0 exactly when every entry is finite
+    let mut acc = [0.0f64; 4];
+    let mut chunks = v.chunks_exact(4);
+    for c in &mut chunks {
+        for (a, x) in acc.iter_mut().zip(c) {
+            *a += x * 0.0;
+        }
+    }
+    let tail = chunks.remainder().iter().fold(0.0, |a, x| a + x * 0.0);
+    if acc.iter().all(|&a| a == 0.0) && tail == 0.0 {
+        return Ok(());
+    }
     match v.iter().position(|x| !x.is_finite()) {
         Some(index) => Err(QpError::NonFinite { what, index }),
         None => Ok(()),
@@ -445,6 +470,8 @@ impl QpWorkspace {
         for i in 0..n {
             self.sqrt_w[i] = p.weights.map_or(1.0, |w| w[i].sqrt());
         }
+        // unit weights (`x / 1` is `x`): no division per entry
+        let unit = self.sqrt_w[..n].iter().all(|&s| s == 1.0);
         let mut mt = 0;
         for row in 0..p.m() {
             let a = &p.a[row * n..(row + 1) * n];
@@ -452,7 +479,7 @@ impl QpWorkspace {
             let mut norm2 = 0.0;
             let mut ak = 0.0;
             for jx in 0..n {
-                let v = a[jx] / self.sqrt_w[jx];
+                let v = if unit { a[jx] } else { a[jx] / self.sqrt_w[jx] };
                 self.nrm[mt * n + jx] = v;
                 norm2 += v * v;
                 ak += a[jx] * p.target[jx];
@@ -480,6 +507,8 @@ impl QpWorkspace {
             self.id[mt] = Constraint::Row(row);
             mt += 1;
         }
+        // the general rows end here: `id[..rows]` holds them in increasing order
+        let rows = mt;
         for jx in 0..n {
             let k = p.target[jx];
             let sw = self.sqrt_w[jx];
@@ -505,10 +534,28 @@ impl QpWorkspace {
             }
         }
         self.mt = mt;
-        // warm-start hints
-        for i in 0..mt {
-            self.is_active[i] = false;
-            self.hint[i] = self.settings.warm_start && self.prev_active.contains(&self.id[i]);
+        // warm-start hints: each constraint active at the last solve, found by its id (the
+        // rows by bisection, they are in order; the few bounds one by one)
+        self.is_active[..mt].fill(false);
+        self.hint[..mt].fill(false);
+        if self.settings.warm_start {
+            for prev in &self.prev_active {
+                let at = match prev {
+                    Constraint::Row(r) => self.id[..rows]
+                        .binary_search_by_key(r, |c| match c {
+                            Constraint::Row(x) => *x,
+                            _ => usize::MAX,
+                        })
+                        .ok(),
+                    _ => self.id[rows..mt]
+                        .iter()
+                        .position(|c| c == prev)
+                        .map(|i| rows + i),
+                };
+                if let Some(i) = at {
+                    self.hint[i] = true;
+                }
+            }
         }
         None
     }
@@ -547,11 +594,10 @@ impl QpWorkspace {
             let mut worst = -tol;
             let mut p_hint = usize::MAX;
             let mut worst_hint = -tol;
-            for i in 0..mt {
+            let mut consider = |i: usize, s: f64| {
                 if self.is_active[i] {
-                    continue;
+                    return;
                 }
-                let s = self.slack(i);
                 if s < worst {
                     worst = s;
                     p = i;
@@ -560,6 +606,32 @@ impl QpWorkspace {
                     worst_hint = s;
                     p_hint = i;
                 }
+            };
+            // the slacks four rows at a time: each row's sum in the same order as
+            // [`slack`](Self::slack) (the same numbers), the four sums independent of each
+            // other (a lone row's sum waits on each addition before the next)
+            let (nrm, c, z) = (&self.nrm, &self.c, &self.z[..n]);
+            let blocks = mt / 4;
+            for blk in 0..blocks {
+                let i = 4 * blk;
+                let rows = &nrm[i * n..(i + 4) * n];
+                let (r0, rest) = rows.split_at(n);
+                let (r1, rest) = rest.split_at(n);
+                let (r2, r3) = rest.split_at(n);
+                let mut s = [-c[i], -c[i + 1], -c[i + 2], -c[i + 3]];
+                for k in 0..n {
+                    let zk = z[k];
+                    s[0] += r0[k] * zk;
+                    s[1] += r1[k] * zk;
+                    s[2] += r2[k] * zk;
+                    s[3] += r3[k] * zk;
+                }
+                for (o, &sk) in s.iter().enumerate() {
+                    consider(i + o, sk);
+                }
+            }
+            for i in 4 * blocks..mt {
+                consider(i, slack_of(nrm, c, z, n, i));
             }
             if p_hint != usize::MAX {
                 p = p_hint;
