@@ -32,6 +32,14 @@
 //! principal capsule, a kept cut's from the smallest-volume one (its axis freed:
 //! [`super::fit`]); searching every trial from the latter took 1.5 times as long and accepted
 //! 683 of the meshed Panda's 700 MotionBenchMaker problems instead of 689.
+//!
+//! # What round pieces cannot do
+//! The excess is bounded, not the volume. Capsules laid along a flat part cover it only where
+//! their round sections cover its flat section: one row across a plate of thickness `t` takes
+//! at least `pi / 2` of the plate's volume (at radius `t / sqrt(2)`), and one disc or four
+//! equal discs on a square section take `pi / 2` of its area as well. A box- or plate-shaped
+//! link therefore stays above 1.5 times its hull within [`MAX_BOUNDED_PIECES`] (BENCHMARKS.md,
+//! issue 19, "Why spheres and capsules stop short of 1.5x").
 
 use super::fit::{
     Items, Piece, bounding_sphere, candidate_axes, covering_radius, extreme_items, lattice,
