@@ -62,14 +62,9 @@ impl<const D: usize> Floor<D> {
 
     /// The smallest barrier at `points` (infinite: no watched point; NaN stays NaN).
     pub fn min_barrier(&self, points: &[Vector<D>]) -> f64 {
-        let mut h = f64::INFINITY;
-        for k in 0..self.points.len() {
-            let b = self.barrier(k, points);
-            if !(b >= h) {
-                h = b;
-            }
-        }
-        h
+        (0..self.points.len()).fold(f64::INFINITY, |h, k| {
+            crate::geometry::min_or_nan(h, self.barrier(k, points))
+        })
     }
 }
 
@@ -178,5 +173,8 @@ mod tests {
         assert!(f.row_by_key(1).is_none());
         let bad = [pts[0], Vector3::new(0.0, 0.0, f64::NAN), pts[2]];
         assert!(!f.update(&bad));
+        // the smallest barrier is NaN too, although a finite point comes after the NaN one
+        assert!(f.min_barrier(&bad).is_nan());
+        assert!((f.min_barrier(&pts) - 0.05).abs() < 1e-12);
     }
 }

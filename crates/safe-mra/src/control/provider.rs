@@ -513,7 +513,11 @@ impl<const D: usize> SelfCollision<D> {
                     continue;
                 }
                 let b = self.pair_barrier(k, points).0;
-                if !(b >= h) {
+                if b.is_nan() {
+                    // fail closed: no later pair may hide it
+                    return b;
+                }
+                if b < h {
                     h = b;
                 }
             }
@@ -551,7 +555,11 @@ impl<const D: usize> SelfCollision<D> {
         let mut best: Option<(usize, f64)> = None;
         for k in 0..self.pairs.len() {
             let h = self.pair_barrier(k, points).0;
-            if best.is_none_or(|b| !(h >= b.1)) {
+            if h.is_nan() {
+                // fail closed: the first pair without a barrier, whatever comes after
+                return Some((k, h));
+            }
+            if best.is_none_or(|b| h < b.1) {
                 best = Some((k, h));
             }
         }
@@ -829,6 +837,30 @@ mod tests {
             kept_some += got.len();
         }
         assert!(kept_some > 400, "rows kept: {kept_some}");
+    }
+
+    /// A NaN edge point makes every smallest-barrier query NaN, whatever pairs come after it
+    /// (a check that meets a non-finite number fails closed).
+    #[test]
+    fn a_nan_point_makes_every_minimum_nan() {
+        let sphere = |a: usize| Capsule {
+            a,
+            b: a,
+            radius: 0.05,
+        };
+        let bodies: Vec<Capsule> = (0..4).map(sphere).collect();
+        let pairs = vec![(0, 1), (0, 2), (1, 2), (2, 3), (1, 3)];
+        let sc = SelfCollision::<3>::new(bodies, pairs).with_groups(vec![0, 1, 1, 2]);
+        let mut pts: Vec<Vector3<f64>> = (0..4)
+            .map(|i| Vector3::new(0.3 * i as f64, 0.0, 0.0))
+            .collect();
+        let mut scratch = PairScratch::default();
+        assert!((sc.min_barrier(&pts) - 0.2).abs() < 1e-12);
+        pts[0].x = f64::NAN;
+        assert!(sc.min_barrier(&pts).is_nan());
+        assert!(sc.closest_pair(&pts).is_some_and(|(_, h)| h.is_nan()));
+        assert!(sc.min_barrier_capped(&pts, 1.0, &mut scratch).is_nan());
+        assert!(!sc.all_clear(&pts));
     }
 
     /// The step certificate against the true distance along a curved motion of the points.

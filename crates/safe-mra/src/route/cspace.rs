@@ -289,14 +289,18 @@ impl<'a, const D: usize, R: Kinematics<D>> BodyChecker<'a, D, R> {
             }
         }
         self.near = near;
+        // NaN stays NaN (`f64::min` would drop it): a state without a barrier is not clear
         if let Some(f) = self.floor {
-            c = c.min(f.min_barrier(&self.pts));
+            c = crate::geometry::min_or_nan(c, f.min_barrier(&self.pts));
             if !(c > 0.0) {
                 return c;
             }
         }
         if let Some(sc) = self.self_pairs {
-            c = c.min(sc.min_barrier_capped(&self.pts, c, &mut self.balls));
+            c = crate::geometry::min_or_nan(
+                c,
+                sc.min_barrier_capped(&self.pts, c, &mut self.balls),
+            );
         }
         c
     }

@@ -111,18 +111,20 @@ impl<const D: usize> TransitionSolver<D> {
         q: &Config<D>,
         ells: &[&S],
     ) -> f64 {
+        use crate::geometry::min_or_nan;
         robot.positions(q, &mut self.pts);
         let mut h = f64::INFINITY;
+        // NaN anywhere is NaN here: a search never takes such a state
         for e in ells {
             for (i, p) in self.pts.iter().enumerate() {
-                h = h.min(e.slack(p, robot.point_radius(i)));
+                h = min_or_nan(h, e.slack(p, robot.point_radius(i)));
             }
         }
         if let Some(sc) = &self.self_pairs {
-            h = h.min(sc.min_barrier(&self.pts) + self.self_offset);
+            h = min_or_nan(h, sc.min_barrier(&self.pts) + self.self_offset);
         }
         if let Some(f) = &self.floor {
-            h = h.min(f.min_barrier(&self.pts) + self.self_offset);
+            h = min_or_nan(h, f.min_barrier(&self.pts) + self.self_offset);
         }
         h
     }
@@ -300,7 +302,8 @@ impl<const D: usize> TransitionSolver<D> {
         let mut h = self.min_barrier(robot, &q, ells);
         let mut trust = settings.trust;
         let mut it = 0;
-        while h < margin {
+        // `!(h >= margin)`: a NaN barrier is never feasible
+        while !(h >= margin) {
             it += 1;
             if it > settings.max_iterations || trust < 1e-9 {
                 return Err(NoTransition { best_barrier: h });
@@ -405,5 +408,34 @@ impl<const D: usize> TransitionSolver<D> {
             }
         }
         Ok(q)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Ellipsoid;
+    use crate::kinematics::{Config, Rod};
+    use nalgebra::{Matrix2, Vector2};
+
+    /// A state with a NaN joint has no barrier: the search refuses it (before, the NaN point's
+    /// slack was dropped by `f64::min`, the base's own slack passed the margin and the start
+    /// came back as a transition state).
+    #[test]
+    fn a_nan_start_is_no_transition() {
+        let rod = Rod::new(0.5).unwrap();
+        let big = Ellipsoid::new(Vector2::new(0.0, 0.0), Matrix2::identity() * 0.25).unwrap();
+        let sets = [&big, &big];
+        let mut solver = TransitionSolver::new(&rod);
+        let settings = TransitionSettings::default();
+        let inside = Config::new(Vector2::new(0.1, 0.0), vec![0.3]);
+        assert!(
+            solver
+                .solve(&rod, &sets, &inside, &inside, &settings)
+                .is_ok()
+        );
+        let nan = Config::new(Vector2::new(0.1, 0.0), vec![f64::NAN]);
+        assert!(solver.solve(&rod, &sets, &inside, &nan, &settings).is_err());
+        assert!(solver.min_barrier(&rod, &nan, &sets).is_nan());
     }
 }
