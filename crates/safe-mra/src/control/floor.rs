@@ -108,9 +108,9 @@ impl<const D: usize> ConstraintProvider<D> for Floor<D> {
         }
         (0..self.points.len()).all(|k| {
             let i = self.points[k].0;
-            let low =
-                self.barrier(k, before).min(self.barrier(k, after)) - accel[i] * dt * dt / 8.0;
-            // NaN fails: closed
+            // NaN fails: closed (`f64::min` would drop a NaN end)
+            let low = crate::geometry::min_or_nan(self.barrier(k, before), self.barrier(k, after))
+                - accel[i] * dt * dt / 8.0;
             low >= 0.0
         })
     }
@@ -176,5 +176,10 @@ mod tests {
         // the smallest barrier is NaN too, although a finite point comes after the NaN one
         assert!(f.min_barrier(&bad).is_nan());
         assert!((f.min_barrier(&pts) - 0.05).abs() < 1e-12);
+        // and a step with a NaN at either end is not certified
+        let accel = [0.0; 3];
+        assert!(f.certify(&pts, &pts, &accel, 0.01));
+        assert!(!f.certify(&bad, &pts, &accel, 0.01));
+        assert!(!f.certify(&pts, &bad, &accel, 0.01));
     }
 }

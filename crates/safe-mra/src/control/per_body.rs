@@ -201,8 +201,8 @@ impl<const D: usize> ConstraintProvider<D> for PerBodySets<D> {
             let sag = accel[m.point] * dt * dt / 8.0;
             (0..p.len()).all(|f| {
                 let h = |x: &Vector<D>| p.offsets[f] - p.normals[f].dot(x) - m.radius;
-                // NaN fails: closed
-                h(&before[m.point]).min(h(&after[m.point])) - sag >= 0.0
+                // NaN fails: closed (`f64::min` would drop a NaN end)
+                crate::geometry::min_or_nan(h(&before[m.point]), h(&after[m.point])) - sag >= 0.0
             })
         })
     }
@@ -270,6 +270,12 @@ mod tests {
             }
         }
         assert!(passed > clear / 2, "{passed} certified of {clear} clear");
+        // a NaN at either end of the step fails it, the other end well inside
+        let inside = vec![Vector3::new(0.2, 0.0, 0.0)];
+        let nan = vec![Vector3::new(f64::NAN, 0.0, 0.0)];
+        assert!(s.certify(&inside, &inside, &[0.0], 0.1));
+        assert!(!s.certify(&nan, &inside, &[0.0], 0.1));
+        assert!(!s.certify(&inside, &nan, &[0.0], 0.1));
     }
 
     /// Rows follow the group's set of the segment in force; a member of group 1 has none
