@@ -250,14 +250,13 @@ struct PairEnds {
     bodies: (usize, usize),
     /// the edge points of its segments: P's two ends, then Q's
     ends: [usize; 4],
-    /// what its barrier takes from the distance besides the margin: the radii less the
-    /// allowance
-    radii: f64,
+    /// its bodies' radii
+    radii: (f64, f64),
     /// its allowance ([`SelfCollision::with_allowance`])
     allowance: f64,
 }
 
-/// What [`SelfCollision::pair_row`] found for a pair.
+/// What [`near_row`] found for a pair.
 enum PairRow<const D: usize> {
     /// beyond the activation distance: no row
     Far,
@@ -354,7 +353,7 @@ impl<const D: usize> SelfCollision<D> {
                     key: k,
                     bodies: (i, j),
                     ends: [bp.a, bp.b, bq.a, bq.b],
-                    radii: bp.radius + bq.radius - self.allowance[k],
+                    radii: (bp.radius, bq.radius),
                     allowance: self.allowance[k],
                 }
             })
@@ -376,10 +375,7 @@ impl<const D: usize> SelfCollision<D> {
             } else {
                 0.0
             };
-            let (i, j) = self.pairs[k];
-            let e = &mut self.table[self.place[k]];
-            e.radii = self.bodies[i].radius + self.bodies[j].radius - *a;
-            e.allowance = *a;
+            self.table[self.place[k]].allowance = *a;
         }
         self
     }
@@ -410,18 +406,11 @@ impl<const D: usize> SelfCollision<D> {
     fn pair_barrier(&self, k: usize, points: &[Vector<D>]) -> (f64, f64, f64, Vector<D>, f64) {
         let (i, j) = self.pairs[k];
         let (bp, bq) = (&self.bodies[i], &self.bodies[j]);
-        let (p0, p1, q0, q1) = (&points[bp.a], &points[bp.b], &points[bq.a], &points[bq.b]);
-        let (s, t) = closest_parameters(p0, p1, q0, q1);
-        let p = p0.lerp(p1, s);
-        let q = q0.lerp(q1, t);
-        let w = p - q;
-        let d = w.norm();
-        (
-            d - bp.radius - bq.radius - self.margin + self.allowance[k],
-            s,
-            t,
-            w,
-            d,
+        segment_barrier(
+            [bp.a, bp.b, bq.a, bq.b],
+            (bp.radius, bq.radius),
+            (self.margin, self.allowance[k]),
+            points,
         )
     }
 
@@ -662,12 +651,7 @@ fn near_row<const D: usize>(
     if !d2.is_finite() || !reach.is_finite() {
         return PairRow::Undefined;
     }
-    let [a, b, c, d] = e.ends;
-    let (p0, p1, q0, q1) = (&points[a], &points[b], &points[c], &points[d]);
-    let (s, t) = closest_parameters(p0, p1, q0, q1);
-    let w = p0.lerp(p1, s) - q0.lerp(q1, t);
-    let dist = w.norm();
-    let h = dist - e.radii - margin;
+    let (h, s, t, w, dist) = segment_barrier(e.ends, e.radii, (margin, e.allowance), points);
     if !(h.is_finite() && dist.is_finite()) {
         return PairRow::Undefined;
     }
@@ -678,6 +662,7 @@ fn near_row<const D: usize>(
         return PairRow::Undefined;
     }
     let n = w / dist;
+    let [a, b, c, d] = e.ends;
     let mut row = ProvidedRow::new(e.key, h);
     // four ends at most: the two segments' (a sphere's end twice is merged)
     row.add(a, n * (1.0 - s));
@@ -685,6 +670,24 @@ fn near_row<const D: usize>(
     row.add(c, -n * (1.0 - t));
     row.add(d, -n * t);
     PairRow::Near(row)
+}
+
+/// The barrier `dist - r_P - r_Q - margin + allowance` of the segments between the edge
+/// points `ends` (P's two, then Q's) at `points`; and the closest points' parameters, their
+/// difference `p - q` and its length.
+#[inline]
+fn segment_barrier<const D: usize>(
+    ends: [usize; 4],
+    (rp, rq): (f64, f64),
+    (margin, allowance): (f64, f64),
+    points: &[Vector<D>],
+) -> (f64, f64, f64, Vector<D>, f64) {
+    let [a, b, c, d] = ends;
+    let (p0, p1, q0, q1) = (&points[a], &points[b], &points[c], &points[d]);
+    let (s, t) = closest_parameters(p0, p1, q0, q1);
+    let w = p0.lerp(p1, s) - q0.lerp(q1, t);
+    let dist = w.norm();
+    (dist - rp - rq - margin + allowance, s, t, w, dist)
 }
 
 /// Every body's bounding sphere (centre, radius) at `points` into `out`.
