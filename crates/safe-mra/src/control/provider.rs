@@ -675,7 +675,7 @@ fn near_row<const D: usize>(
 /// The barrier `dist - r_P - r_Q - margin + allowance` of the segments between the edge
 /// points `ends` (P's two, then Q's) at `points`; and the closest points' parameters, their
 /// difference `p - q` and its length.
-#[inline]
+#[inline(always)]
 fn segment_barrier<const D: usize>(
     ends: [usize; 4],
     (rp, rq): (f64, f64),
