@@ -238,8 +238,8 @@ impl<'a> Problem<'a> {
     }
 }
 
-/// Slack `n_i . z - c_i` of scaled constraint `i` (normals `nrm` row by row, `n` long): the
-/// same sum, in the same order, as [`QpWorkspace::slack`].
+/// Slack `n_i . z - c_i` of scaled constraint `i` (normals `nrm` row by row, `n` long), summed
+/// in the order of `k`; the scan's four rows at a time keep that order (the same numbers).
 #[inline]
 fn slack_of(nrm: &[f64], c: &[f64], z: &[f64], n: usize, i: usize) -> f64 {
     let row = &nrm[i * n..(i + 1) * n];
@@ -565,13 +565,7 @@ impl QpWorkspace {
     /// Slack `n_i . z - c_i` of scaled constraint `i`.
     #[inline]
     fn slack(&self, i: usize) -> f64 {
-        let n = self.n;
-        let row = &self.nrm[i * n..(i + 1) * n];
-        let mut s = -self.c[i];
-        for k in 0..n {
-            s += row[k] * self.z[k];
-        }
-        s
+        slack_of(&self.nrm, &self.c, &self.z[..self.n], self.n, i)
     }
 
     /// The Goldfarb-Idnani iteration on the loaded, scaled problem.
