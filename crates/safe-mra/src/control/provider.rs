@@ -225,8 +225,6 @@ pub struct SelfCollision<const D: usize> {
     /// Kept between the bodies beyond their radii (m, default 0).
     pub margin: f64,
     kept: KeptRows<D>,
-    /// per pair: how far its bodies may overlap (m, `>= 0`; see [`with_allowance`](Self::with_allowance))
-    allowance: Vec<f64>,
     /// per body: its bounding sphere at the last update (centre, radius), computed once for
     /// all the pairs it is in
     balls: Vec<(Vector<D>, f64)>,
@@ -331,7 +329,6 @@ impl<const D: usize> SelfCollision<D> {
             activation: 0.1,
             margin: 0.0,
             kept: KeptRows::new(n),
-            allowance: vec![0.0; n],
             balls,
             table: Vec::new(),
             place: Vec::new(),
@@ -340,8 +337,16 @@ impl<const D: usize> SelfCollision<D> {
         sc
     }
 
-    /// The pairs in the groups' order with their ends and radii ([`PairEnds`]).
+    /// The pairs in the groups' order with their ends, radii and allowances ([`PairEnds`]),
+    /// each pair's allowance kept from the table before (0 in a new one).
     fn make_table(&mut self) {
+        let allowance: Vec<f64> = (0..self.pairs.len())
+            .map(|k| {
+                self.place
+                    .get(k)
+                    .map_or(0.0, |&at| self.table[at].allowance)
+            })
+            .collect();
         self.table = self
             .groups
             .order()
@@ -354,7 +359,7 @@ impl<const D: usize> SelfCollision<D> {
                     bodies: (i, j),
                     ends: [bp.a, bp.b, bq.a, bq.b],
                     radii: (bp.radius, bq.radius),
-                    allowance: self.allowance[k],
+                    allowance: allowance[k],
                 }
             })
             .collect();
@@ -369,15 +374,19 @@ impl<const D: usize> SelfCollision<D> {
     /// robot starts although its links do not touch, so the pair is kept from going deeper
     /// instead of not at all. Non-finite or negative depths are taken as 0 (fail closed).
     pub fn with_allowance(mut self, k: usize, depth: f64) -> Self {
-        if let Some(a) = self.allowance.get_mut(k) {
-            *a = if depth.is_finite() && depth > 0.0 {
+        if let Some(&at) = self.place.get(k) {
+            self.table[at].allowance = if depth.is_finite() && depth > 0.0 {
                 depth
             } else {
                 0.0
             };
-            self.table[self.place[k]].allowance = *a;
         }
         self
+    }
+
+    /// Pair `k`'s allowance ([`with_allowance`](Self::with_allowance)), kept in its table entry.
+    fn allowance(&self, k: usize) -> f64 {
+        self.table[self.place[k]].allowance
     }
 
     /// Groups the bodies for the broad phase (`group_of[b]`: body `b`'s group, usually its
@@ -409,7 +418,7 @@ impl<const D: usize> SelfCollision<D> {
         segment_barrier(
             [bp.a, bp.b, bq.a, bq.b],
             (bp.radius, bq.radius),
-            (self.margin, self.allowance[k]),
+            (self.margin, self.allowance(k)),
             points,
         )
     }
@@ -418,7 +427,7 @@ impl<const D: usize> SelfCollision<D> {
     fn ball_bound(&self, k: usize, balls: &[(Vector<D>, f64)]) -> f64 {
         let (i, j) = self.pairs[k];
         let ((cp, rp), (cq, rq)) = (&balls[i], &balls[j]);
-        (cp - cq).norm() - rp - rq - self.margin + self.allowance[k]
+        (cp - cq).norm() - rp - rq - self.margin + self.allowance(k)
     }
 
     /// Whether pair `k` stays clear over the step from `before` to `after` (see the type's
@@ -497,7 +506,7 @@ impl<const D: usize> SelfCollision<D> {
                 }
                 // the balls' gap is a lower bound on the barrier: at least `h`, the pair
                 // cannot lower it (compared squared, without a square root)
-                let need = balls[i].1 + balls[j].1 + self.margin - self.allowance[k] + h;
+                let need = balls[i].1 + balls[j].1 + self.margin - self.allowance(k) + h;
                 if need <= 0.0 || (balls[i].0 - balls[j].0).norm_squared() >= need * need {
                     continue;
                 }
@@ -527,7 +536,7 @@ impl<const D: usize> SelfCollision<D> {
                 + bp.radius
                 + bq.radius
                 + self.margin
-                - self.allowance[k];
+                - self.allowance(k);
             (reach < 0.0 || (cp - cq).norm_squared() > reach * reach)
                 || self.pair_barrier(k, points).0 > 0.0
         })
@@ -820,6 +829,9 @@ mod tests {
             sc = sc.with_allowance(k, 0.01 * (k % 7) as f64);
         }
         sc.margin = 0.005;
+        // the allowances survive a regrouping (each is kept in its pair's table entry)
+        let mut regrouped = sc.clone().with_groups((0..12).map(|i| i % 5).collect());
+        regrouped.margin = sc.margin;
         let mut kept_some = 0;
         for _ in 0..400 {
             sc.activation = rng.range(0.0, 0.4);
@@ -836,6 +848,12 @@ mod tests {
             for r in 0..sc.rows() {
                 let (key, h, _) = sc.row(r);
                 assert!((h - sc.pair_barrier(key, &pts).0).abs() < 1e-12);
+            }
+            for k in 0..n {
+                assert_eq!(
+                    regrouped.pair_barrier(k, &pts).0,
+                    sc.pair_barrier(k, &pts).0
+                );
             }
             kept_some += got.len();
         }
